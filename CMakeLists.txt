@@ -56,6 +56,7 @@ add_library(tpdnet_lib
   src/lattice.cpp
   src/csv.cpp
   src/contacts.cpp
+  src/spatial_index.cpp
   src/physics/hertz.cpp
   src/physics/contact_models.cpp
   src/physics/gas_models.cpp

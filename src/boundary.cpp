@@ -1,6 +1,8 @@
 // Hot and cold sets for slab and coaxial boundaries.
 #include "tpdnet/boundary.hpp"
 
+#include "format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -33,8 +35,8 @@ double radial_distance_m(const Vec3& p, const Vec3& axis_point, int axis) {
 
 BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& spec) {
   if (!(spec.hot_K > spec.cold_K))
-    throw Error("boundary", "hot_K (" + std::to_string(spec.hot_K) + ") must exceed cold_K (" +
-                                std::to_string(spec.cold_K) + ")");
+    throw Error("boundary", "hot_K (" + detail::format_number(spec.hot_K, "%g") + ") must exceed cold_K (" +
+                                detail::format_number(spec.cold_K, "%g") + ")");
   if (spec.axis < 0 || spec.axis > 2) throw Error("boundary", "axis must be x, y or z");
   const auto& ps = packing.particles;
   BoundaryAssignment out;
@@ -51,8 +53,8 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
     const double tol = spec.layer_tolerance_m > 0.0 ? spec.layer_tolerance_m : 0.5 * r_sum / static_cast<double>(ps.size());
     out.layer_tolerance_m = tol;
     if (hi - lo <= 2.0 * tol)
-      throw Error("boundary", "the bed is too thin along the slab axis: centres span " + std::to_string(hi - lo) +
-                                  " m, not more than twice the layer tolerance " + std::to_string(tol) + " m");
+      throw Error("boundary", "the bed is too thin along the slab axis: centres span " + detail::format_number(hi - lo, "%g") +
+                                  " m, not more than twice the layer tolerance " + detail::format_number(tol, "%g") + " m");
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const double x = ps[i].position_m[ax];
       if (x <= lo + tol) out.role[i] = NodeRole::hot;
@@ -60,8 +62,8 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
     }
   } else {
     if (!(spec.R1_m > 0.0 && spec.R2_m > spec.R1_m))
-      throw Error("boundary", "coaxial needs 0 < R1_m < R2_m, got R1_m = " + std::to_string(spec.R1_m) +
-                                  ", R2_m = " + std::to_string(spec.R2_m));
+      throw Error("boundary", "coaxial needs 0 < R1_m < R2_m, got R1_m = " + detail::format_number(spec.R1_m, "%g") +
+                                  ", R2_m = " + detail::format_number(spec.R2_m, "%g"));
     out.axis_point_m = sphere_bounding_box(packing).centre();
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const double r = radial_distance_m(ps[i].position_m, out.axis_point_m, ax);

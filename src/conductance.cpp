@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "format.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -14,6 +15,10 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
   ContactConductances out;
   out.per_contact.resize(contacts.size());
   out.contact_radius_m.resize(contacts.size());
+  auto name = [&](const Contact& c) {
+    auto row = [&](int i) { return options.input_row ? (*options.input_row)[static_cast<std::size_t>(i)] : i; };
+    return "contact of particles " + std::to_string(row(c.i)) + " and " + std::to_string(row(c.j)) + " (0-based input rows)";
+  };
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const Contact& c = contacts[k];
     const Particle& pi = packing.particles[static_cast<std::size_t>(c.i)];
@@ -30,15 +35,16 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     out.contact_radius_m[k] = a;
     H.contact_W_per_K = contact::conductance_W_per_K(options.contact_model, k_s, a);
     if (!(a < r))
-      throw Error("contact " + std::to_string(c.i) + "-" + std::to_string(c.j),
-                  "Hertz contact radius " + std::to_string(a) + " m is not smaller than the particle radius");
+      throw Error(name(c), "Hertz contact radius " + detail::format_number(a, "%g") + " m under " +
+                               detail::format_number(c.force_N, "%g") +
+                               " N is not smaller than the particle radius: the load is far past Hertz's small-strain range");
 
     if (options.liquid) {
       liquid::BridgeGeometry g;
       try {
         g = liquid::bridge_geometry(r, a, options.liquid->filling_angle_rad);
       } catch (const Error& e) {
-        throw Error("contact " + std::to_string(c.i) + "-" + std::to_string(c.j), e.what());
+        throw Error(name(c), e.what());
       }
       H.liquid_W_per_K = options.liquid->conductivity_W_per_mK * g.liquid_area_m2 / g.liquid_length_m;
       if (options.gas) {

@@ -1,6 +1,8 @@
 // k_eff from the steady heat flows.
 #include "tpdnet/keff.hpp"
 
+#include "format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -106,7 +108,7 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
     out.outer_radius_m = r_cold / static_cast<double>(n_cold);
     if (!(out.outer_radius_m > out.inner_radius_m) || !(out.inner_radius_m > 0.0))
       throw Error("coaxial k_eff", "the effective radii of the hot core and cold shell are not ordered (R1 = " +
-                                       std::to_string(out.inner_radius_m) + " m, R2 = " + std::to_string(out.outer_radius_m) + " m)");
+                                       detail::format_number(out.inner_radius_m, "%g") + " m, R2 = " + detail::format_number(out.outer_radius_m, "%g") + " m)");
     out.height_m = hi[ax] - lo[ax];
     out.k_eff_W_per_mK = q_hot * std::log(out.outer_radius_m / out.inner_radius_m) / (2.0 * std::numbers::pi * out.height_m * dT);
   }

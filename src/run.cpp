@@ -33,6 +33,22 @@ class Stopwatch {
 
 std::string fmt(const char* format, double x) { return detail::format_number(x, format); }
 
+// Runs `f`; an input error that does not name the scene's file gets it in front, so every message
+// says where the problem is.
+template <class F>
+auto in_scene(const Scene& scene, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    auto starts_with = [&](const std::string& prefix) { return !prefix.empty() && what.rfind(prefix, 0) == 0; };
+    if (starts_with(scene.source) || starts_with(scene.packing.path.string()) ||
+        (scene.packing.contacts_path && starts_with(scene.packing.contacts_path->string())))
+      throw;
+    throw Error(scene.source, what);
+  }
+}
+
 std::vector<const Solid*> resolve_solids(const Packing& packing, const MaterialLibrary& materials, const Scene& scene) {
   std::vector<const Solid*> solids;
   for (const auto& name : packing.material_names) {
@@ -191,7 +207,12 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
   forces.uniform_force_N = base.packing.contact_force_N;
   forces.hertz_radius = base.models.hertz_radius;
   forces.file = contact_file_;
-  std::vector<Contact> contacts = make_contacts(*packing, solids_, forces, base.packing.contact_tolerance);
+  forces.file_name = base.packing.source == PackingSource::dem ? base.source + ": the settled DEM bed's contacts"
+                     : base.packing.contacts_path                ? base.packing.contacts_path->string()
+                                                                 : "contact file";
+  std::vector<Contact> contacts =
+      in_scene(base, [&] { return make_contacts(*packing, solids_, forces, base.packing.contact_tolerance); });
+  check_overlaps(*packing, contacts, order, base.source + ": packing");
   if (renumber && contact_file_) {
     order = morton_order(*packing);
     packing = std::make_shared<Packing>(reorder_packing(*packing, order));
@@ -202,7 +223,7 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
   if (!order.empty()) input_index_ = std::make_shared<const std::vector<int>>(std::move(order));
   contacts_ = std::make_shared<const std::vector<Contact>>(std::move(contacts));
   contacts_force_N_ = base.packing.contact_force_N;
-  boundary_ = assign_boundary(*packing_, base.boundary);
+  boundary_ = in_scene(base, [&] { return assign_boundary(*packing_, base.boundary); });
   setup_.contacts_s = clock.lap();
 }
 
@@ -228,14 +249,17 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     options.gas.reset();
     options.liquid.reset();
   }
-  out.conductances = compute_conductances(*packing_, solids_, *contacts, options);
+  options.input_row = input_index_.get();
+  out.conductances = in_scene(scene, [&] { return compute_conductances(*packing_, solids_, *contacts, options); });
   out.max_biot = out.conductances.max_biot;
   if (out.max_biot > 0.1)
     out.warnings.push_back("max Biot number H_t/(pi k_s r) = " + fmt("%.3g", out.max_biot) +
                            " exceeds 0.1 (in vacuum this is 2a/(pi r)): the network assumes each contact's resistance "
                            "dominates the particles' own, so k_eff is over-predicted there");
-  out.network = build_network(*packing_, solids_, *contacts, out.conductances, boundary_, scene.boundary.hot_K,
-                              scene.boundary.cold_K);
+  out.network = in_scene(scene, [&] {
+    return build_network(*packing_, solids_, *contacts, out.conductances, boundary_, scene.boundary.hot_K,
+                         scene.boundary.cold_K);
+  });
   if (out.network.pruned.zero_contacts > 0)
     out.warnings.push_back(std::to_string(out.network.pruned.zero_contacts) +
                            " touching pairs carry no force and conduct nothing; they were left out");
@@ -262,7 +286,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.times.solve_s = out.steady.solve_s;
   clock.lap();
   if (out.steady.ok()) {
-    out.keff = compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_);
+    out.keff = in_scene(scene, [&] { return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_); });
     if (out.keff.energy_balance > 1e-8)
       out.warnings.push_back("energy balance |Q_hot + Q_cold| / |Q_hot| = " + fmt("%.3g", out.keff.energy_balance) +
                              " is larger than a direct solve should give");

@@ -1,6 +1,8 @@
 // Parameter sweeps over one scene.
 #include "tpdnet/sweep.hpp"
 
+#include "format.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -47,7 +49,9 @@ std::vector<double> parse_sweep_range(std::string_view text, SweepSpacing spacin
   if (spacing == SweepSpacing::log && !(a > 0.0 && b > 0.0)) throw Error(what, "a log range needs FROM > 0 and TO > 0");
   for (int k = 0; k < n; ++k) {
     const double t = static_cast<double>(k) / (n - 1);
-    out.push_back(spacing == SweepSpacing::log ? a * std::pow(b / a, t) : a + t * (b - a));
+    // Interpolate in log space (or as a weighted mean): b / a or b - a may overflow where the points do not.
+    out.push_back(spacing == SweepSpacing::log ? std::exp((1.0 - t) * std::log(a) + t * std::log(b))
+                                               : (1.0 - t) * a + t * b);
   }
   out.front() = a;  // exact end points
   out.back() = b;
@@ -65,7 +69,7 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     try {
       set_scene_number(s, spec.key, v);
     } catch (const Error& e) {
-      throw Error(base.source + ": sweep " + spec.key + " = " + std::to_string(v), e.what());
+      throw Error(base.source + ": sweep " + spec.key + " = " + detail::format_number(v, "%g"), e.what());
     }
     scenes.push_back(std::move(s));
   }

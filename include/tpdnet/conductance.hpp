@@ -41,6 +41,7 @@ struct ConductanceOptions {
   HertzRadius hertz_radius = HertzRadius::textbook;       // radius in a = (3 F R / 4 E*)^(1/3)
   std::optional<GasState> gas;                            // none: vacuum
   std::optional<LiquidState> liquid;                      // none: dry
+  const std::vector<int>* input_row = nullptr;            // names particles in messages by input row
 };
 
 struct ContactConductances {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tpdnet/materials.hpp"
@@ -25,10 +26,20 @@ std::vector<Contact> find_touching_pairs(const Packing& packing, double relative
 // The same by testing all pairs: O(N^2), for tests of the cell list only.
 std::vector<Contact> find_touching_pairs_brute_force(const Packing& packing, double relative_tolerance);
 
+// Hertz's contact mechanics (and the seed's lens geometry) hold for small overlaps only: spheres that
+// interpenetrate by more than this fraction of the smaller radius are not a bed of touching spheres.
+inline constexpr double max_overlap_ratio = 0.05;
+
+// Throws tpdnet::Error at `where` naming the first pair (by input row: input_row[i], or i when empty)
+// whose overlap exceeds max_overlap_ratio of the smaller radius.
+void check_overlaps(const Packing& packing, const std::vector<Contact>& contacts, const std::vector<int>& input_row,
+                    const std::string& where);
+
 // Where the normal forces come from.
 struct ForceSource {
   std::optional<double> uniform_force_N;          // one force on every contact (lattices)
   std::optional<std::vector<ContactForce>> file;  // pairs and forces from a contact file
+  std::string file_name = "contact file";         // names it in messages
   HertzRadius hertz_radius = HertzRadius::textbook;
 };
 

@@ -2,13 +2,18 @@
 #include "cli/commands.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
 #include <cstdio>
 #include <memory>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
 
+#include "format.hpp"
 #include "tpdnet/atomic_file.hpp"
+#include "tpdnet/contacts.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/figures.hpp"
 #include "tpdnet/io/results.hpp"
@@ -50,31 +55,63 @@ std::filesystem::path with_suffix(const std::filesystem::path& csv, const std::s
   return p;
 }
 
+// The files a scene reads (the scene itself, its packing and contact files): no output may replace one.
+std::vector<std::filesystem::path> scene_inputs(const Scene& scene, const std::optional<std::string>& scene_path) {
+  std::vector<std::filesystem::path> inputs;
+  if (scene_path) inputs.emplace_back(*scene_path);
+  if (scene.packing.source == PackingSource::file && !scene.packing.embedded) {
+    inputs.push_back(scene.packing.path);
+    if (scene.packing.contacts_path) inputs.push_back(*scene.packing.contacts_path);
+  }
+  return inputs;
+}
+
+// No output carries a non-finite number: one would mean a bug upstream, so it is refused, not written.
+void require_finite(const nlohmann::json& j, const std::string& source, const std::string& key = "") {
+  if (j.is_number_float() && !std::isfinite(j.get<double>()))
+    throw std::logic_error(source + ": the result's " + key + " is not finite (please report this)");
+  if (j.is_object())
+    for (auto it = j.begin(); it != j.end(); ++it) require_finite(*it, source, key.empty() ? it.key() : key + "." + it.key());
+  if (j.is_array())
+    for (std::size_t k = 0; k < j.size(); ++k) require_finite(j[k], source, key + "[" + std::to_string(k) + "]");
+}
+
 }  // namespace
 
 int run_command(const RunArgs& args) {
   const Scene scene = args.scene_path ? load_scene(*args.scene_path) : default_scene();
+  if (args.out_dir && scene.solve.mode == SolveMode::steady)
+    throw Error(scene.source + ": [solve] mode", "--out writes transient outputs: it needs mode = \"transient\" or "
+                                                 "\"explicit\" (use --temperatures for a steady field)");
   const MaterialLibrary materials = MaterialLibrary::builtin();
   const bool root = parallel::is_root();  // under mpirun, only rank 0 reports and writes
+  const bool json_to_stdout = args.json_path && *args.json_path == "-";
+  // Every output path is checked, and its temporary created, before the solve.
+  OutputSet outputs(scene_inputs(scene, args.scene_path));
+  std::optional<std::filesystem::path> json_tmp, temperatures_tmp, contacts_tmp, out_tmp;
+  if (root) {
+    if (args.json_path && !json_to_stdout) json_tmp = outputs.add(*args.json_path);
+    if (args.temperatures_path) temperatures_tmp = outputs.add(*args.temperatures_path);
+    if (args.contacts_path) contacts_tmp = outputs.add(*args.contacts_path);
+    if (args.out_dir) out_tmp = outputs.add_folder(*args.out_dir);
+  }
   const RunResult result = run_scene(scene, materials, root ? settle_progress() : dem::SettleProgressFn{});
   end_progress_line();
   if (!root) return result.ok() ? exit_ok : exit_numerical_error;
 
-  const bool json_to_stdout = args.json_path && *args.json_path == "-";
   std::ostream& human = json_to_stdout ? std::cerr : std::cout;
   if (!result.ok()) {
     std::cerr << "tpdnet: " << scene.source << ": solve failed: " << result.failure() << "\n";
     return exit_numerical_error;
   }
-  // Render everything before writing anything, so that a failure leaves no output behind.
-  const std::string json = args.json_path ? result_to_json(scene, result).dump(2) + "\n" : std::string();
-  if (args.temperatures_path) write_temperatures_csv(result, *args.temperatures_path);
-  if (args.contacts_path) write_contacts_csv(result, *args.contacts_path);
-  if (args.out_dir) write_transient_outputs(scene, result, *args.out_dir);
-  if (args.json_path) {
-    if (json_to_stdout) std::cout << json << std::flush;
-    else write_text_atomically(*args.json_path, json);
-  }
+  const nlohmann::json json = result_to_json(scene, result);
+  require_finite(json, scene.source);
+  if (temperatures_tmp) write_temperatures_csv(result, *temperatures_tmp);
+  if (contacts_tmp) write_contacts_csv(result, *contacts_tmp);
+  if (out_tmp) write_transient_outputs(scene, result, *out_tmp);
+  if (json_tmp) write_text_atomically(*json_tmp, json.dump(2) + "\n");
+  outputs.commit();
+  if (json_to_stdout) std::cout << json.dump(2) << "\n" << std::flush;
   if (!args.quiet) human << summary_text(scene, result) << std::flush;
   return exit_ok;
 }
@@ -97,24 +134,34 @@ int sweep_command(const SweepArgs& args) {
     if (done == total) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   };
-  const SweepResult sweep = run_sweep(scene, materials, spec, progress);
+  OutputSet outputs(scene_inputs(scene, args.scene_path));
   const std::string csv = args.out_prefix + ".csv", png = args.out_prefix + ".png";
-  write_sweep_csv(sweep, csv);
-  if (!args.no_plot) {
-    try {
-      write_sweep_png(sweep, scene.name + ": k_eff against " + sweep_axis_label(spec.key), png);
-    } catch (...) {
-      std::error_code ec;
-      std::filesystem::remove(csv, ec);  // all or nothing
-      throw;
-    }
-  }
+  const std::filesystem::path csv_tmp = outputs.add(csv);
+  const std::optional<std::filesystem::path> png_tmp =
+      args.no_plot ? std::nullopt : std::optional<std::filesystem::path>(outputs.add(png));
+  const SweepResult sweep = run_sweep(scene, materials, spec, progress);
   std::size_t failed = 0;
-  for (const auto& r : sweep.rows) failed += !r.ok;
+  double k_min = INFINITY, k_max = -INFINITY;
+  for (const auto& r : sweep.rows) {
+    failed += !r.ok;
+    if (r.ok) k_min = std::min(k_min, r.keff.k_eff_W_per_mK), k_max = std::max(k_max, r.keff.k_eff_W_per_mK);
+  }
+  if (failed == sweep.rows.size()) {
+    std::fprintf(stderr, "tpdnet: %s: every one of the %zu sweep points failed to solve; nothing was written\n",
+                 scene.source.c_str(), sweep.rows.size());
+    for (const auto& r : sweep.rows)
+      if (!r.message.empty()) {
+        std::fprintf(stderr, "tpdnet: first failure (%s = %g): %s\n", spec.key.c_str(), r.value, r.message.c_str());
+        break;
+      }
+    return exit_numerical_error;
+  }
+  write_sweep_csv(sweep, csv_tmp);
+  if (png_tmp) write_sweep_png(sweep, scene.name + ": k_eff against " + sweep_axis_label(spec.key), *png_tmp);
+  outputs.commit();
   std::printf("sweep        %s over %zu points (%zu particles, %zu contacts)\n", spec.key.c_str(), sweep.rows.size(),
               sweep.particles, sweep.contacts);
-  std::printf("k_eff        %.6g .. %.6g W/(m K)\n", sweep.rows.front().keff.k_eff_W_per_mK,
-              sweep.rows.back().keff.k_eff_W_per_mK);
+  std::printf("k_eff        %.6g .. %.6g W/(m K)%s\n", k_min, k_max, failed ? " (over the points that solved)" : "");
   std::printf("solver       %d symbolic analysis(es) and %d numeric factorization(s) for %zu points (the rest by CG "
               "preconditioned with the previous factor); %.3g s in all\n",
               sweep.analyses, sweep.factorizations, sweep.rows.size(), sweep.total_s);
@@ -133,27 +180,31 @@ int pack_command(const PackArgs& args) {
   if (scene.packing.source != PackingSource::dem)
     throw Error(scene.source + ": [packing] source", "tpdnet pack needs source = \"dem\"");
   const MaterialLibrary materials = MaterialLibrary::builtin();
-  const dem::GeneratedBed bed = settle_scene_bed(scene, materials, settle_progress());
-  end_progress_line();
   const std::filesystem::path packing_path = args.out_path;
   const std::filesystem::path contacts_path = with_suffix(packing_path, ".contacts.csv");
   const std::filesystem::path report_path = with_suffix(packing_path, ".dem.json");
+  OutputSet outputs(scene_inputs(scene, args.scene_path));
+  const auto packing_tmp = outputs.add(packing_path);
+  const auto contacts_tmp = outputs.add(contacts_path);
+  const auto report_tmp = outputs.add(report_path);
+  const dem::GeneratedBed bed = settle_scene_bed(scene, materials, settle_progress());
+  end_progress_line();
+  if (bed.summary.settle.max_overlap_ratio > max_overlap_ratio)
+    throw Error(scene.source + ": [packing] load_kg",
+                "the settled bed's largest overlap is " + detail::format_number(bed.summary.settle.max_overlap_ratio, "%g") +
+                    " of a radius (more than " + detail::format_number(max_overlap_ratio, "%g") +
+                    "): the load is too large for the softened DEM; lower load_kg or set [dem] modulus_scale higher");
   nlohmann::json report;
   report["scene"] = scene_to_json(scene);
   report["dem"] = dem_summary_to_json(bed.summary);
   report["particles"] = bed.packing.size();
   report["packing"] = packing_path.filename().string();
   report["contacts"] = contacts_path.filename().string();
-  const std::string report_text = report.dump(2) + "\n";
-  try {
-    write_packing_csv(bed.packing, packing_path);
-    write_contact_forces_csv(bed.contacts, contacts_path);
-    write_text_atomically(report_path, report_text);
-  } catch (...) {
-    std::error_code ec;
-    for (const auto& p : {packing_path, contacts_path, report_path}) std::filesystem::remove(p, ec);  // all or nothing
-    throw;
-  }
+  require_finite(report, scene.source);
+  write_packing_csv(bed.packing, packing_tmp);
+  write_contact_forces_csv(bed.contacts, contacts_tmp);
+  write_text_atomically(report_tmp, report.dump(2) + "\n");
+  outputs.commit();
   const dem::SettleReport& r = bed.summary.settle;
   std::printf("packed       %zu particles, %zu contacts (%s, seed %llu)\n", bed.packing.size(), bed.contacts.size(),
               dem::to_string(scene.packing.bed.generator).c_str(), static_cast<unsigned long long>(scene.packing.bed.seed));

@@ -2,6 +2,8 @@
 // then DEM settling; the settled positions and elastic contact forces become a Packing and its contacts.
 #include "tpdnet/dem/generators.hpp"
 
+#include "format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -31,7 +33,7 @@ struct Setup {
 Setup setup_bed2d(const BedSpec& s, std::mt19937_64& rng) {
   if (s.per_row < 2 || s.rows < 2) throw Error("[packing] per_row, rows", "bed2d needs at least 2 x 2 spheres");
   if (!(s.removal_fraction >= 0.0 && s.removal_fraction < 0.5))
-    throw Error("[packing] removal_fraction", "must lie in [0, 0.5), got " + std::to_string(s.removal_fraction));
+    throw Error("[packing] removal_fraction", "must lie in [0, 0.5), got " + detail::format_number(s.removal_fraction, "%g"));
   const double r = s.radius_m, gap = 0.005, spacing = 2.0 * r * (1.0 + gap), jitter = 0.002 * r;
   std::vector<Vec3> sites;
   for (int row = 0; row < s.rows; ++row)
@@ -89,7 +91,7 @@ Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
   if (s.particles < 10) throw Error("[packing] particles", "coaxial3d needs at least 10 particles");
   if (!(R > 3.0 * r)) throw Error("[packing] cylinder_radius_m", "must exceed three particle radii");
   if (!(s.initial_fraction > 0.0 && s.initial_fraction <= 0.33))
-    throw Error("[packing] initial_fraction", "random placement works up to 0.33, got " + std::to_string(s.initial_fraction));
+    throw Error("[packing] initial_fraction", "random placement works up to 0.33, got " + detail::format_number(s.initial_fraction, "%g"));
   const double v_sphere = 4.0 / 3.0 * pi * r * r * r;
   const double length = s.particles * v_sphere / (s.initial_fraction * pi * R * R);
   // Random sequential placement without overlaps, checked on a grid of cells 2r wide.

@@ -62,9 +62,19 @@ long long to_integer(const std::string& w, const std::string& where, const std::
     // ids written as floats by some dump styles ("12.0") are accepted when integral
     const double d = to_number(w, where, what);
     if (d != std::floor(d)) throw Error(where, what + " = \"" + w + "\" is not an integer");
+    // Beyond 2^53 a double no longer holds every integer: an id written that way is not exact.
+    if (!(std::abs(d) <= 9007199254740992.0))
+      throw Error(where, what + " = \"" + w + "\" is too large to be an exact integer");
     return static_cast<long long>(d);
   }
   return x;
+}
+
+// The first word of the next line; a blank or missing line is an error that says what was expected.
+std::string first_word(DumpLines& in, const std::string& what) {
+  const auto w = words(in.expect(what));
+  if (w.empty()) throw Error(in.where(), "blank line: expected " + what);
+  return w.front();
 }
 
 // One snapshot: the header items, then `count` rows under the ITEM line that starts with `body_item`.
@@ -86,14 +96,12 @@ Snapshot read_last_snapshot(const std::filesystem::path& path, const std::string
     if (words(line).empty()) continue;
     if (line.rfind("ITEM: TIMESTEP", 0) != 0) throw Error(in.where(), "expected \"ITEM: TIMESTEP\", found \"" + line + "\"");
     Snapshot s;
-    s.timestep = to_integer(words(in.expect("the timestep"))[0], in.where(), "timestep");
+    s.timestep = to_integer(first_word(in, "the timestep"), in.where(), "timestep");
     long long count = -1;
     while (true) {
       const std::string item = in.expect("an ITEM line");
       if (item.rfind("ITEM: " + count_item, 0) == 0) {
-        const auto w = words(in.expect("the count"));
-        if (w.empty()) throw Error(in.where(), "expected the count after ITEM: " + count_item);
-        count = to_integer(w[0], in.where(), "count");
+        count = to_integer(first_word(in, "the count after ITEM: " + count_item), in.where(), "count");
         if (count < 0) throw Error(in.where(), "negative count");
       } else if (item.rfind("ITEM: BOX BOUNDS", 0) == 0) {
         for (int d = 0; d < 3; ++d) in.expect("a box bounds line");

@@ -1,6 +1,8 @@
 // JSON, text and CSV output of a run.
 #include "tpdnet/io/results.hpp"
 
+#include "format.hpp"
+
 #include <cstdio>
 #include <algorithm>
 #include <sstream>
@@ -288,7 +290,7 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
                   t.series.t_final_s, t.series.steps, t.series.wall_s, t.series.reached_steady ? " (steady)" : "");
     os << buf;
     std::snprintf(buf, sizeof buf, "             steady k_eff %.6g W/(m K); final state within %.3g of dT of it; t99 %s\n",
-                  t.steady_k_eff_W_per_mK, t.steady_deviation, t.t99_s ? (std::to_string(*t.t99_s) + " s").c_str() : "not reached");
+                  t.steady_k_eff_W_per_mK, t.steady_deviation, t.t99_s ? (detail::format_number(*t.t99_s, "%g") + " s").c_str() : "not reached");
     os << buf;
     if (scene.solve.mode == SolveMode::explicit_tpd) {
       std::snprintf(buf, sizeof buf, "explicit     dt %.4g s (bound %.4g s), energy error %.3g\n", t.explicit_report.dt_s,

@@ -1,6 +1,8 @@
 // The explicit TPD update with its stability bound.
 #include "tpdnet/solvers/explicit.hpp"
 
+#include "format.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -97,8 +99,8 @@ TransientResult integrate_explicit(const Network& net, const TimeSpan& span, con
   if (options.dt_s) {
     if (!(*options.dt_s > 0.0)) throw Error("[solve] dt_s", "must be positive");
     if (*options.dt_s > report.dt_bound_s)
-      throw Error("[solve] dt_s", "dt_s = " + std::to_string(*options.dt_s) + " s exceeds the stability bound " +
-                                      std::to_string(report.dt_bound_s) + " s of the " + to_string(options.form) +
+      throw Error("[solve] dt_s", "dt_s = " + detail::format_number(*options.dt_s, "%g") + " s exceeds the stability bound " +
+                                      detail::format_number(report.dt_bound_s, "%g") + " s of the " + to_string(options.form) +
                                       " update (sum of weights <= 1 at every particle); use at most that, or omit dt_s");
     report.dt_s = *options.dt_s;
   } else {
@@ -109,7 +111,7 @@ TransientResult integrate_explicit(const Network& net, const TimeSpan& span, con
   const double steps_needed = std::ceil(span.t_end_s / dt);
   if (!span.until_steady && steps_needed > static_cast<double>(options.max_steps))
     throw Error("[solve] t_end_s", "the explicit run would need " + std::to_string(static_cast<long long>(steps_needed)) +
-                                       " steps of dt = " + std::to_string(dt) + " s, more than max_steps = " +
+                                       " steps of dt = " + detail::format_number(dt, "%g") + " s, more than max_steps = " +
                                        std::to_string(options.max_steps) +
                                        " (the bed is too stiff for explicit stepping: use mode = \"transient\")");
   const long total_steps = static_cast<long>(std::min(steps_needed, static_cast<double>(options.max_steps)));
@@ -219,8 +221,8 @@ TransientResult integrate_explicit(const Network& net, const TimeSpan& span, con
     out.status = SolveStatus::failed;
     out.message = step >= options.max_steps
                       ? "no steady state within max_steps = " + std::to_string(options.max_steps) + " steps of dt = " +
-                            std::to_string(dt) + " s (the bed is too stiff for explicit stepping: use mode = \"transient\")"
-                      : "did not reach steady state (to steady_tol) by t_end_s = " + std::to_string(span.t_end_s) + " s";
+                            detail::format_number(dt, "%g") + " s (the bed is too stiff for explicit stepping: use mode = \"transient\")"
+                      : "did not reach steady state (to steady_tol) by t_end_s = " + detail::format_number(span.t_end_s, "%g") + " s";
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -1,6 +1,8 @@
 // CVODE BDF integration of the network. Unknowns theta_f = T_f - T_cold; f(theta) = C^-1 (b - L_ff theta).
 #include "tpdnet/solvers/transient.hpp"
 
+#include "format.hpp"
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -261,7 +263,7 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
     flag = CVode(s.cvode, t_stop > 0.0 ? t_stop : 1e300, s.y, &t, CV_ONE_STEP);
     if (flag < 0) {
       out.t_final_s = t;
-      return fail("CVode at t = " + std::to_string(t) + " s", flag);
+      return fail("CVode at t = " + detail::format_number(t, "%g") + " s", flag);
     }
     // Snapshots at the requested times inside the step just taken, by CVODE's interpolant.
     while (next_output < span.output_times_s.size() && span.output_times_s[next_output] <= t) {
@@ -296,7 +298,7 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   out.preconditioner_factorizations = problem.factorizations;
   if (span.until_steady && !out.reached_steady) {
     out.status = SolveStatus::failed;
-    out.message = "did not reach steady state (to steady_tol) by t_end_s = " + std::to_string(t_stop) + " s";
+    out.message = "did not reach steady state (to steady_tol) by t_end_s = " + detail::format_number(t_stop, "%g") + " s";
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
