@@ -35,6 +35,9 @@ std::string fmt(const char* format, double x) { return detail::format_number(x, 
 
 // Runs `f`; an input error that does not name the scene's file gets it in front, so every message
 // says where the problem is.
+// A steady solution whose hot and cold heat flows disagree by more than this is a solver failure.
+constexpr double max_energy_balance = 1e-6;
+
 template <class F>
 auto in_scene(const Scene& scene, F&& f) -> decltype(f()) {
   try {
@@ -47,6 +50,32 @@ auto in_scene(const Scene& scene, F&& f) -> decltype(f()) {
       throw;
     throw Error(scene.source, what);
   }
+}
+
+// Diffusion keeps every temperature between the lowest and highest of the boundary and initial values;
+// a solution that leaves that range by more than the tolerances allow is a numerical failure.
+void check_maximum_principle(const Scene& scene, TransientResult& series) {
+  if (!series.ok()) return;
+  const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
+  const double start = scene.solve.initial_K.value_or(scene.boundary.cold_K) - scene.boundary.cold_K;
+  const double lo = std::min(0.0, start), hi = std::max(dT, start);
+  const double slack = 1e-3 * dT + 10.0 * scene.solve.atol_K;
+  auto check = [&](const std::vector<double>& rise_K, double t_s) {
+    for (double x : rise_K)
+      if (!(x >= lo - slack && x <= hi + slack)) {
+        series.status = SolveStatus::failed;
+        series.message = "at t = " + fmt("%g", t_s) + " s a temperature of " + fmt("%.6g", scene.boundary.cold_K + x) +
+                         " K lies outside [" + fmt("%.6g", scene.boundary.cold_K + lo) + ", " +
+                         fmt("%.6g", scene.boundary.cold_K + hi) +
+                         "] K, the range of the boundary and initial temperatures: the integration is not accurate "
+                         "(tighten rtol/atol, or shorten dt_s)";
+        return false;
+      }
+    return true;
+  };
+  for (std::size_t k = 0; k < series.snapshots.size(); ++k)
+    if (!check(series.snapshots[k], series.snapshot_times_s[k])) return;
+  check(series.final_rise_K, series.t_final_s);
 }
 
 std::vector<const Solid*> resolve_solids(const Packing& packing, const MaterialLibrary& materials, const Scene& scene) {
@@ -287,7 +316,20 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   clock.lap();
   if (out.steady.ok()) {
     out.keff = in_scene(scene, [&] { return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_); });
-    if (out.keff.energy_balance > 1e-8)
+    if (!(out.keff.energy_balance <= max_energy_balance)) {
+      double h_min = INFINITY, h_max = 0.0;
+      for (const auto& e : out.network.edges) {
+        h_min = std::min(h_min, e.H.total_W_per_K());
+        h_max = std::max(h_max, e.H.total_W_per_K());
+      }
+      out.steady.status = SolveStatus::failed;
+      out.steady.message = "the heat leaving the hot set and entering the cold set differ by " +
+                           fmt("%.3g", out.keff.energy_balance) + " of the flow (more than " +
+                           fmt("%g", max_energy_balance) + "): the solution is not accurate. Conductances span " +
+                           fmt("%.3g", h_min) + " to " + fmt("%.3g", h_max) + " W/K" +
+                           (h_min < 1e-12 * h_max ? ", beyond what double precision resolves in one network"
+                                                  : "; for AMG, tighten [solve] amg_tolerance");
+    } else if (out.keff.energy_balance > 1e-8)
       out.warnings.push_back("energy balance |Q_hot + Q_cold| / |Q_hot| = " + fmt("%.3g", out.keff.energy_balance) +
                              " is larger than a direct solve should give");
   }
@@ -328,6 +370,9 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
                                                          " was pruned (a rattler or a floating cluster): it has no temperature");
     span.probe_nodes.push_back(static_cast<int>(it - out.network.particle.begin()));
   }
+  if (out.network.free_count() == 0)
+    throw Error(scene.source + ": [solve] mode", "every particle of the network is in the hot or cold set: a " +
+                                                     to_string(scene.solve.mode) + " run has nothing to integrate");
   if (scene.solve.mode == SolveMode::transient) {
     CvodeOptions o;
     o.rtol = scene.solve.rtol;
@@ -357,8 +402,13 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
     const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
     for (std::size_t v = 0; v < rep.series.final_rise_K.size(); ++v)
       rep.steady_deviation = std::max(rep.steady_deviation, std::abs(rep.series.final_rise_K[v] - out.steady.rise_K[v]) / dT);
-    // The result's k_eff and temperatures are the final state's, like a steady run's.
-    out.keff = compute_keff(*packing_, out.network, rep.series.final_rise_K, scene.boundary, boundary_);
+    const KeffResult final_state = compute_keff(*packing_, out.network, rep.series.final_rise_K, scene.boundary, boundary_);
+    rep.final_hot_W = final_state.heat_flow_W;
+    rep.final_cold_W = final_state.heat_flow_cold_W;
+    rep.final_state_steady = rep.series.reached_steady || rep.steady_deviation <= scene.solve.steady_tol;
+    // The result's k_eff and temperatures are the final state's, like a steady run's, when it is steady.
+    if (rep.final_state_steady) out.keff = final_state;
+    check_maximum_principle(scene, rep.series);
   }
   out.transient = std::move(rep);
 }

@@ -17,6 +17,8 @@ namespace {
 
 using detail::TableView;
 
+constexpr double max_t_end_s = 1e12;
+
 // Reads an enumerated string key through `convert`; a bad name is reported at the key's place.
 template <class Convert>
 auto enum_key(const TableView& t, const std::string& key, Convert convert) -> std::optional<decltype(convert(""))> {
@@ -275,7 +277,10 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
     if (o.solver != "auto" && o.solver != "cholmod" && o.solver != "amg")
       throw Error(s->place("solver"), "unknown solver \"" + o.solver + "\" (known: auto, cholmod, amg)");
     if (auto tol = s->positive_number("amg_tolerance")) {
-      if (*tol >= 1e-2) throw Error(s->place("amg_tolerance"), "must be below 1e-2 (a relative residual)");
+      if (*tol > 1e-8)
+        throw Error(s->place("amg_tolerance"), "must not exceed 1e-8 (a relative residual; looser ones leave the "
+                                               "energy balance above 1e-6, which is a failed solve), got " +
+                                                   TableView::format(*tol));
       o.amg_tolerance = *tol;
     }
     if (auto it = s->integer("amg_max_iterations", 1, 1000000)) o.amg_max_iterations = static_cast<int>(*it);
@@ -283,8 +288,13 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
     if (o.ordering != "rcm" && o.ordering != "natural")
       throw Error(s->place("ordering"), "unknown ordering \"" + o.ordering + "\" (known: rcm, natural)");
     o.rtol = s->positive_number("rtol").value_or(o.rtol);
+    if (!(o.rtol >= 1e-15 && o.rtol <= 1e-2))
+      throw Error(s->place("rtol"), "must lie in [1e-15, 1e-2] (a relative tolerance; looser ones let BDF leave the "
+                                    "boundary temperatures' range), got " + TableView::format(o.rtol));
     o.atol_K = s->positive_number("atol").value_or(o.atol_K);
     o.t_end_s = s->positive_number("t_end_s").value_or(0.0);
+    if (!(o.t_end_s <= max_t_end_s))
+      throw Error(s->place("t_end_s"), "must not exceed 1e12 s (about 32 000 years), got " + TableView::format(o.t_end_s));
     if (s->has("until_steady")) {
       if (!s->raw("until_steady").is_boolean()) throw Error(s->place("until_steady"), "expected true or false");
       o.until_steady = s->raw("until_steady").as_boolean();
@@ -309,7 +319,7 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
     o.linear_solver = s->string("linear_solver").value_or(o.linear_solver);
     if (o.linear_solver != "auto" && o.linear_solver != "klu" && o.linear_solver != "gmres-cholmod")
       throw Error(s->place("linear_solver"), "unknown \"" + o.linear_solver + "\" (known: auto, klu, gmres-cholmod)");
-    if (auto m = s->positive_number("max_steps")) o.max_steps = static_cast<long>(*m);
+    if (auto m = s->integer("max_steps", 1, 1'000'000'000'000LL)) o.max_steps = static_cast<long>(*m);
     if (auto probes = s->integer_array("probes"))
       for (long long i : *probes) {
         if (i < 0 || i > 2147483647LL) throw Error(s->place("probes"), "particle indices must be >= 0");
@@ -359,6 +369,11 @@ void validate_scene(const Scene& s) {
   } else if (f.saturation || f.filling_angle_deg) {
     throw Error(f.saturation ? "[fluid] saturation" : "[fluid] filling_angle_deg", "needs [fluid] liquid");
   }
+  // atol bounds the error of temperatures that span dT: a tolerance near dT allows any answer.
+  const double dT = s.boundary.hot_K - s.boundary.cold_K;
+  if (s.solve.mode == SolveMode::transient && !(s.solve.atol_K > 0.0 && s.solve.atol_K <= 1e-2 * dT))
+    throw Error("[solve] atol", "must lie in (0, 0.01 (hot_K - cold_K)] = (0, " + fmt(1e-2 * dT) + "] K, got " +
+                                    fmt(s.solve.atol_K));
   if (s.packing.contact_force_N && !(*s.packing.contact_force_N > 0.0))
     throw Error("[packing] contact_force_N", "must be positive, got " + fmt(*s.packing.contact_force_N));
 }

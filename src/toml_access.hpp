@@ -93,10 +93,18 @@ class TableView {
   std::optional<long long> integer(const std::string& key, long long lo, long long hi) const {
     if (!has(key)) return std::nullopt;
     const auto& v = raw(key);
+    const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    if (v.is_floating()) {
+      // 1e7 reads as a float in TOML; a whole number within the range is accepted as the integer it is.
+      const double d = v.as_floating();
+      if (!(d == std::floor(d))) throw Error(place(key), "expected an integer, got " + format(d));
+      if (!(d >= static_cast<double>(lo) && d <= static_cast<double>(hi)))
+        throw Error(place(key), "must lie in " + range + ", got " + format(d));
+      return static_cast<long long>(d);
+    }
     if (!v.is_integer()) throw Error(place(key), "expected an integer, got " + type_name(v));
     const long long x = v.as_integer();
-    if (x < lo || x > hi)
-      throw Error(place(key), "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(x));
+    if (x < lo || x > hi) throw Error(place(key), "must lie in " + range + ", got " + std::to_string(x));
     return x;
   }
 

@@ -36,3 +36,4 @@ endforeach()
 add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
 target_include_directories(test_figures PRIVATE "${PROJECT_SOURCE_DIR}/src")  # csv.hpp
+target_include_directories(test_dem PRIVATE "${PROJECT_SOURCE_DIR}/src")  # dem/team_size.hpp

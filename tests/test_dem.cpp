@@ -288,3 +288,34 @@ TEST(DemSettle, GravityAddsTheBedsWeightToWhatTheFloorCarries) {
   }
   EXPECT_NEAR(floor, spec.load_N + weight, 0.01 * (spec.load_N + weight));
 }
+
+// The DEM's team size follows the measured window times (the decision logic; no timing is measured).
+#include "dem/team_size.hpp"
+
+namespace tpdnet::test {
+namespace {
+
+TEST(DemTeamSize, KeepsTheFasterOfFullTeamAndOneThread) {
+  auto settle_on = [](double full_s, double single_s) {
+    dem::TeamSize team(2);
+    for (int w = 0; w < 10; ++w) team.window_done(team.threads() == 1 ? single_s : full_s);
+    return team.threads();
+  };
+  EXPECT_EQ(settle_on(1.0, 0.1), 1);   // a shared machine: one thread is 10x faster
+  EXPECT_EQ(settle_on(0.1, 0.19), 2);  // an idle one: the team is faster
+  dem::TeamSize lone(1);
+  lone.window_done(1.0);
+  EXPECT_EQ(lone.threads(), 1);
+}
+
+TEST(DemTeamSize, RetriesTheOtherSizeAndFollowsAChange) {
+  dem::TeamSize team(2);
+  // Slow machine first: settles on one thread; later the other load goes away and the team wins again.
+  for (int w = 0; w < 5; ++w) team.window_done(team.threads() == 1 ? 0.1 : 1.0);
+  ASSERT_EQ(team.threads(), 1);
+  for (int w = 0; w < 200; ++w) team.window_done(team.threads() == 1 ? 0.1 : 0.05);
+  EXPECT_EQ(team.threads(), 2);
+}
+
+}  // namespace
+}  // namespace tpdnet::test

@@ -70,6 +70,10 @@ struct TransientReport {
   double steady_heat_flow_W = 0.0;
   std::optional<double> t99_s;        // first time the cold set takes in 99% of the steady heat flow
   double steady_deviation = 0.0;      // max |T_final - T_steady| / Delta T (the explicit form's bias at steady state)
+  // k_eff is a steady-state quantity: the result's k_eff is the final state's only when that state is
+  // steady (reached_steady, or within steady_tol of the steady solution); otherwise it is not reported.
+  bool final_state_steady = false;
+  double final_hot_W = 0.0, final_cold_W = 0.0;  // heat leaving the hot / cold set in the final state
 };
 
 struct RunResult {
@@ -89,6 +93,8 @@ struct RunResult {
   std::vector<std::string> warnings;
   StageTimes times;
   bool ok() const { return steady.ok() && (!transient || transient->series.ok()); }
+  // A k_eff to report: the steady solve's, or a transient's final state when that state is steady.
+  bool has_keff() const { return ok() && (!transient || transient->final_state_steady); }
   // T - T_cold per network node: the final state of a transient run, else the steady state.
   const std::vector<double>& final_rise_K() const {
     return transient && !transient->series.final_rise_K.empty() ? transient->series.final_rise_K : steady.rise_K;

@@ -6,7 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#include <omp.h>
+
 #include "dem/neighbour_list.hpp"
+#include "dem/team_size.hpp"
 #include "dem/vec3_ops.hpp"
 #include "tpdnet/dem/dem.hpp"
 #include "tpdnet/error.hpp"
@@ -85,6 +88,7 @@ class Integrator {
       if (needs_rebuild()) rebuild();
       compute_forces();
       kick();
+      if (threaded_) team_.step();
       if ((step + 1) % p_.stop.check_interval == 0) {
         const SettleProgress s = status(step + 1);
         if (progress) progress(s);
@@ -126,7 +130,7 @@ class Integrator {
 
   bool needs_rebuild() const {
     double worst = 0.0;
-#pragma omp parallel for schedule(static) if (threaded_) reduction(max : worst)
+#pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads()) reduction(max : worst)
     for (long i = 0; i < static_cast<long>(n_); ++i) {
       const Vec3 d = x_[i] - x_built_[i];
       worst = std::max(worst, dot(d, d));
@@ -146,7 +150,7 @@ class Integrator {
 
   void kick() {
     const double h = 0.5 * dt_;
-#pragma omp parallel for schedule(static) if (threaded_)
+#pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads())
     for (long i = 0; i < static_cast<long>(n_); ++i) {
       v_[i] += (h / mass_[i]) * f_[i];
       w_[i] += (h / inertia_[i]) * t_[i];
@@ -159,7 +163,7 @@ class Integrator {
   }
 
   void drift() {
-#pragma omp parallel for schedule(static) if (threaded_)
+#pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads())
     for (long i = 0; i < static_cast<long>(n_); ++i) x_[i] += dt_ * v_[i];
     if (piston_) piston_->point_m += (dt_ * piston_speed_) * piston_->normal;
   }
@@ -167,7 +171,7 @@ class Integrator {
   void compute_forces() {
     const auto& pairs = list_.pairs;
     const long np = static_cast<long>(pairs.size());
-#pragma omp parallel for schedule(static) if (threaded_)
+#pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads())
     for (long k = 0; k < np; ++k) {
       const int i = pairs[k].first, j = pairs[k].second;
       const Vec3 d = x_[j] - x_[i];
@@ -199,7 +203,7 @@ class Integrator {
 
     double piston_reaction = 0.0;
     const double alpha = relaxing_ ? p_.relax_local_damping : p_.local_damping;
-#pragma omp parallel for schedule(static) if (threaded_) reduction(+ : piston_reaction)
+#pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads()) reduction(+ : piston_reaction)
     for (long i = 0; i < static_cast<long>(n_); ++i) {
       Vec3 f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
       const double ri = sys_.radius_m[i];
@@ -317,6 +321,7 @@ class Integrator {
   std::vector<double> mass_, inertia_, unbalanced_;
   std::vector<int> wall_count_;
   bool threaded_ = false;
+  TeamSize team_{omp_get_max_threads()};
   bool relaxing_ = false;  // past compaction: the stronger local damping applies
   double r_min_ = 0.0, r_mean_ = 0.0, skin_m_ = 0.0, dt_ = 0.0, viscous_rate_ = 0.0, rattler_rate_ = 0.0;
   NeighbourList list_;

@@ -204,6 +204,9 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
     tj["steady_heat_flow_W"] = t.steady_heat_flow_W;
     tj["t99_s"] = t.t99_s ? nlohmann::json(*t.t99_s) : nlohmann::json(nullptr);
     tj["max_deviation_from_steady"] = t.steady_deviation;
+    tj["final_state_steady"] = t.final_state_steady;
+    tj["final_heat_flow_hot_W"] = t.final_hot_W;
+    tj["final_heat_flow_cold_W"] = t.final_cold_W;
     tj["wall_s"] = s.wall_s;
     tj["diagnostics"] = {{"steps", s.steps},
                          {"rhs_evals", s.rhs_evals},
@@ -217,12 +220,16 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
     if (scene.solve.mode == SolveMode::explicit_tpd)
       tj["explicit"] = {{"form", scene.solve.explicit_form},
                         {"dt_s", t.explicit_report.dt_s},
-                        {"dt_bound_s", t.explicit_report.dt_bound_s},
+                        // infinite when no free particle has two neighbours: the exponential update is then
+                        // stable at any step (JSON null)
+                        {"dt_bound_s", std::isfinite(t.explicit_report.dt_bound_s)
+                                           ? nlohmann::json(t.explicit_report.dt_bound_s)
+                                           : nlohmann::json(nullptr)},
                         {"energy_error", t.explicit_report.energy_error}};
     j["transient"] = tj;
   }
   const KeffResult& k = r.keff;
-  if (r.ok()) {
+  if (r.has_keff()) {
     j["k_eff_W_per_mK"] = k.k_eff_W_per_mK;
     j["heat_flow_W"] = k.heat_flow_W;
     j["heat_flow_cold_W"] = k.heat_flow_cold_W;
@@ -238,6 +245,11 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
     }
   } else {
     j["k_eff_W_per_mK"] = nullptr;
+    if (r.ok())
+      j["k_eff_note"] = "the final state is not steady (max deviation " +
+                        detail::format_number(r.transient->steady_deviation, "%.3g") +
+                        " of dT from the steady solution): no k_eff is defined there; the network's steady k_eff is "
+                        "transient.steady_k_eff_W_per_mK";
   }
   j["particles"] = r.packing->size();
   j["contacts"] = r.contacts->size();
@@ -299,6 +311,12 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
     }
   }
   const KeffResult& k = r.keff;
+  if (!r.has_keff()) {
+    std::snprintf(buf, sizeof buf, "k_eff        none: the final state is not steady (heat out of the hot set %.6g W, "
+                  "into the cold set %.6g W)\n", r.transient->final_hot_W, -r.transient->final_cold_W);
+    os << buf;
+    return os.str();
+  }
   std::snprintf(buf, sizeof buf, "k_eff        %.6g W/(m K)   (%d-D %s)\n", k.k_eff_W_per_mK, k.dimension,
                 to_string(scene.boundary.kind).c_str());
   os << buf;

@@ -66,6 +66,30 @@ LinearSolveSummary AmgSolver::analyze(const SymmetricCsc& m) {
   return {};
 }
 
+namespace {
+// Every hypre call returns an error code; the first that is not zero (or not only an allowed flag)
+// becomes the failure of the solve, naming the call.
+class HypreCalls {
+ public:
+  bool operator()(HYPRE_Int code, const char* call, HYPRE_Int allowed = 0) {
+    if (code == 0) return true;
+    if ((code & ~allowed) == 0) {  // hypre's error flag is sticky: clear an allowed one (non-convergence)
+      HYPRE_ClearAllErrors();
+      return true;
+    }
+    char text[256] = "";
+    HYPRE_DescribeError(code, text);
+    failure_ = "amg: " + std::string(call) + " returned hypre error " + std::to_string(code) + " (" + text + ")";
+    HYPRE_ClearAllErrors();
+    return false;
+  }
+  LinearSolveSummary failure() const { return {SolveStatus::failed, failure_}; }
+
+ private:
+  std::string failure_;
+};
+}  // namespace
+
 LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
   if (m.n != n_ || m.row_index.size() != slot_a_.size())
     return {SolveStatus::failed, "amg: the matrix pattern differs from the analysed one"};
@@ -84,8 +108,9 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
   }
   const MPI_Comm comm = MPI_COMM_WORLD;
   const int rows = hi_ - lo_;
-  HYPRE_IJMatrixCreate(comm, lo_, hi_ - 1, lo_, hi_ - 1, &h_->A);
-  HYPRE_IJMatrixSetObjectType(h_->A, HYPRE_PARCSR);
+  HypreCalls hypre;
+  if (!hypre(HYPRE_IJMatrixCreate(comm, lo_, hi_ - 1, lo_, hi_ - 1, &h_->A), "HYPRE_IJMatrixCreate")) return hypre.failure();
+  if (!hypre(HYPRE_IJMatrixSetObjectType(h_->A, HYPRE_PARCSR), "HYPRE_IJMatrixSetObjectType")) return hypre.failure();
   std::vector<HYPRE_Int> diag(static_cast<std::size_t>(rows), 0), offd(static_cast<std::size_t>(rows), 0);
   std::vector<HYPRE_Int> ncols(static_cast<std::size_t>(rows));
   std::vector<HYPRE_BigInt> row_ids(static_cast<std::size_t>(rows)), cols(col_.begin(), col_.end());
@@ -94,34 +119,36 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
     row_ids[i] = lo_ + i;
     for (int k = row_ptr_[i]; k < row_ptr_[i + 1]; ++k) ++(col_[k] >= lo_ && col_[k] < hi_ ? diag[i] : offd[i]);
   }
-  HYPRE_IJMatrixSetDiagOffdSizes(h_->A, diag.data(), offd.data());
-  HYPRE_IJMatrixInitialize(h_->A);
-  if (rows > 0) HYPRE_IJMatrixSetValues(h_->A, rows, ncols.data(), row_ids.data(), cols.data(), values_.data());
-  HYPRE_IJMatrixAssemble(h_->A);
-  HYPRE_IJMatrixGetObject(h_->A, reinterpret_cast<void**>(&h_->A_par));
+  if (!hypre(HYPRE_IJMatrixSetDiagOffdSizes(h_->A, diag.data(), offd.data()), "HYPRE_IJMatrixSetDiagOffdSizes")) return hypre.failure();
+  if (!hypre(HYPRE_IJMatrixInitialize(h_->A), "HYPRE_IJMatrixInitialize")) return hypre.failure();
+  if (rows > 0 && !hypre(HYPRE_IJMatrixSetValues(h_->A, rows, ncols.data(), row_ids.data(), cols.data(), values_.data()), "HYPRE_IJMatrixSetValues")) return hypre.failure();
+  if (!hypre(HYPRE_IJMatrixAssemble(h_->A), "HYPRE_IJMatrixAssemble")) return hypre.failure();
+  if (!hypre(HYPRE_IJMatrixGetObject(h_->A, reinterpret_cast<void**>(&h_->A_par)), "HYPRE_IJMatrixGetObject")) return hypre.failure();
 
-  HYPRE_BoomerAMGCreate(&h_->amg);
-  HYPRE_BoomerAMGSetPrintLevel(h_->amg, 0);
-  HYPRE_BoomerAMGSetCoarsenType(h_->amg, 10);   // HMIS
-  HYPRE_BoomerAMGSetInterpType(h_->amg, 6);     // extended+i, the usual partner of HMIS
-  HYPRE_BoomerAMGSetPMaxElmts(h_->amg, 4);
+  if (!hypre(HYPRE_BoomerAMGCreate(&h_->amg), "HYPRE_BoomerAMGCreate")) return hypre.failure();
+  if (!hypre(HYPRE_BoomerAMGSetPrintLevel(h_->amg, 0), "HYPRE_BoomerAMGSetPrintLevel")) return hypre.failure();
+  if (!hypre(HYPRE_BoomerAMGSetCoarsenType(h_->amg, 10), "HYPRE_BoomerAMGSetCoarsenType")) return hypre.failure();  // HMIS
+  if (!hypre(HYPRE_BoomerAMGSetInterpType(h_->amg, 6), "HYPRE_BoomerAMGSetInterpType")) return hypre.failure();  // extended+i, the usual partner of HMIS
+  if (!hypre(HYPRE_BoomerAMGSetPMaxElmts(h_->amg, 4), "HYPRE_BoomerAMGSetPMaxElmts")) return hypre.failure();
   // Aggressive coarsening on the finest level: measured on a 1e5 3-D lattice, the setup (which dominates)
   // fell from 0.65 s to 0.19 s for 14 PCG iterations instead of 10.
-  HYPRE_BoomerAMGSetAggNumLevels(h_->amg, 1);
-  HYPRE_BoomerAMGSetStrongThreshold(h_->amg, options_.strong_threshold);
-  HYPRE_BoomerAMGSetRelaxType(h_->amg, 8);      // symmetric l1-Gauss-Seidel: keeps the preconditioner SPD
-  HYPRE_BoomerAMGSetNumSweeps(h_->amg, 1);
-  HYPRE_BoomerAMGSetMaxIter(h_->amg, 1);
-  HYPRE_BoomerAMGSetTol(h_->amg, 0.0);
+  if (!hypre(HYPRE_BoomerAMGSetAggNumLevels(h_->amg, 1), "HYPRE_BoomerAMGSetAggNumLevels")) return hypre.failure();
+  if (!hypre(HYPRE_BoomerAMGSetStrongThreshold(h_->amg, options_.strong_threshold), "HYPRE_BoomerAMGSetStrongThreshold")) return hypre.failure();
+  if (!hypre(HYPRE_BoomerAMGSetRelaxType(h_->amg, 8), "HYPRE_BoomerAMGSetRelaxType")) return hypre.failure();  // symmetric l1-Gauss-Seidel: keeps the preconditioner SPD
+  if (!hypre(HYPRE_BoomerAMGSetNumSweeps(h_->amg, 1), "HYPRE_BoomerAMGSetNumSweeps")) return hypre.failure();
+  if (!hypre(HYPRE_BoomerAMGSetMaxIter(h_->amg, 1), "HYPRE_BoomerAMGSetMaxIter")) return hypre.failure();
+  if (!hypre(HYPRE_BoomerAMGSetTol(h_->amg, 0.0), "HYPRE_BoomerAMGSetTol")) return hypre.failure();
 
-  HYPRE_ParCSRPCGCreate(comm, &h_->pcg);
-  HYPRE_PCGSetTol(h_->pcg, options_.tolerance);
-  HYPRE_PCGSetMaxIter(h_->pcg, options_.max_iterations);
-  HYPRE_PCGSetTwoNorm(h_->pcg, 1);
-  HYPRE_PCGSetPrintLevel(h_->pcg, 0);
-  HYPRE_PCGSetLogging(h_->pcg, 1);
-  HYPRE_PCGSetPrecond(h_->pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
-                      reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h_->amg);
+  if (!hypre(HYPRE_ParCSRPCGCreate(comm, &h_->pcg), "HYPRE_ParCSRPCGCreate")) return hypre.failure();
+  if (!hypre(HYPRE_PCGSetTol(h_->pcg, options_.tolerance), "HYPRE_PCGSetTol")) return hypre.failure();
+  if (!hypre(HYPRE_PCGSetMaxIter(h_->pcg, options_.max_iterations), "HYPRE_PCGSetMaxIter")) return hypre.failure();
+  if (!hypre(HYPRE_PCGSetTwoNorm(h_->pcg, 1), "HYPRE_PCGSetTwoNorm")) return hypre.failure();
+  if (!hypre(HYPRE_PCGSetPrintLevel(h_->pcg, 0), "HYPRE_PCGSetPrintLevel")) return hypre.failure();
+  if (!hypre(HYPRE_PCGSetLogging(h_->pcg, 1), "HYPRE_PCGSetLogging")) return hypre.failure();
+  if (!hypre(HYPRE_PCGSetPrecond(h_->pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
+                                 reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), h_->amg),
+             "HYPRE_PCGSetPrecond"))
+    return hypre.failure();
   ready_ = true;
   return {};
 }
@@ -132,37 +159,43 @@ LinearSolveSummary AmgSolver::solve(const std::vector<double>& rhs, std::vector<
   const int rows = hi_ - lo_;
   std::vector<HYPRE_BigInt> ids(static_cast<std::size_t>(rows));
   for (int i = 0; i < rows; ++i) ids[i] = lo_ + i;
-  HYPRE_IJVector b = nullptr, xv = nullptr;
+  struct Vectors {  // destroyed on every return
+    HYPRE_IJVector b = nullptr, x = nullptr;
+    ~Vectors() {
+      if (b) HYPRE_IJVectorDestroy(b);
+      if (x) HYPRE_IJVectorDestroy(x);
+    }
+  } vectors;
+  HYPRE_IJVector& b = vectors.b;
+  HYPRE_IJVector& xv = vectors.x;
   HYPRE_ParVector b_par = nullptr, x_par = nullptr;
+  HypreCalls hypre;
   for (HYPRE_IJVector* v : {&b, &xv}) {
-    HYPRE_IJVectorCreate(comm, lo_, hi_ - 1, v);
-    HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR);
-    HYPRE_IJVectorInitialize(*v);
+    if (!hypre(HYPRE_IJVectorCreate(comm, lo_, hi_ - 1, v), "HYPRE_IJVectorCreate")) return hypre.failure();
+    if (!hypre(HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR), "HYPRE_IJVectorSetObjectType")) return hypre.failure();
+    if (!hypre(HYPRE_IJVectorInitialize(*v), "HYPRE_IJVectorInitialize")) return hypre.failure();
   }
   std::vector<double> zero(static_cast<std::size_t>(rows), 0.0);
   if (rows > 0) {
-    HYPRE_IJVectorSetValues(b, rows, ids.data(), rhs.data() + lo_);
-    HYPRE_IJVectorSetValues(xv, rows, ids.data(), zero.data());
+    if (!hypre(HYPRE_IJVectorSetValues(b, rows, ids.data(), rhs.data() + lo_), "HYPRE_IJVectorSetValues")) return hypre.failure();
+    if (!hypre(HYPRE_IJVectorSetValues(xv, rows, ids.data(), zero.data()), "HYPRE_IJVectorSetValues")) return hypre.failure();
   }
-  HYPRE_IJVectorAssemble(b);
-  HYPRE_IJVectorAssemble(xv);
-  HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&b_par));
-  HYPRE_IJVectorGetObject(xv, reinterpret_cast<void**>(&x_par));
+  if (!hypre(HYPRE_IJVectorAssemble(b), "HYPRE_IJVectorAssemble")) return hypre.failure();
+  if (!hypre(HYPRE_IJVectorAssemble(xv), "HYPRE_IJVectorAssemble")) return hypre.failure();
+  if (!hypre(HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&b_par)), "HYPRE_IJVectorGetObject")) return hypre.failure();
+  if (!hypre(HYPRE_IJVectorGetObject(xv, reinterpret_cast<void**>(&x_par)), "HYPRE_IJVectorGetObject")) return hypre.failure();
 
-  HYPRE_ParCSRPCGSetup(h_->pcg, h_->A_par, b_par, x_par);
-  HYPRE_ParCSRPCGSolve(h_->pcg, h_->A_par, b_par, x_par);
+  if (!hypre(HYPRE_ParCSRPCGSetup(h_->pcg, h_->A_par, b_par, x_par), "HYPRE_ParCSRPCGSetup")) return hypre.failure();
+  if (!hypre(HYPRE_ParCSRPCGSolve(h_->pcg, h_->A_par, b_par, x_par), "HYPRE_ParCSRPCGSolve", HYPRE_ERROR_CONV)) return hypre.failure();
   HYPRE_Int iterations = 0, converged = 0;
   HYPRE_Real residual = 0.0;
-  HYPRE_PCGGetNumIterations(h_->pcg, &iterations);
-  HYPRE_PCGGetFinalRelativeResidualNorm(h_->pcg, &residual);
-  HYPRE_PCGGetConverged(h_->pcg, &converged);
-  HYPRE_ClearAllErrors();  // a non-converged PCG flags an error; the status below reports it
+  if (!hypre(HYPRE_PCGGetNumIterations(h_->pcg, &iterations), "HYPRE_PCGGetNumIterations")) return hypre.failure();
+  if (!hypre(HYPRE_PCGGetFinalRelativeResidualNorm(h_->pcg, &residual), "HYPRE_PCGGetFinalRelativeResidualNorm")) return hypre.failure();
+  if (!hypre(HYPRE_PCGGetConverged(h_->pcg, &converged), "HYPRE_PCGGetConverged")) return hypre.failure();
   iterations_ = static_cast<int>(iterations);
 
   std::vector<double> mine(static_cast<std::size_t>(rows));
-  if (rows > 0) HYPRE_IJVectorGetValues(xv, rows, ids.data(), mine.data());
-  HYPRE_IJVectorDestroy(b);
-  HYPRE_IJVectorDestroy(xv);
+  if (rows > 0 && !hypre(HYPRE_IJVectorGetValues(xv, rows, ids.data(), mine.data()), "HYPRE_IJVectorGetValues")) return hypre.failure();
 
   // Every rank receives the whole solution.
   const int ranks = parallel::size();

@@ -162,6 +162,17 @@ int cv_prec_solve(realtype, N_Vector, N_Vector, N_Vector r, N_Vector z, realtype
   return 0;
 }
 
+// min over free nodes of C_i / sum_j H_ij (infinite when no free node has a conductance).
+double fastest_relaxation_time_s(const FreeSystem& system) {
+  const SymmetricCsc& L = system.matrix();
+  double tau = INFINITY;
+  for (int c = 0; c < L.n; ++c) {
+    const double diagonal = L.values[static_cast<std::size_t>(L.col_ptr[c])];  // sum of the node's conductances
+    if (diagonal > 0.0) tau = std::min(tau, system.capacity_J_per_K()[static_cast<std::size_t>(c)] / diagonal);
+  }
+  return tau;
+}
+
 // RAII holders for the SUNDIALS objects.
 struct SundialsObjects {
   SUNContext ctx = nullptr;
@@ -235,6 +246,11 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   if ((flag = CVodeSetUserData(s.cvode, &problem))) return fail("CVodeSetUserData", flag);
   if ((flag = CVodeSetMaxNumSteps(s.cvode, options.max_steps))) return fail("CVodeSetMaxNumSteps", flag);
   if (t_stop > 0.0 && (flag = CVodeSetStopTime(s.cvode, t_stop))) return fail("CVodeSetStopTime", flag);
+  // The first step from the fastest particle's own relaxation time C_i / sum_j H_ij, not from the output
+  // time: until_steady has no output time, and CVODE's estimate from a huge one fails at t = 0.
+  const double tau_fast_s = fastest_relaxation_time_s(problem.system);
+  if (std::isfinite(tau_fast_s) && (flag = CVodeSetInitStep(s.cvode, 1e-4 * tau_fast_s)))
+    return fail("CVodeSetInitStep", flag);
 
   if (use_klu) {
     const auto nnz_full = static_cast<sunindextype>(2 * problem.system.matrix().row_index.size() - n);
@@ -260,7 +276,8 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   realtype t = 0.0;
   std::vector<double> current(n);
   while (true) {
-    flag = CVode(s.cvode, t_stop > 0.0 ? t_stop : 1e300, s.y, &t, CV_ONE_STEP);
+    // One step at a time; the output time only gives the direction (and a horizon when there is no stop time).
+    flag = CVode(s.cvode, t_stop > 0.0 ? t_stop : t + 1e6 * tau_fast_s, s.y, &t, CV_ONE_STEP);
     if (flag < 0) {
       out.t_final_s = t;
       return fail("CVode at t = " + detail::format_number(t, "%g") + " s", flag);
@@ -268,12 +285,14 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
     // Snapshots at the requested times inside the step just taken, by CVODE's interpolant.
     while (next_output < span.output_times_s.size() && span.output_times_s[next_output] <= t) {
       N_Vector dky = N_VClone(s.y);
+      if (!dky) return fail("N_VClone", -1);
       const int f2 = CVodeGetDky(s.cvode, span.output_times_s[next_output], 0, dky);
       if (f2 == 0) {
         const double* d = N_VGetArrayPointer(dky);
         snapshot(span.output_times_s[next_output], std::vector<double>(d, d + n));
       }
       N_VDestroy(dky);
+      if (f2 != 0) return fail("CVodeGetDky at t = " + detail::format_number(span.output_times_s[next_output], "%g") + " s", f2);
       ++next_output;
     }
     const double* yd = N_VGetArrayPointer(s.y);
@@ -287,14 +306,15 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   }
   out.t_final_s = t;
   out.final_rise_K = problem.system.expand(network, current);
-  CVodeGetNumSteps(s.cvode, &out.steps);
-  CVodeGetNumRhsEvals(s.cvode, &out.rhs_evals);
-  CVodeGetNumLinSolvSetups(s.cvode, &out.linear_setups);
-  CVodeGetNumErrTestFails(s.cvode, &out.error_test_fails);
-  CVodeGetNumNonlinSolvConvFails(s.cvode, &out.nonlinear_conv_fails);
-  if (use_klu) CVodeGetNumJacEvals(s.cvode, &out.jac_evals);
-  CVodeGetNumLinIters(s.cvode, &out.linear_iterations);
-  CVodeGetNumPrecSolves(s.cvode, &out.preconditioner_solves);
+  if ((flag = CVodeGetNumSteps(s.cvode, &out.steps))) return fail("CVodeGetNumSteps", flag);
+  if ((flag = CVodeGetNumRhsEvals(s.cvode, &out.rhs_evals))) return fail("CVodeGetNumRhsEvals", flag);
+  if ((flag = CVodeGetNumLinSolvSetups(s.cvode, &out.linear_setups))) return fail("CVodeGetNumLinSolvSetups", flag);
+  if ((flag = CVodeGetNumErrTestFails(s.cvode, &out.error_test_fails))) return fail("CVodeGetNumErrTestFails", flag);
+  if ((flag = CVodeGetNumNonlinSolvConvFails(s.cvode, &out.nonlinear_conv_fails)))
+    return fail("CVodeGetNumNonlinSolvConvFails", flag);
+  if (use_klu && (flag = CVodeGetNumJacEvals(s.cvode, &out.jac_evals))) return fail("CVodeGetNumJacEvals", flag);
+  if ((flag = CVodeGetNumLinIters(s.cvode, &out.linear_iterations))) return fail("CVodeGetNumLinIters", flag);
+  if ((flag = CVodeGetNumPrecSolves(s.cvode, &out.preconditioner_solves))) return fail("CVodeGetNumPrecSolves", flag);
   out.preconditioner_factorizations = problem.factorizations;
   if (span.until_steady && !out.reached_steady) {
     out.status = SolveStatus::failed;
