@@ -1,5 +1,6 @@
 // Scene parsing and validation (toml11).
 #include "tpdnet/scene.hpp"
+#include "input_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -418,6 +419,7 @@ void set_scene_number(Scene& scene, std::string_view key, double value) {
 
 
 Scene load_scene(const std::filesystem::path& path) {
+  detail::require_input_file(path, "scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string(), "cannot open scene file for reading");
   std::ostringstream text;

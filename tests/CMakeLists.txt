@@ -20,7 +20,8 @@ set(TPDNET_TESTS
   test_amg
   test_lammps_dump
   test_figures
-  test_cli)
+  test_cli
+  test_robustness)
 foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tpdnet_lib GTest::gtest_main Eigen3::Eigen)
@@ -37,3 +38,4 @@ add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
 target_include_directories(test_figures PRIVATE "${PROJECT_SOURCE_DIR}/src")  # csv.hpp
 target_include_directories(test_dem PRIVATE "${PROJECT_SOURCE_DIR}/src")  # dem/team_size.hpp
+add_dependencies(test_robustness tpdnet)

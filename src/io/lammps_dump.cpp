@@ -1,5 +1,6 @@
 // LIGGGHTS/LAMMPS text dump readers (the format of LAMMPS' dump custom and dump local, text mode).
 #include "tpdnet/io/lammps_dump.hpp"
+#include "input_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -17,7 +18,8 @@ namespace {
 
 class DumpLines {
  public:
-  explicit DumpLines(const std::filesystem::path& path) : name_(path.string()), in_(path) {
+  explicit DumpLines(const std::filesystem::path& path)
+      : name_(path.string()), in_((detail::require_input_file(path, "dump file"), path)) {
     if (!in_) throw Error(name_, "cannot open file for reading");
   }
   bool next(std::string& line) {
