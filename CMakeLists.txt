@@ -13,6 +13,12 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cmake")
 
 option(TPDNET_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TPDNET_BUILD_BENCH "Build the Google Benchmark targets in bench/" OFF)
+option(TPDNET_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+if(TPDNET_SANITIZE)
+  # Every undefined behaviour aborts (a test then fails), instead of printing and carrying on.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(CHOLMOD REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

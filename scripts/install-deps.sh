@@ -17,6 +17,7 @@ packages=(
   libtoml11-dev        # scene files
   nlohmann-json3-dev   # result JSON
   gnuplot-nox          # PNG plots of sweeps
+  python3              # scripts/fuzz.py (the fuzzing test)
 )
 
 missing=()

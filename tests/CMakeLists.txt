@@ -39,3 +39,14 @@ target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
 target_include_directories(test_figures PRIVATE "${PROJECT_SOURCE_DIR}/src")  # csv.hpp
 target_include_directories(test_dem PRIVATE "${PROJECT_SOURCE_DIR}/src")  # dem/team_size.hpp
 add_dependencies(test_robustness tpdnet)
+
+# A short seeded fuzzing run of the CLI (scripts/fuzz.py; about 200 mutated scenes, packings and dumps):
+# fails on a signal, an internal error, a time-out, a leftover file or a non-finite number.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME Fuzz.ShortSeededRun
+           COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/scripts/fuzz.py" --tpdnet "$<TARGET_FILE:tpdnet>"
+                   --cases 200 --seed 1 --timeout 60)
+else()
+  message(WARNING "python3 not found: the fuzzing test is skipped (scripts/install-deps.sh installs python3)")
+endif()

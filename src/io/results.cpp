@@ -3,6 +3,7 @@
 
 #include "format.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <algorithm>
 #include <sstream>
@@ -305,8 +306,11 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
                   t.steady_k_eff_W_per_mK, t.steady_deviation, t.t99_s ? (detail::format_number(*t.t99_s, "%g") + " s").c_str() : "not reached");
     os << buf;
     if (scene.solve.mode == SolveMode::explicit_tpd) {
-      std::snprintf(buf, sizeof buf, "explicit     dt %.4g s (bound %.4g s), energy error %.3g\n", t.explicit_report.dt_s,
-                    t.explicit_report.dt_bound_s, t.explicit_report.energy_error);
+      const std::string bound = std::isfinite(t.explicit_report.dt_bound_s)
+                                    ? detail::format_number(t.explicit_report.dt_bound_s, "%.4g") + " s"
+                                    : std::string("none: stable at any step");
+      std::snprintf(buf, sizeof buf, "explicit     dt %.4g s (bound %s), energy error %.3g\n", t.explicit_report.dt_s,
+                    bound.c_str(), t.explicit_report.energy_error);
       os << buf;
     }
   }

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Builds tpdnet with AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ and runs the test
+# suite (the fuzzing test included) against it. .ci/run calls this after README's test command.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTPDNET_SANITIZE=ON >/dev/null
+cmake --build build-asan -j2
+# Leak checking is off: MPI and hypre keep allocations until exit by design. Any other report aborts.
+export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+ctest --test-dir build-asan --output-on-failure -j2 --timeout 600
