@@ -50,6 +50,17 @@ CellGrid::CellGrid(const std::vector<std::array<double, 3>>& points, double cell
     if (cells_.empty() || cells_.back().key != kk) cells_.push_back({kk, k, k});
     cells_.back().end = k + 1;
   }
+  // A dense bed gets a direct table over its bounding grid (no hashing); a sparse one the hash table.
+  double total = 1.0;
+  for (const Cell& c : cells_)
+    for (int d = 0; d < 3; ++d) dims_[d] = std::max(dims_[d], c.key[d] + 1);
+  for (int d = 0; d < 3; ++d) total *= static_cast<double>(dims_[d]);
+  if (total <= 4.0 * static_cast<double>(n) + 64.0) {
+    dense_ = true;
+    table_.assign(static_cast<std::size_t>(total), -1);
+    for (std::size_t c = 0; c < cells_.size(); ++c) table_[static_cast<std::size_t>(flat(cells_[c].key))] = static_cast<std::int64_t>(c);
+    return;
+  }
   std::uint64_t size = 16;
   while (size < 2 * cells_.size()) size <<= 1;
   mask_ = size - 1;
@@ -88,6 +99,11 @@ std::uint64_t CellGrid::hash(const Key& k) {
 }
 
 std::int64_t CellGrid::find(const Key& k) const {
+  if (dense_) {
+    for (int d = 0; d < 3; ++d)
+      if (k[d] < 0 || k[d] >= dims_[d]) return -1;
+    return table_[static_cast<std::size_t>(flat(k))];
+  }
   std::uint64_t h = hash(k) & mask_;
   while (true) {
     const std::int64_t c = table_[h];

@@ -54,8 +54,11 @@ class CellGrid {
 
   std::vector<int> order_;               // point indices sorted by cell
   std::vector<Cell> cells_;              // occupied cells
-  std::vector<std::int64_t> table_;      // open-addressing hash table: cell index or -1
+  std::vector<std::int64_t> table_;      // cell index or -1: direct (dense) or open-addressing hash table
   std::uint64_t mask_ = 0;
+  bool dense_ = false;                   // the occupied cells' bounding grid is small: index it directly
+  Key dims_{};
+  std::int64_t flat(const Key& k) const { return (k[2] * dims_[1] + k[1]) * dims_[0] + k[0]; }
 };
 
 }  // namespace tpdnet
