@@ -33,11 +33,11 @@ class Stopwatch {
 
 std::string fmt(const char* format, double x) { return detail::format_number(x, format); }
 
-// Runs `f`; an input error that does not name the scene's file gets it in front, so every message
-// says where the problem is.
 // A steady solution whose hot and cold heat flows disagree by more than this is a solver failure.
 constexpr double max_energy_balance = 1e-6;
 
+// Runs `f`; an input error that does not name the scene's file gets it in front, so every message
+// says where the problem is.
 template <class F>
 auto in_scene(const Scene& scene, F&& f) -> decltype(f()) {
   try {
@@ -54,10 +54,10 @@ auto in_scene(const Scene& scene, F&& f) -> decltype(f()) {
 
 // Diffusion keeps every temperature between the lowest and highest of the boundary and initial values;
 // a solution that leaves that range by more than the tolerances allow is a numerical failure.
-void check_maximum_principle(const Scene& scene, TransientResult& series) {
+// `start` is the uniform initial state as T - T_cold (TimeSpan::initial_rise_K).
+void check_maximum_principle(const Scene& scene, double start, TransientResult& series) {
   if (!series.ok()) return;
   const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
-  const double start = scene.solve.initial_K.value_or(scene.boundary.cold_K) - scene.boundary.cold_K;
   const double lo = std::min(0.0, start), hi = std::max(dT, start);
   const double slack = 1e-3 * dT + 10.0 * scene.solve.atol_K;
   auto check = [&](const std::vector<double>& rise_K, double t_s) {
@@ -408,7 +408,7 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
     rep.final_state_steady = rep.series.reached_steady || rep.steady_deviation <= scene.solve.steady_tol;
     // The result's k_eff and temperatures are the final state's, like a steady run's, when it is steady.
     if (rep.final_state_steady) out.keff = final_state;
-    check_maximum_principle(scene, rep.series);
+    check_maximum_principle(scene, span.initial_rise_K, rep.series);
   }
   out.transient = std::move(rep);
 }

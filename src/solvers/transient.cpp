@@ -17,6 +17,7 @@
 
 #include "tpdnet/error.hpp"
 #include "tpdnet/keff.hpp"
+#include "tpdnet/solvers/explicit.hpp"
 #include "tpdnet/solvers/free_system.hpp"
 
 namespace tpdnet {
@@ -162,17 +163,6 @@ int cv_prec_solve(realtype, N_Vector, N_Vector, N_Vector r, N_Vector z, realtype
   return 0;
 }
 
-// min over free nodes of C_i / sum_j H_ij (infinite when no free node has a conductance).
-double fastest_relaxation_time_s(const FreeSystem& system) {
-  const SymmetricCsc& L = system.matrix();
-  double tau = INFINITY;
-  for (int c = 0; c < L.n; ++c) {
-    const double diagonal = L.values[static_cast<std::size_t>(L.col_ptr[c])];  // sum of the node's conductances
-    if (diagonal > 0.0) tau = std::min(tau, system.capacity_J_per_K()[static_cast<std::size_t>(c)] / diagonal);
-  }
-  return tau;
-}
-
 // RAII holders for the SUNDIALS objects.
 struct SundialsObjects {
   SUNContext ctx = nullptr;
@@ -248,7 +238,8 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   if (t_stop > 0.0 && (flag = CVodeSetStopTime(s.cvode, t_stop))) return fail("CVodeSetStopTime", flag);
   // The first step from the fastest particle's own relaxation time C_i / sum_j H_ij, not from the output
   // time: until_steady has no output time, and CVODE's estimate from a huge one fails at t = 0.
-  const double tau_fast_s = fastest_relaxation_time_s(problem.system);
+  // (min_i C_i / sum_j H_ij is exactly the linear explicit update's stability bound.)
+  const double tau_fast_s = explicit_stable_dt_s(network, ExplicitForm::linear);
   if (std::isfinite(tau_fast_s) && (flag = CVodeSetInitStep(s.cvode, 1e-4 * tau_fast_s)))
     return fail("CVodeSetInitStep", flag);
 
