@@ -1,4 +1,4 @@
-// Neighbour search (cell list) and contact forces.
+// Touching and near pairs of a packing (by the spatial index) and their contact forces.
 #include "tpdnet/contacts.hpp"
 
 #include <algorithm>
@@ -53,9 +53,7 @@ std::vector<Contact> find_touching_pairs(const Packing& packing, double relative
     if (touching(ps[static_cast<std::size_t>(i)], ps[static_cast<std::size_t>(j)], relative_tolerance, d))
       out.push_back({i, j, d, ps[static_cast<std::size_t>(i)].radius_m + ps[static_cast<std::size_t>(j)].radius_m - d, 0.0});
   });
-  std::sort(out.begin(), out.end(), [](const Contact& a, const Contact& b) {
-    return a.i != b.i ? a.i < b.i : a.j < b.j;
-  });
+  sort_by_pair(out, ps.size(), [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });
   return out;
 }
 
@@ -86,7 +84,6 @@ std::vector<Contact> find_near_pairs(const Packing& packing, const std::vector<C
     return false;
   };
   const CellGrid grid(centres, 2.0 * r_max + max_cutoff_m);
-  std::vector<std::uint32_t> count(n + 1, 0);
   grid.for_each_candidate_pair([&](int i, int j) {
     const Particle& a = ps[static_cast<std::size_t>(i)];
     const Particle& b = ps[static_cast<std::size_t>(j)];
@@ -98,19 +95,9 @@ std::vector<Contact> find_near_pairs(const Packing& packing, const std::vector<C
     const double gap = d - a.radius_m - b.radius_m;
     if (!(gap > 0.0) || !(gap < cutoff_gap_m(a.radius_m, b.radius_m)) || is_contact(i, j)) return;
     out.push_back({i, j, d, -gap, 0.0});
-    ++count[static_cast<std::size_t>(i) + 1];
   });
-  // Sorted by (i, j): a counting sort on i, then each particle's few partners.
-  for (std::size_t i = 0; i < n; ++i) count[i + 1] += count[i];
-  std::vector<Contact> sorted(out.size());
-  for (const auto& c : out) sorted[count[static_cast<std::size_t>(c.i)]++] = c;
-  for (std::size_t i = 0, begin = 0; i < n; ++i) {
-    const std::size_t end = count[i];
-    std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(begin), sorted.begin() + static_cast<std::ptrdiff_t>(end),
-              [](const Contact& x, const Contact& y) { return x.j < y.j; });
-    begin = end;
-  }
-  return sorted;
+  sort_by_pair(out, n, [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });
+  return out;
 }
 
 std::vector<Contact> find_touching_pairs_brute_force(const Packing& packing, double relative_tolerance) {

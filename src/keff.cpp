@@ -37,7 +37,7 @@ BoundaryHeatFlows boundary_heat_flows(const Network& network, const std::vector<
 }
 
 KeffResult compute_keff(const Packing& packing, const Network& network, const std::vector<double>& rise_K,
-                        const BoundarySpec& spec, const BoundaryAssignment& boundary) {
+                        const BoundarySpec& spec, const BoundaryAssignment& boundary, int dimension) {
   KeffResult out;
   const double dT = network.hot_K - network.cold_K;
 
@@ -48,24 +48,9 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
   out.energy_balance = q_hot != 0.0 ? std::abs(q_hot + q_cold) / std::abs(q_hot) : std::numeric_limits<double>::infinity();
   if (q_hot != 0.0) out.breakdown = {flows.contact_W / q_hot, flows.gas_W / q_hot, flows.liquid_W / q_hot};
 
-  // Bounding box of the spheres of the network's particles, and the bed's dimension (an axis along
-  // which all centres coincide makes it one particle deep).
+  // Bounding box of the spheres of the network's particles.
   const Box box = sphere_bounding_box(packing, network.particle);
-  Vec3 clo, chi;
-  clo.fill(std::numeric_limits<double>::infinity());
-  chi.fill(-std::numeric_limits<double>::infinity());
-  double r_min = std::numeric_limits<double>::infinity();
-  for (int pidx : network.particle) {
-    const Particle& p = packing.particles[static_cast<std::size_t>(pidx)];
-    for (int d = 0; d < 3; ++d) {
-      clo[d] = std::min(clo[d], p.position_m[d]);
-      chi[d] = std::max(chi[d], p.position_m[d]);
-    }
-    r_min = std::min(r_min, p.radius_m);
-  }
-  int flat_axes = 0;
-  for (int d = 0; d < 3; ++d) flat_axes += (chi[d] - clo[d]) < 1e-6 * r_min;
-  out.dimension = flat_axes > 0 ? 2 : 3;
+  out.dimension = dimension;
   const Vec3& lo = box.lo;
   const Vec3& hi = box.hi;
 

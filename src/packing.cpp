@@ -165,4 +165,20 @@ std::vector<ContactForce> read_contact_forces(detail::CsvReader& csv, std::size_
 
 }  // namespace
 
+int bed_dimension(const Packing& packing, double flat_tolerance_radii) {
+  if (packing.particles.empty()) return 3;
+  Vec3 lo, hi;
+  lo.fill(std::numeric_limits<double>::infinity());
+  hi.fill(-std::numeric_limits<double>::infinity());
+  double r_sum = 0.0;
+  for (const auto& p : packing.particles) {
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p.position_m[d]), hi[d] = std::max(hi[d], p.position_m[d]);
+    r_sum += p.radius_m;
+  }
+  const double r_mean = r_sum / static_cast<double>(packing.size());
+  for (int d = 0; d < 3; ++d)
+    if (hi[d] - lo[d] < flat_tolerance_radii * r_mean) return 2;
+  return 3;
+}
+
 }  // namespace tpdnet

@@ -365,7 +365,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.times.solve_s = out.steady.solve_s;
   clock.lap();
   if (out.steady.ok()) {
-    out.keff = in_scene(scene, [&] { return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_); });
+    out.keff = in_scene(scene, [&] { return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_, dimension_); });
     if (!(out.keff.energy_balance <= max_energy_balance)) {
       double h_min = INFINITY, h_max = 0.0;
       for (const auto& e : out.network.edges) {
@@ -429,7 +429,7 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
     o.atol_K = scene.solve.atol_K;
     o.max_steps = scene.solve.max_steps;
     o.linear_solver = transient_linear_solver_from_string(scene.solve.linear_solver);
-    o.two_dimensional = out.keff.dimension == 2;
+    o.two_dimensional = dimension_ == 2;
     rep.series = integrate_cvode(out.network, span, o);
   } else {
     ExplicitOptions o;
@@ -452,7 +452,7 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
     const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
     for (std::size_t v = 0; v < rep.series.final_rise_K.size(); ++v)
       rep.steady_deviation = std::max(rep.steady_deviation, std::abs(rep.series.final_rise_K[v] - out.steady.rise_K[v]) / dT);
-    const KeffResult final_state = compute_keff(*packing_, out.network, rep.series.final_rise_K, scene.boundary, boundary_);
+    const KeffResult final_state = compute_keff(*packing_, out.network, rep.series.final_rise_K, scene.boundary, boundary_, dimension_);
     rep.final_hot_W = final_state.heat_flow_W;
     rep.final_cold_W = final_state.heat_flow_cold_W;
     rep.final_state_steady = rep.series.reached_steady || rep.steady_deviation <= scene.solve.steady_tol;

@@ -5,6 +5,7 @@ set(TPDNET_TESTS
   test_materials
   test_hertz
   test_packing
+  test_spatial_index
   test_contacts
   test_network
   test_steady

@@ -34,6 +34,15 @@ TEST(Lattice, CountsAndSpacing) {
   EXPECT_THROW(make_lattice(LatticeKind::sc, {100000, 100000, 100000}, 1e-3, "glass"), Error);  // 1e15 particles
 }
 
+TEST(Packing, BedDimensionUsesTheStatedTolerance) {
+  Packing bed = make_lattice(LatticeKind::sc, {4, 4, 1}, 1e-3, "glass");
+  EXPECT_EQ(bed_dimension(bed), 2);
+  bed.particles[3].position_m[2] += 0.4e-3;  // within half a mean radius: still one particle deep
+  EXPECT_EQ(bed_dimension(bed), 2);
+  EXPECT_EQ(bed_dimension(bed, 0.3), 3);
+  EXPECT_EQ(bed_dimension(make_lattice(LatticeKind::sc, {3, 3, 3}, 1e-3, "glass")), 3);
+}
+
 TEST(PackingCsv, RoundTripIsExact) {
   TempDir dir;
   Packing p;

@@ -44,8 +44,8 @@ struct BoundaryHeatFlows {
 };
 BoundaryHeatFlows boundary_heat_flows(const Network& network, const std::vector<double>& rise_K);
 
-// `rise_K` holds T - T_cold per network node (see SteadySolution).
+// `rise_K` holds T - T_cold per network node (see SteadySolution); `dimension` is bed_dimension's.
 KeffResult compute_keff(const Packing& packing, const Network& network, const std::vector<double>& rise_K,
-                        const BoundarySpec& spec, const BoundaryAssignment& boundary);
+                        const BoundarySpec& spec, const BoundaryAssignment& boundary, int dimension);
 
 }  // namespace tpdnet

@@ -47,6 +47,12 @@ Box sphere_bounding_box(const Packing& packing, const std::vector<int>& indices)
 
 // Throws tpdnet::Error naming the particle when a radius is not positive and finite, a position is
 // not finite, or a material index is out of range. `source` names the packing in messages.
+// 2 when the bed is one particle deep: the centres' extent along some axis is below
+// flat_tolerance_radii mean radii; else 3. Drives the solver choice, the CVODE linear solver, the bed's
+// porosity (area or volume) and the correlations.
+inline constexpr double default_flat_tolerance_radii = 0.5;
+int bed_dimension(const Packing& packing, double flat_tolerance_radii = default_flat_tolerance_radii);
+
 void validate_packing(const Packing& packing, const std::string& source);
 
 // Reads `x_m,y_m,z_m,radius_m[,material]` (header required, columns in any order, '#' comments).

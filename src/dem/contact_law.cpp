@@ -1,4 +1,4 @@
-// The DEM contact law: softened Hertz normal force with restitution damping, Mindlin tangential spring
+// The DEM contact law: softened Hertz normal force (physics/hertz) with restitution damping, Mindlin tangential spring
 // with Coulomb's limit (the model of LIGGGHTS' hertz/history pair style; Johnson 1987 sections 4.2, 7.2).
 #include <algorithm>
 #include <cmath>
@@ -8,6 +8,7 @@
 #include "format.hpp"
 #include "tpdnet/dem/dem.hpp"
 #include "tpdnet/error.hpp"
+#include "tpdnet/physics/hertz.hpp"
 
 namespace tpdnet::dem {
 
@@ -60,8 +61,8 @@ DemContactLaw make_contact_law(const Solid& solid, double restitution, double mo
     throw Error("[dem] modulus_scale", "must lie in (0, 1], got " + detail::format_number(modulus_scale, "%g"));
   const double E = solid.youngs_modulus_Pa * modulus_scale, nu = solid.poisson_ratio;
   DemContactLaw law;
-  law.effective_modulus_Pa = E / (2.0 * (1.0 - nu * nu));             // like spheres
-  law.effective_shear_modulus_Pa = E / (4.0 * (2.0 - nu) * (1.0 + nu)); // G* = G / (2 (2 - nu)), G = E / (2 (1 + nu))
+  law.effective_modulus_Pa = hertz::effective_modulus_Pa(E, nu, E, nu);  // like spheres
+  law.effective_shear_modulus_Pa = hertz::effective_shear_modulus_Pa(E, nu, E, nu);
   law.wall_effective_modulus_Pa = law.effective_modulus_Pa;             // a wall of the same solid
   law.friction = solid.friction_coefficient;
   law.damping_coefficient = damping_for_restitution(restitution);
@@ -76,15 +77,15 @@ PairForce pair_force(const PairKinematics& k, const DemContactLaw& law, double d
     return out;
   }
   const Vec3& n = k.normal;
-  const double root = std::sqrt(k.effective_radius_m * k.overlap_m);
-  out.elastic_normal_N = 4.0 / 3.0 * law.effective_modulus_Pa * root * k.overlap_m;
-  const double kn = 2.0 * law.effective_modulus_Pa * root;
+  const hertz::NormalContact hz = hertz::normal_contact(k.overlap_m, k.effective_radius_m, law.effective_modulus_Pa);
+  out.elastic_normal_N = hz.force_N;
+  const double kn = hz.stiffness_N_per_m;
   const double vn = dot(k.relative_velocity_m_per_s, n);  // > 0: approaching
   out.normal_N = std::max(0.0, out.elastic_normal_N + law.damping_coefficient * std::sqrt(k.effective_mass_kg * kn) * vn);
 
   const Vec3 vt = k.relative_velocity_m_per_s - vn * n;
   shear_m = shear_m - dot(shear_m, n) * n + dt_s * vt;  // keep the spring in the current tangent plane
-  const double kt = 8.0 * law.effective_shear_modulus_Pa * root;
+  const double kt = hertz::tangential_stiffness_N_per_m(hz.contact_radius_m, law.effective_shear_modulus_Pa);
   const double spring = kt * norm(shear_m);
   const double limit = law.friction * out.normal_N;
   if (spring > limit) {

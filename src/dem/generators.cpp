@@ -9,11 +9,12 @@
 #include <numeric>
 #include <random>
 #include <sstream>
-#include <unordered_map>
 
 #include "dem/vec3_ops.hpp"
 #include "tpdnet/error.hpp"
+#include "tpdnet/physics/hertz.hpp"
 #include "tpdnet/porosity.hpp"
+#include "tpdnet/spatial_index.hpp"
 
 namespace tpdnet::dem {
 
@@ -95,14 +96,8 @@ Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
     throw Error("[packing] initial_fraction", "random placement works up to 0.33, got " + detail::format_number(s.initial_fraction, "%g"));
   const double v_sphere = 4.0 / 3.0 * pi * r * r * r;
   const double length = s.particles * v_sphere / (s.initial_fraction * pi * R * R);
-  // Random sequential placement without overlaps, checked on a grid of cells 2r wide.
-  const double cell = 2.0 * r;
-  auto key = [&](const Vec3& p) {
-    const auto c = [&](double x) { return static_cast<long long>(std::floor(x / cell)); };
-    return std::array<long long, 3>{c(p[0] + R), c(p[1] + R), c(p[2])};
-  };
-  auto hash = [](const std::array<long long, 3>& k) { return (k[0] * 73856093LL) ^ (k[1] * 19349663LL) ^ (k[2] * 83492791LL); };
-  std::unordered_map<long long, std::vector<int>> grid;
+  // Random sequential placement without overlaps, checked on the spatial index (cells 2r wide).
+  CellGrid placed(2.0 * r, {0.0, 0.0, 0.0});
   Setup out;
   auto& pos = out.system.position_m;
   const long long max_attempts = 2000LL * s.particles;
@@ -112,20 +107,13 @@ Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
       throw Error("[packing] initial_fraction", "random placement could not fit the particles; lower initial_fraction");
     const double rho = (R - r) * std::sqrt(unit(rng)), theta = 2.0 * pi * unit(rng);
     const Vec3 p{rho * std::cos(theta), rho * std::sin(theta), r + (length - 2.0 * r) * unit(rng)};
-    const auto k = key(p);
     bool free = true;
-    for (long long dx = -1; dx <= 1 && free; ++dx)
-      for (long long dy = -1; dy <= 1 && free; ++dy)
-        for (long long dz = -1; dz <= 1 && free; ++dz) {
-          const auto it = grid.find(hash({k[0] + dx, k[1] + dy, k[2] + dz}));
-          if (it == grid.end()) continue;
-          for (int j : it->second) {
-            const Vec3 d = pos[j] - p;
-            if (dot(d, d) < 4.0 * r * r * 1.0001) { free = false; break; }
-          }
-        }
+    placed.for_each_candidate_near(p, [&](int j) {
+      const Vec3 d = pos[static_cast<std::size_t>(j)] - p;
+      if (dot(d, d) < 4.0 * r * r * 1.0001) free = false;
+    });
     if (!free) continue;
-    grid[hash(k)].push_back(static_cast<int>(pos.size()));
+    placed.insert(p);
     pos.push_back(p);
   }
   out.system.radius_m.assign(pos.size(), r);
@@ -172,13 +160,15 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
   const double mass = solid.density_kg_per_m3 * 4.0 / 3.0 * pi * r * r * r;
 
   // Softening: the modulus for which the reference force gives the target overlap (never stiffer than real).
-  const double real_E_star = solid.youngs_modulus_Pa / (2.0 * (1.0 - solid.poisson_ratio * solid.poisson_ratio));
+  const double real_E_star =
+      hertz::effective_modulus_Pa(solid.youngs_modulus_Pa, solid.poisson_ratio, solid.youngs_modulus_Pa, solid.poisson_ratio);
   const double target = settings.target_overlap_ratio * r;
   double scale = settings.modulus_scale;
   if (scale <= 0.0) {
     if (!(settings.target_overlap_ratio > 0.0 && settings.target_overlap_ratio < 0.05))
       throw Error("[dem] target_overlap_ratio", "must lie in (0, 0.05)");
-    const double E_star = 3.0 * setup.reference_force_N / (4.0 * std::sqrt(0.5 * r) * std::pow(target, 1.5));
+    // Hertz's force is proportional to E*: the E* that gives the reference force at the target overlap.
+    const double E_star = setup.reference_force_N / hertz::force_from_overlap_N(target, 0.5 * r, 1.0);
     scale = std::min(1.0, E_star / real_E_star);
   }
   const DemContactLaw law = make_contact_law(solid, settings.restitution, scale);
@@ -186,8 +176,9 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
   PistonWall& piston = *setup.system.piston;
   piston.mass_kg *= mass;
   // Compaction speed: a particle struck at this speed by the piston overlaps it by at most twenty target overlaps.
-  const double K_wall = 4.0 / 3.0 * law.wall_effective_modulus_Pa * std::sqrt(r);
-  piston.max_speed_m_per_s = std::sqrt(0.8 * K_wall * std::pow(20.0 * target, 2.5) / mass);
+  // (the energy a Hertz wall contact stores up to overlap d is 0.4 F(d) d)
+  const double d = 20.0 * target;
+  piston.max_speed_m_per_s = std::sqrt(2.0 * 0.4 * hertz::force_from_overlap_N(d, r, law.wall_effective_modulus_Pa) * d / mass);
 
   DemParameters parameters;
   parameters.time_step_s = settings.time_step_s;

@@ -1,4 +1,4 @@
-// Private: the DEM's Verlet neighbour list (pairs within r_i + r_j + skin), built by a cell list, with
+// Private: the DEM's Verlet neighbour list (pairs within r_i + r_j + skin), found by the spatial index, with
 // each pair's tangential spring carried over from the previous list and a per-particle incidence index.
 #pragma once
 
@@ -17,6 +17,6 @@ struct NeighbourList {
 };
 
 NeighbourList rebuild_neighbour_list(const NeighbourList& previous, const std::vector<Vec3>& position_m,
-                                     const std::vector<double>& radius_m, double skin_m, bool planar);
+                                     const std::vector<double>& radius_m, double skin_m);
 
 }  // namespace tpdnet::dem

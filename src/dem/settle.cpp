@@ -13,6 +13,7 @@
 #include "dem/vec3_ops.hpp"
 #include "tpdnet/dem/dem.hpp"
 #include "tpdnet/error.hpp"
+#include "tpdnet/physics/hertz.hpp"
 
 namespace tpdnet::dem {
 
@@ -28,10 +29,8 @@ struct WallHit {
 
 // Hertz force of a sphere against a flat wall (R* = r, m* = m), with damping, no friction.
 double wall_force_N(const WallHit& h, double radius_m, double mass_kg, const DemContactLaw& law) {
-  const double root = std::sqrt(radius_m * h.overlap_m);
-  const double elastic_N = 4.0 / 3.0 * law.wall_effective_modulus_Pa * root * h.overlap_m;
-  const double kn = 2.0 * law.wall_effective_modulus_Pa * root;
-  return std::max(0.0, elastic_N + law.damping_coefficient * std::sqrt(mass_kg * kn) * h.approach_m_per_s);
+  const hertz::NormalContact hz = hertz::normal_contact(h.overlap_m, radius_m, law.wall_effective_modulus_Pa);
+  return std::max(0.0, hz.force_N + law.damping_coefficient * std::sqrt(mass_kg * hz.stiffness_N_per_m) * h.approach_m_per_s);
 }
 
 double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
@@ -121,8 +120,7 @@ class Integrator {
     double dt = std::numeric_limits<double>::infinity();
     for (const auto& [R, mstar, E] : {std::tuple{0.5 * r_min_, 0.5 * m, law_.effective_modulus_Pa},
                                       std::tuple{r_min_, m, law_.wall_effective_modulus_Pa}}) {
-      const double delta = std::pow(3.0 * F / (4.0 * E * std::sqrt(R)), 2.0 / 3.0);
-      const double k = 2.0 * E * std::sqrt(R * delta);
+      const double k = hertz::normal_contact(hertz::overlap_from_force_m(F, R, E), R, E).stiffness_N_per_m;
       dt = std::min(dt, 0.2 * std::sqrt(mstar / k));
     }
     return dt;
@@ -139,7 +137,7 @@ class Integrator {
   }
 
   void rebuild() {
-    list_ = rebuild_neighbour_list(list_, x_, sys_.radius_m, skin_m_, sys_.planar);
+    list_ = rebuild_neighbour_list(list_, x_, sys_.radius_m, skin_m_);
     x_built_ = x_;
     pair_force_.assign(list_.pairs.size(), {0.0, 0.0, 0.0});
     pair_torque_.assign(list_.pairs.size(), {0.0, 0.0, 0.0});

@@ -33,9 +33,30 @@ double contact_radius_m(double force_N, double radius_m, double effective_modulu
   return std::cbrt(3.0 * force_N * radius_m / (4.0 * effective_modulus_Pa));
 }
 
+double effective_shear_modulus_Pa(double E_i_Pa, double nu_i, double E_j_Pa, double nu_j) {
+  const double G_i = E_i_Pa / (2.0 * (1.0 + nu_i)), G_j = E_j_Pa / (2.0 * (1.0 + nu_j));
+  return 1.0 / ((2.0 - nu_i) / G_i + (2.0 - nu_j) / G_j);
+}
+
+NormalContact normal_contact(double overlap_m, double radius_m, double effective_modulus_Pa) {
+  NormalContact c;
+  c.contact_radius_m = std::sqrt(radius_m * overlap_m);
+  c.force_N = 4.0 / 3.0 * effective_modulus_Pa * c.contact_radius_m * overlap_m;
+  c.stiffness_N_per_m = 2.0 * effective_modulus_Pa * c.contact_radius_m;
+  return c;
+}
+
+double tangential_stiffness_N_per_m(double contact_radius_m, double effective_shear_modulus_Pa) {
+  return 8.0 * effective_shear_modulus_Pa * contact_radius_m;
+}
+
 double force_from_overlap_N(double overlap_m, double radius_m, double effective_modulus_Pa) {
   if (overlap_m <= 0.0) return 0.0;
-  return 4.0 / 3.0 * effective_modulus_Pa * std::sqrt(radius_m) * std::pow(overlap_m, 1.5);
+  return normal_contact(overlap_m, radius_m, effective_modulus_Pa).force_N;
+}
+
+double overlap_from_force_m(double force_N, double radius_m, double effective_modulus_Pa) {
+  return std::pow(3.0 * force_N / (4.0 * effective_modulus_Pa * std::sqrt(radius_m)), 2.0 / 3.0);
 }
 
 double overlap_from_contact_radius_m(double contact_radius_m, double radius_m) {

@@ -1,4 +1,4 @@
-// The steady solver rule and the bed's dimension.
+// The steady solver rule.
 #include "tpdnet/solvers/solver_rule.hpp"
 
 #include <algorithm>
@@ -29,22 +29,6 @@ SolverChoice choose_steady_solver(std::string_view requested, int dimension, std
   return {"amg", "3-D bed of " + n + " free nodes: Cholesky fill grows too fast beyond " +
                      std::to_string(solves >= rule.sweep_points ? rule.cholmod_max_3d_sweep : rule.cholmod_max_3d) +
                      ", AMG-PCG cost grows about linearly"};
-}
-
-int bed_dimension(const Packing& packing) {
-  if (packing.particles.empty()) return 3;
-  Vec3 lo, hi;
-  lo.fill(std::numeric_limits<double>::infinity());
-  hi.fill(-std::numeric_limits<double>::infinity());
-  double r_sum = 0.0;
-  for (const auto& p : packing.particles) {
-    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p.position_m[d]), hi[d] = std::max(hi[d], p.position_m[d]);
-    r_sum += p.radius_m;
-  }
-  const double r_mean = r_sum / static_cast<double>(packing.size());
-  for (int d = 0; d < 3; ++d)
-    if (hi[d] - lo[d] < 0.5 * r_mean) return 2;
-  return 3;
 }
 
 }  // namespace tpdnet

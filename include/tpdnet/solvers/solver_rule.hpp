@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "tpdnet/packing.hpp"
+#include <cstddef>
 
 namespace tpdnet {
 
@@ -26,8 +26,5 @@ struct SolverRule {
 // `requested` is "auto", "cholmod" or "amg"; `dimension` 2 or 3; `solves` the number of sweep points.
 SolverChoice choose_steady_solver(std::string_view requested, int dimension, std::size_t free_nodes,
                                   std::size_t solves, const SolverRule& rule = {});
-
-// 2 when the bed is one particle deep along some axis (centres within half a mean radius), else 3.
-int bed_dimension(const Packing& packing);
 
 }  // namespace tpdnet
