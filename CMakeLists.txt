@@ -89,6 +89,7 @@ add_library(tpdnet_lib
   src/parallel.cpp
   src/solvers/free_system.cpp
   src/solvers/steady.cpp
+  src/solvers/time_series.cpp
   src/solvers/transient.cpp
   src/solvers/explicit.cpp
   src/keff.cpp

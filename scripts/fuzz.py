@@ -143,7 +143,7 @@ EXTREMES = ["0", "-1", "1", "0.5", "-0.0", "1e-300", "1e300", "-1e300", "1.8e308
             "1e19", "9223372036854775807", "-9223372036854775808", "3", "2.5e-3", "1e-9", "1e6", "1e12"]
 NAMES = ["vacuum", "air", "helium", "co2", "argon", "nitrogen", "water", "glycerin", "ethanol", "ss304", "glass",
          "steady", "transient", "explicit", "sc", "bcc", "fcc", "hex2d", "x", "y", "z", "slab", "coaxial", "auto",
-         "amg", "cholmod", "klu", "gmres-cholmod", "linear", "exponential", "file", "lattice", "dem", "csv",
+         "amg", "cholmod", "klu", "gmres-cholmod", "gmres-amg", "linear", "exponential", "file", "lattice", "dem", "csv",
          "liggghts", "bed2d", "coaxial3d", "parallel", "perpendicular", "", "unobtainium", "vargas2002",
          "voronoi_core", "gap_integral", "batchelor_obrien", "lammps_radius", "none", "cylinder"]
 NUMBER = re.compile(r"(?<![\w.])[-+]?(?:\d+\.?\d*(?:[eE][-+]?\d+)?|\.\d+(?:[eE][-+]?\d+)?|nan|inf)(?![\w.])")

@@ -399,8 +399,9 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
     if (o.explicit_form != "exponential" && o.explicit_form != "linear")
       throw Error(s->place("explicit_form"), "unknown form \"" + o.explicit_form + "\" (known: exponential, linear)");
     o.linear_solver = s->string("linear_solver").value_or(o.linear_solver);
-    if (o.linear_solver != "auto" && o.linear_solver != "klu" && o.linear_solver != "gmres-cholmod")
-      throw Error(s->place("linear_solver"), "unknown \"" + o.linear_solver + "\" (known: auto, klu, gmres-cholmod)");
+    if (o.linear_solver != "auto" && o.linear_solver != "klu" && o.linear_solver != "gmres-cholmod" &&
+        o.linear_solver != "gmres-amg")
+      throw Error(s->place("linear_solver"), "unknown \"" + o.linear_solver + "\" (known: auto, klu, gmres-cholmod, gmres-amg)");
     if (auto m = s->integer("max_steps", 1, 1'000'000'000'000LL)) o.max_steps = static_cast<long>(*m);
     if (auto probes = s->integer_array("probes"))
       for (long long i : *probes) {

@@ -15,6 +15,7 @@ set(TPDNET_TESTS
   test_correlations
   test_sweep
   test_transient
+  test_integrators
   test_transient_io
   test_scene
   test_dem

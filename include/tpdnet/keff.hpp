@@ -34,16 +34,6 @@ struct KeffResult {
   double height_m = 0.0;
 };
 
-// Heat leaving the hot and the cold set, and the parts of the hot set's, for temperatures rise_K.
-struct BoundaryHeatFlows {
-  double hot_W = 0.0;
-  double cold_W = 0.0;
-  double contact_W = 0.0;
-  double gas_W = 0.0;
-  double liquid_W = 0.0;
-};
-BoundaryHeatFlows boundary_heat_flows(const Network& network, const std::vector<double>& rise_K);
-
 // `rise_K` holds T - T_cold per network node (see SteadySolution); `dimension` is bed_dimension's.
 KeffResult compute_keff(const Packing& packing, const Network& network, const std::vector<double>& rise_K,
                         const BoundarySpec& spec, const BoundaryAssignment& boundary, int dimension);

@@ -40,6 +40,17 @@ struct Network {
   std::size_t free_count() const;
 };
 
+// Heat leaving the hot and the cold set, and the parts of the hot set's, for temperatures rise_K
+// (T - T_cold per node).
+struct BoundaryHeatFlows {
+  double hot_W = 0.0;
+  double cold_W = 0.0;
+  double contact_W = 0.0;
+  double gas_W = 0.0;
+  double liquid_W = 0.0;
+};
+BoundaryHeatFlows boundary_heat_flows(const Network& network, const std::vector<double>& rise_K);
+
 // Builds the network, dropping zero-conductance contacts and pruning every connected component that
 // holds no hot or cold node. Throws tpdnet::Error when no component joins the hot and the cold set.
 Network build_network(const Packing& packing, const std::vector<const Solid*>& solids,

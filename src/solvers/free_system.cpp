@@ -113,6 +113,14 @@ FreeSystem::FreeSystem(const Network& network, FreeOrdering ordering) {
     const auto last = matrix_.row_index.begin() + matrix_.col_ptr[static_cast<std::size_t>(c) + 1];
     edge_slot_[k] = static_cast<int>(std::lower_bound(first + 1, last, r) - matrix_.row_index.begin());
   }
+  edge_coupling_.assign(edge_count_, -1);
+  for (std::size_t k = 0; k < edge_count_; ++k) {
+    const auto& e = network.edges[k];
+    const int a = free_index_[static_cast<std::size_t>(e.i)], b = free_index_[static_cast<std::size_t>(e.j)];
+    if ((a >= 0) == (b >= 0)) continue;
+    edge_coupling_[k] = static_cast<int>(couplings_.size());
+    couplings_.push_back({a >= 0 ? a : b, network.role[static_cast<std::size_t>(a >= 0 ? e.j : e.i)], 0.0});
+  }
   fill(network);
 }
 
@@ -125,6 +133,7 @@ void FreeSystem::fill(const Network& network) {
   for (std::size_t f = 0; f < free_nodes_.size(); ++f)
     capacity_[f] = network.capacity_J_per_K[static_cast<std::size_t>(free_nodes_[f])];
   const double dT = network.hot_K - network.cold_K;
+  hot_rise_K_ = dT;
   for (std::size_t k = 0; k < edge_count_; ++k) {
     const auto& e = network.edges[k];
     const double H = e.H.total_W_per_K();
@@ -133,12 +142,17 @@ void FreeSystem::fill(const Network& network) {
     if (b >= 0) matrix_.values[static_cast<std::size_t>(matrix_.col_ptr[static_cast<std::size_t>(b)])] += H;
     if (edge_slot_[k] >= 0) {
       matrix_.values[static_cast<std::size_t>(edge_slot_[k])] -= H;
-    } else if (a >= 0 && b < 0) {
-      if (network.role[static_cast<std::size_t>(e.j)] == NodeRole::hot) rhs_[static_cast<std::size_t>(a)] += H * dT;
-    } else if (b >= 0 && a < 0) {
-      if (network.role[static_cast<std::size_t>(e.i)] == NodeRole::hot) rhs_[static_cast<std::size_t>(b)] += H * dT;
+    } else if (edge_coupling_[k] >= 0) {
+      BoundaryCoupling& c = couplings_[static_cast<std::size_t>(edge_coupling_[k])];
+      c.H_W_per_K = H;
+      if (c.set == NodeRole::hot) rhs_[static_cast<std::size_t>(c.free)] += H * dT;
     }
   }
+}
+
+void FreeSystem::heat_inflow_W(const double* theta, double* inflow_W) const {
+  matrix_.multiply(theta, inflow_W);
+  for (std::size_t i = 0; i < rhs_.size(); ++i) inflow_W[i] = rhs_[i] - inflow_W[i];
 }
 
 std::vector<double> FreeSystem::expand(const Network& network, const std::vector<double>& theta_free) const {

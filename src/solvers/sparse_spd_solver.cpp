@@ -1,6 +1,8 @@
 // The solver factory and the symmetric matrix product.
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 
+#include <algorithm>
+
 #include "solvers/amg_solver.hpp"
 #include "solvers/cholmod_solver.hpp"
 #include "tpdnet/error.hpp"
@@ -8,7 +10,12 @@
 namespace tpdnet {
 
 void SymmetricCsc::multiply(const std::vector<double>& x, std::vector<double>& y) const {
-  y.assign(static_cast<std::size_t>(n), 0.0);
+  y.resize(static_cast<std::size_t>(n));
+  multiply(x.data(), y.data());
+}
+
+void SymmetricCsc::multiply(const double* x, double* y) const {
+  std::fill(y, y + n, 0.0);
   for (int c = 0; c < n; ++c) {
     for (int k = col_ptr[c]; k < col_ptr[c + 1]; ++k) {
       const int r = row_index[k];

@@ -16,7 +16,7 @@
 #include <memory>
 
 #include "tpdnet/error.hpp"
-#include "tpdnet/keff.hpp"
+#include "solvers/time_series.hpp"
 #include "tpdnet/solvers/explicit.hpp"
 #include "tpdnet/solvers/free_system.hpp"
 
@@ -26,7 +26,8 @@ TransientLinearSolver transient_linear_solver_from_string(std::string_view name)
   if (name == "auto") return TransientLinearSolver::automatic;
   if (name == "klu") return TransientLinearSolver::klu;
   if (name == "gmres-cholmod") return TransientLinearSolver::gmres_cholmod;
-  throw Error("linear_solver \"" + std::string(name) + "\"", "unknown (known: auto, klu, gmres-cholmod)");
+  if (name == "gmres-amg") return TransientLinearSolver::gmres_amg;
+  throw Error("linear_solver \"" + std::string(name) + "\"", "unknown (known: auto, klu, gmres-cholmod, gmres-amg)");
 }
 
 std::string to_string(TransientLinearSolver s) {
@@ -34,20 +35,9 @@ std::string to_string(TransientLinearSolver s) {
     case TransientLinearSolver::automatic: return "auto";
     case TransientLinearSolver::klu: return "klu";
     case TransientLinearSolver::gmres_cholmod: return "gmres-cholmod";
+    case TransientLinearSolver::gmres_amg: return "gmres-amg";
   }
   return "?";
-}
-
-bool heat_flows_steady(const std::vector<TimeSample>& h, double tol) {
-  if (h.size() < 3) return false;
-  const TimeSample& last = h.back();
-  if (!(std::abs(last.hot_W) > 0.0)) return false;
-  if (std::abs(last.hot_W + last.cold_W) > tol * std::abs(last.hot_W)) return false;
-  // Q_cold must also have stopped changing: compare with the sample at 90% of the elapsed time.
-  const double t_ref = 0.9 * last.t_s;
-  auto it = std::lower_bound(h.begin(), h.end(), t_ref, [](const TimeSample& s, double t) { return s.t_s < t; });
-  if (it == h.end() || it == h.end() - 1) return false;
-  return std::abs(last.cold_W - it->cold_W) <= tol * std::abs(last.cold_W);
 }
 
 namespace {
@@ -57,9 +47,9 @@ struct CvodeProblem {
   const Network& network;
   FreeSystem system;
   std::vector<double> inv_capacity;
-  // gmres-cholmod preconditioner: C + gamma L_ff with the pattern of L_ff
+  // gmres preconditioner: C + gamma L_ff with the pattern of L_ff, by a back end of the solver factory
   SymmetricCsc shifted;
-  std::unique_ptr<SparseSpdSolver> cholesky;
+  std::unique_ptr<SparseSpdSolver> preconditioner;
   double factored_gamma = -1.0;
   long factorizations = 0;      // of C + gamma L
   double refactor_ratio = 1.0;  // refactorize when gamma leaves (gamma_f / ratio, gamma_f * ratio)
@@ -72,16 +62,8 @@ struct CvodeProblem {
   }
 
   void rhs(const double* theta, double* dtheta) {
-    const SymmetricCsc& L = system.matrix();
-    const auto& b = system.rhs();
-    for (std::size_t i = 0; i < b.size(); ++i) dtheta[i] = b[i];
-    for (int c = 0; c < L.n; ++c)
-      for (int k = L.col_ptr[c]; k < L.col_ptr[c + 1]; ++k) {
-        const int r = L.row_index[k];
-        dtheta[r] -= L.values[k] * theta[c];
-        if (r != c) dtheta[c] -= L.values[k] * theta[r];
-      }
-    for (std::size_t i = 0; i < b.size(); ++i) dtheta[i] *= inv_capacity[i];
+    system.heat_inflow_W(theta, dtheta);
+    for (std::size_t i = 0; i < system.size(); ++i) dtheta[i] *= inv_capacity[i];
   }
 };
 
@@ -124,7 +106,8 @@ int cv_jacobian(realtype, N_Vector, N_Vector, SUNMatrix J, void* user, N_Vector,
   return 0;
 }
 
-// Preconditioner P = I + gamma C^-1 L (the Newton matrix, exactly): factor C + gamma L_ff.
+// Preconditioner P = I + gamma C^-1 L (the Newton matrix; exactly, with a direct back end): factor
+// (or set up) C + gamma L_ff.
 int cv_prec_setup(realtype, N_Vector, N_Vector, booleantype, booleantype* jcur, realtype gamma, void* user) {
   auto* p = static_cast<CvodeProblem*>(user);
   *jcur = SUNTRUE;
@@ -137,7 +120,7 @@ int cv_prec_setup(realtype, N_Vector, N_Vector, booleantype, booleantype* jcur, 
   for (std::size_t k = 0; k < L.values.size(); ++k) p->shifted.values[k] = gamma * L.values[k];
   for (int c = 0; c < L.n; ++c)
     p->shifted.values[static_cast<std::size_t>(L.col_ptr[c])] += p->system.capacity_J_per_K()[static_cast<std::size_t>(c)];
-  const LinearSolveSummary s = p->cholesky->factorize(p->shifted);
+  const LinearSolveSummary s = p->preconditioner->factorize(p->shifted);
   if (!s.ok()) {
     p->callback_error = s.message;
     return -1;
@@ -154,7 +137,7 @@ int cv_prec_solve(realtype, N_Vector, N_Vector, N_Vector r, N_Vector z, realtype
   const std::size_t n = p->system.size();
   p->tmp_in.resize(n);
   for (std::size_t i = 0; i < n; ++i) p->tmp_in[i] = p->system.capacity_J_per_K()[i] * rr[i];
-  const LinearSolveSummary s = p->cholesky->solve(p->tmp_in, p->tmp_out);
+  const LinearSolveSummary s = p->preconditioner->solve(p->tmp_in, p->tmp_out);
   if (!s.ok()) {
     p->callback_error = s.message;
     return -1;
@@ -186,9 +169,12 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   TransientResult out;
   CvodeProblem problem(network);
   const std::size_t n = problem.system.size();
-  const bool use_klu = options.linear_solver == TransientLinearSolver::klu ||
-                       (options.linear_solver == TransientLinearSolver::automatic && options.two_dimensional);
-  out.method = std::string("cvode-bdf/") + (use_klu ? "klu" : "gmres-cholmod");
+  const TransientLinearSolver linear =
+      options.linear_solver != TransientLinearSolver::automatic ? options.linear_solver
+      : options.two_dimensional                               ? TransientLinearSolver::klu
+                                                              : TransientLinearSolver::gmres_cholmod;
+  const bool use_klu = linear == TransientLinearSolver::klu;
+  out.method = "cvode-bdf/" + to_string(linear);
   auto fail = [&](const std::string& what, int flag) {
     out.status = SolveStatus::failed;
     out.message = what + " returned " + std::to_string(flag) +
@@ -197,28 +183,14 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   };
   const double t_stop = span.t_end_s > 0.0 ? span.t_end_s : 0.0;
   if (!(t_stop > 0.0) && !span.until_steady)
-    throw Error("[solve]", "a transient run needs t_end_s > 0 or until_steady = true");
+    throw Error("implicit integration", "needs t_end_s > 0 or until_steady");
 
   std::vector<double> theta(n, span.initial_rise_K);
-  auto record = [&](double t, const std::vector<double>& free_theta) {
-    const auto full = problem.system.expand(network, free_theta);
-    const BoundaryHeatFlows f = boundary_heat_flows(network, full);
-    out.history.push_back({t, f.hot_W, f.cold_W});
-    std::vector<double> probes;
-    for (int v : span.probe_nodes) probes.push_back(full[static_cast<std::size_t>(v)]);
-    out.probe_rise_K.push_back(std::move(probes));
-    return full;
-  };
-  std::size_t next_output = 0;
-  auto snapshot = [&](double t, const std::vector<double>& free_theta) {
-    out.snapshot_times_s.push_back(t);
-    out.snapshots.push_back(problem.system.expand(network, free_theta));
-  };
-  while (next_output < span.output_times_s.size() && span.output_times_s[next_output] <= 0.0)
-    snapshot(0.0, theta), ++next_output;
-  record(0.0, theta);
+  TimeSeriesRecorder recorder(network, problem.system, span, out);
+  while (recorder.snapshot_due(0.0)) recorder.snapshot(0.0, theta);
+  recorder.record(0.0, theta);
   if (n == 0) {
-    out.final_rise_K = problem.system.expand(network, theta);
+    recorder.finish(0.0, theta);
     out.reached_steady = true;
     return out;
   }
@@ -239,7 +211,7 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   // The first step from the fastest particle's own relaxation time C_i / sum_j H_ij, not from the output
   // time: until_steady has no output time, and CVODE's estimate from a huge one fails at t = 0.
   // (min_i C_i / sum_j H_ij is exactly the linear explicit update's stability bound.)
-  const double tau_fast_s = explicit_stable_dt_s(network, ExplicitForm::linear);
+  const double tau_fast_s = explicit_stable_dt_s(problem.system, ExplicitForm::linear);
   if (std::isfinite(tau_fast_s) && (flag = CVodeSetInitStep(s.cvode, 1e-4 * tau_fast_s)))
     return fail("CVodeSetInitStep", flag);
 
@@ -255,9 +227,10 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   } else {
     problem.shifted = problem.system.matrix();
     problem.refactor_ratio = options.refactor_gamma_ratio;
-    problem.cholesky = make_sparse_spd_solver("cholmod");
-    const LinearSolveSummary a = problem.cholesky->analyze(problem.shifted);
-    if (!a.ok()) return fail("cholmod analyze: " + a.message, -1);
+    const std::string backend = linear == TransientLinearSolver::gmres_amg ? "amg" : "cholmod";
+    problem.preconditioner = make_sparse_spd_solver(backend);
+    const LinearSolveSummary a = problem.preconditioner->analyze(problem.shifted);
+    if (!a.ok()) return fail(backend + " analyze: " + a.message, -1);
     s.LS = SUNLinSol_SPGMR(s.y, SUN_PREC_LEFT, 5, s.ctx);
     if (!s.LS) return fail("SUNLinSol_SPGMR", -1);
     if ((flag = CVodeSetLinearSolver(s.cvode, s.LS, nullptr))) return fail("CVodeSetLinearSolver", flag);
@@ -274,29 +247,27 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
       return fail("CVode at t = " + detail::format_number(t, "%g") + " s", flag);
     }
     // Snapshots at the requested times inside the step just taken, by CVODE's interpolant.
-    while (next_output < span.output_times_s.size() && span.output_times_s[next_output] <= t) {
+    while (const auto t_out = recorder.snapshot_due(t)) {
       N_Vector dky = N_VClone(s.y);
       if (!dky) return fail("N_VClone", -1);
-      const int f2 = CVodeGetDky(s.cvode, span.output_times_s[next_output], 0, dky);
+      const int f2 = CVodeGetDky(s.cvode, *t_out, 0, dky);
       if (f2 == 0) {
         const double* d = N_VGetArrayPointer(dky);
-        snapshot(span.output_times_s[next_output], std::vector<double>(d, d + n));
+        recorder.snapshot(*t_out, std::vector<double>(d, d + n));
       }
       N_VDestroy(dky);
-      if (f2 != 0) return fail("CVodeGetDky at t = " + detail::format_number(span.output_times_s[next_output], "%g") + " s", f2);
-      ++next_output;
+      if (f2 != 0) return fail("CVodeGetDky at t = " + detail::format_number(*t_out, "%g") + " s", f2);
     }
     const double* yd = N_VGetArrayPointer(s.y);
     current.assign(yd, yd + n);
-    record(t, current);
-    if (span.until_steady && heat_flows_steady(out.history, span.steady_tol)) {
+    recorder.record(t, current);
+    if (recorder.steady()) {
       out.reached_steady = true;
       break;
     }
     if (t_stop > 0.0 && t >= t_stop * (1.0 - 1e-14)) break;
   }
-  out.t_final_s = t;
-  out.final_rise_K = problem.system.expand(network, current);
+  recorder.finish(t, current);
   if ((flag = CVodeGetNumSteps(s.cvode, &out.steps))) return fail("CVodeGetNumSteps", flag);
   if ((flag = CVodeGetNumRhsEvals(s.cvode, &out.rhs_evals))) return fail("CVodeGetNumRhsEvals", flag);
   if ((flag = CVodeGetNumLinSolvSetups(s.cvode, &out.linear_setups))) return fail("CVodeGetNumLinSolvSetups", flag);

@@ -1,6 +1,7 @@
-// The network restricted to its free nodes, in the unknowns theta = T - T_cold: L_ff (lower CSC), the
-// right-hand side b = -L_fb theta_b (heat from the hot set), and the free nodes' capacities. Steady,
-// implicit and explicit solvers all start from it. The pattern is built once; fill() refills values.
+// The heat operator: the network restricted to its free nodes, in the unknowns theta = T - T_cold, as
+// L_ff (lower CSC), the couplings to the hot and cold sets (L_fb, edge by edge) with the right-hand side
+// b = -L_fb theta_b, and the free nodes' capacities: C dtheta/dt = b - L_ff theta. The steady solve,
+// CVODE and the explicit update all use it. The pattern is built once; fill() refills values.
 #pragma once
 
 #include <string>
@@ -18,6 +19,13 @@ enum class FreeOrdering { natural, rcm };
 FreeOrdering free_ordering_from_string(std::string_view name);  // "natural" | "rcm"
 std::string to_string(FreeOrdering ordering);
 
+// One edge from a free node to a hot or cold node.
+struct BoundaryCoupling {
+  int free = 0;                // free index
+  NodeRole set = NodeRole::hot;
+  double H_W_per_K = 0.0;
+};
+
 class FreeSystem {
  public:
   explicit FreeSystem(const Network& network, FreeOrdering ordering = FreeOrdering::natural);
@@ -27,6 +35,10 @@ class FreeSystem {
   const SymmetricCsc& matrix() const { return matrix_; }
   const std::vector<double>& rhs() const { return rhs_; }
   const std::vector<double>& capacity_J_per_K() const { return capacity_; }
+  const std::vector<BoundaryCoupling>& boundary_couplings() const { return couplings_; }
+  double hot_rise_K() const { return hot_rise_K_; }  // theta of the hot set, T_hot - T_cold
+  // The net heat flowing into each free node, b - L_ff theta (W), for theta on the free nodes.
+  void heat_inflow_W(const double* theta, double* inflow_W) const;
   const std::vector<int>& free_nodes() const { return free_nodes_; }  // free index -> node
   int free_index(std::size_t node) const { return free_index_[node]; }  // -1 for Dirichlet nodes
   std::size_t size() const { return free_nodes_.size(); }
@@ -37,6 +49,9 @@ class FreeSystem {
   std::vector<int> free_index_;
   std::vector<int> free_nodes_;
   std::vector<int> edge_slot_;  // edge -> position of its off-diagonal entry, or -1
+  std::vector<int> edge_coupling_;  // edge -> index into couplings_, or -1
+  std::vector<BoundaryCoupling> couplings_;
+  double hot_rise_K_ = 0.0;
   std::size_t edge_count_ = 0;
   SymmetricCsc matrix_;
   std::vector<double> rhs_;

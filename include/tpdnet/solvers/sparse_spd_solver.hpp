@@ -17,8 +17,9 @@ struct SymmetricCsc {
   std::vector<int> row_index;  // size nnz
   std::vector<double> values;  // size nnz
 
-  // y = A x using both triangles.
+  // y = A x using both triangles (y resized to n; x and y of n entries for the pointer form).
   void multiply(const std::vector<double>& x, std::vector<double>& y) const;
+  void multiply(const double* x, double* y) const;
 };
 
 enum class SolveStatus { ok, not_positive_definite, failed };

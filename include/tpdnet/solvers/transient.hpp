@@ -16,9 +16,11 @@ namespace tpdnet {
 //                 in 2-D, hopeless in large 3-D beds (DESIGN.md 5);
 //  gmres-cholmod: GMRES preconditioned by an exact Cholesky of C + gamma L_ff, refactorized when gamma
 //                 changes (one GMRES iteration per Newton step);
+//  gmres-amg:     the same preconditioner solved by the AMG-PCG back end (sparse_spd_solver's "amg");
 //  automatic:     klu for beds one particle deep, gmres-cholmod otherwise.
-enum class TransientLinearSolver { automatic, klu, gmres_cholmod };
-TransientLinearSolver transient_linear_solver_from_string(std::string_view name);  // auto | klu | gmres-cholmod
+enum class TransientLinearSolver { automatic, klu, gmres_cholmod, gmres_amg };
+// auto | klu | gmres-cholmod | gmres-amg
+TransientLinearSolver transient_linear_solver_from_string(std::string_view name);
 std::string to_string(TransientLinearSolver solver);
 
 // When and how long to integrate, and what to record (shared by the implicit and explicit modes).
@@ -52,7 +54,7 @@ struct TransientResult {
   // CVODE diagnostics (zero for the explicit mode, except steps)
   long steps = 0, rhs_evals = 0, jac_evals = 0, linear_setups = 0, error_test_fails = 0,
        nonlinear_conv_fails = 0, linear_iterations = 0, preconditioner_solves = 0,
-       preconditioner_factorizations = 0;  // Cholesky factorizations of C + gamma L (gmres-cholmod)
+       preconditioner_factorizations = 0;  // factorizations (set-ups) of C + gamma L (gmres-*)
   bool ok() const { return status == SolveStatus::ok; }
 };
 
@@ -62,7 +64,7 @@ struct CvodeOptions {
   long max_steps = 1000000;
   TransientLinearSolver linear_solver = TransientLinearSolver::automatic;
   bool two_dimensional = false;    // picks klu under automatic
-  // gmres-cholmod: keep the factorization of C + gamma_f L while gamma / gamma_f stays within this ratio
+  // gmres-*: keep the factorization of C + gamma_f L while gamma / gamma_f stays within this ratio
   // (1 refactorizes at every gamma change).
   double refactor_gamma_ratio = 2.0;
 };
