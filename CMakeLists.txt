@@ -56,13 +56,22 @@ add_custom_command(
   DEPENDS ${TPDNET_EMBEDDED_FILES} "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cmake/embed_data.cmake"
   COMMENT "Embedding the material and fluid tables, the default scene and its packing")
 
+# The library core, by layer (README's Layout; tests/check_layers.py enforces that includes only run
+# down): base, bed data and physics, readers, the bed (contacts, conductances, network, DEM), solvers,
+# the scene, runs, writers.
 add_library(tpdnet_lib
+  src/atomic_file.cpp
+  src/csv.cpp
+  src/parallel.cpp
+  src/spatial_index.cpp
   src/materials.cpp
   src/packing.cpp
   src/lattice.cpp
-  src/csv.cpp
-  src/contacts.cpp
-  src/spatial_index.cpp
+  src/renumber.cpp
+  src/network.cpp
+  src/porosity.cpp
+  src/correlations.cpp
+  src/boundary.cpp
   src/physics/hertz.cpp
   src/physics/contact_models.cpp
   src/physics/gas_models.cpp
@@ -75,40 +84,32 @@ add_library(tpdnet_lib
   src/physics/conduction/batchelor_obrien.cpp
   src/physics/conduction/liggghts.cpp
   src/physics/conduction/lammps_radius.cpp
-  src/porosity.cpp
-  src/io/measurements.cpp
-  src/validate.cpp
-  src/correlations.cpp
+  src/input/lammps_dump.cpp
+  src/contacts.cpp
   src/conductance.cpp
-  src/boundary.cpp
-  src/network.cpp
+  src/bed_network.cpp
+  src/keff.cpp
+  src/dem/contact_law.cpp
+  src/dem/neighbour_list.cpp
+  src/dem/settle.cpp
+  src/dem/generators.cpp
   src/solvers/sparse_spd_solver.cpp
   src/solvers/cholmod_solver.cpp
   src/solvers/amg_solver.cpp
   src/solvers/solver_rule.cpp
-  src/parallel.cpp
   src/solvers/free_system.cpp
   src/solvers/steady.cpp
   src/solvers/time_series.cpp
   src/solvers/transient.cpp
   src/solvers/explicit.cpp
-  src/keff.cpp
-  src/scene_bed.cpp
-  src/renumber.cpp
-  src/io/lammps_dump.cpp
-  src/dem/contact_law.cpp
-  src/dem/neighbour_list.cpp
-  src/dem/settle.cpp
-  src/dem/generators.cpp
   src/scene.cpp
+  src/scene_bed.cpp
   src/run.cpp
   src/sweep.cpp
-  src/io/sweep_output.cpp
-  src/io/transient_output.cpp
-  src/io/results.cpp
-  src/io/plot.cpp
-  src/figures.cpp
-  src/atomic_file.cpp
+  src/output/results.cpp
+  src/output/plot.cpp
+  src/output/sweep_output.cpp
+  src/output/transient_output.cpp
   "${TPDNET_EMBEDDED_CPP}")
 target_include_directories(tpdnet_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
                                       PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
@@ -123,10 +124,17 @@ target_link_libraries(tpdnet_lib
           SUNDIALS::sunlinsolklu_shared SUNDIALS::sunlinsolspgmr_shared)
 set_target_properties(tpdnet_lib PROPERTIES OUTPUT_NAME tpdnet)
 
+# Applications on the library, next to the CLI: the paper's figures and the validation against
+# measured beds.
+add_library(tpdnet_apps src/apps/measurements.cpp src/apps/validate.cpp src/apps/figures.cpp)
+target_include_directories(tpdnet_apps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_compile_options(tpdnet_apps PRIVATE ${TPDNET_WARNINGS})
+target_link_libraries(tpdnet_apps PUBLIC tpdnet_lib)
+
 add_executable(tpdnet src/cli/main.cpp src/cli/commands.cpp)
 target_compile_options(tpdnet PRIVATE ${TPDNET_WARNINGS})
 target_include_directories(tpdnet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(tpdnet PRIVATE tpdnet_lib CLI11::CLI11)
+target_link_libraries(tpdnet PRIVATE tpdnet_apps CLI11::CLI11)
 
 if(TPDNET_BUILD_TESTS)
   enable_testing()

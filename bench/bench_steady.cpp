@@ -4,6 +4,7 @@
 //   ./build/bench/bench_steady [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include "tpdnet/bed_network.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/sweep.hpp"
 

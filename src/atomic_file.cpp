@@ -1,5 +1,5 @@
 // Temporary-file-and-rename output, for one file and for a command's set of outputs.
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 
 #include <fstream>
 #include <system_error>

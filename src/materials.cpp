@@ -5,7 +5,7 @@
 
 #include "material_tables.hpp"
 #include "toml_access.hpp"
-#include "tpdnet/embedded_data.hpp"
+#include "embedded_data.hpp"
 
 namespace tpdnet {
 

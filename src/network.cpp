@@ -1,104 +1,12 @@
-// Network assembly and pruning (union-find over conducting contacts).
+// The network's counts and its boundary heat flows.
 #include "tpdnet/network.hpp"
 
 #include <algorithm>
-#include <numbers>
-#include <numeric>
-
-#include "tpdnet/error.hpp"
 
 namespace tpdnet {
 
-namespace {
-
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t x) {
-    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-  void join(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
-
-}  // namespace
-
 std::size_t Network::free_count() const {
   return static_cast<std::size_t>(std::count(role.begin(), role.end(), NodeRole::free));
-}
-
-Network build_network(const Packing& packing, const std::vector<const Solid*>& solids,
-                      const std::vector<Contact>& contacts, const ContactConductances& conductances,
-                      const BoundaryAssignment& boundary, double hot_K, double cold_K) {
-  const std::size_t n = packing.size();
-  Network net;
-  net.hot_K = hot_K;
-  net.cold_K = cold_K;
-
-  DisjointSets sets(n);
-  std::vector<int> degree(n, 0);
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    if (!(conductances.per_contact[k].total_W_per_K() > 0.0)) {
-      ++net.pruned.zero_contacts;
-      continue;
-    }
-    sets.join(static_cast<std::size_t>(contacts[k].i), static_cast<std::size_t>(contacts[k].j));
-    ++degree[static_cast<std::size_t>(contacts[k].i)];
-    ++degree[static_cast<std::size_t>(contacts[k].j)];
-  }
-
-  // A component is kept when it holds a Dirichlet node; the run needs one that holds both kinds.
-  std::vector<unsigned char> has_hot(n, 0), has_cold(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t root = sets.find(i);
-    has_hot[root] |= boundary.role[i] == NodeRole::hot;
-    has_cold[root] |= boundary.role[i] == NodeRole::cold;
-  }
-  bool connected = false;
-  std::vector<int> node_of(n, -1);
-  std::vector<unsigned char> counted_cluster(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t root = sets.find(i);
-    connected = connected || (has_hot[root] && has_cold[root]);
-    if (has_hot[root] || has_cold[root]) {
-      node_of[i] = static_cast<int>(net.particle.size());
-      net.particle.push_back(static_cast<int>(i));
-      net.role.push_back(boundary.role[i]);
-      const Particle& p = packing.particles[i];
-      const Solid& s = *solids[static_cast<std::size_t>(p.material)];
-      const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius_m * p.radius_m * p.radius_m;
-      net.capacity_J_per_K.push_back(s.density_kg_per_m3 * s.heat_capacity_J_per_kgK * volume);
-    } else {
-      ++net.pruned.particles;
-      if (degree[i] == 0) {
-        ++net.pruned.rattlers;
-      } else if (!counted_cluster[root]) {
-        counted_cluster[root] = 1;
-        ++net.pruned.clusters;
-      }
-    }
-  }
-  if (!connected)
-    throw Error("network", "the hot and cold sets are not connected by any chain of conducting contacts (" +
-                               std::to_string(boundary.hot_count) + " hot, " + std::to_string(boundary.cold_count) +
-                               " cold particles, " + std::to_string(contacts.size()) + " contacts)");
-
-  for (std::size_t k = 0; k < contacts.size(); ++k) {
-    const EdgeConductance& H = conductances.per_contact[k];
-    if (!(H.total_W_per_K() > 0.0)) continue;
-    const int a = node_of[static_cast<std::size_t>(contacts[k].i)];
-    const int b = node_of[static_cast<std::size_t>(contacts[k].j)];
-    if (a < 0) continue;  // pruned component (both ends are in it)
-    net.edges.push_back({a, b, H, static_cast<int>(k)});
-  }
-  return net;
 }
 
 BoundaryHeatFlows boundary_heat_flows(const Network& network, const std::vector<double>& rise_K) {

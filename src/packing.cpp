@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "csv.hpp"
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {

@@ -1,5 +1,5 @@
 // MPI start-up and shutdown behind a function-local guard (the one process-wide resource MPI imposes).
-#include "tpdnet/parallel.hpp"
+#include "parallel.hpp"
 
 #include <cstdlib>
 #include <initializer_list>

@@ -1,5 +1,5 @@
 // Morton-order renumbering of particles.
-#include "tpdnet/renumber.hpp"
+#include "renumber.hpp"
 
 #include <algorithm>
 #include <cstdint>

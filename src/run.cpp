@@ -1,6 +1,8 @@
 // The steady k_eff pipeline for one scene, and its re-use across the points of a sweep.
 #include "tpdnet/run.hpp"
 
+#include "tpdnet/bed_network.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,9 +13,9 @@
 #include "tpdnet/correlations.hpp"
 #include "tpdnet/physics/liquid_models.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/renumber.hpp"
-#include "tpdnet/scene_bed.hpp"
-#include "tpdnet/solvers/solver_rule.hpp"
+#include "renumber.hpp"
+#include "scene_bed.hpp"
+#include "solvers/solver_rule.hpp"
 
 namespace tpdnet {
 
@@ -37,19 +39,14 @@ std::string fmt(const char* format, double x) { return detail::format_number(x, 
 // A steady solution whose hot and cold heat flows disagree by more than this is a solver failure.
 constexpr double max_energy_balance = 1e-6;
 
-// Runs `f`; an input error that does not name the scene's file gets it in front, so every message
-// says where the problem is.
+// Runs `f`; an input error comes back in the scene's terms (error_in_scene), so every message says
+// where the problem is.
 template <class F>
 auto in_scene(const Scene& scene, F&& f) -> decltype(f()) {
   try {
     return f();
   } catch (const Error& e) {
-    const std::string what = e.what();
-    auto starts_with = [&](const std::string& prefix) { return !prefix.empty() && what.rfind(prefix, 0) == 0; };
-    if (starts_with(scene.source) || starts_with(scene.packing.path.string()) ||
-        (scene.packing.contacts_path && starts_with(scene.packing.contacts_path->string())))
-      throw;
-    throw Error(scene.source, what);
+    throw error_in_scene(scene, e);
   }
 }
 
@@ -346,7 +343,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.times.network_s = clock.lap();
 
   if (!problem_ || !same_topology(out.network, problem_edges_)) {
-    choice_ = choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_);
+    choice_ = in_scene(scene, [&] { return choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_); });
     IterativeOptions iterative;
     iterative.tolerance = scene.solve.amg_tolerance;
     iterative.max_iterations = scene.solve.amg_max_iterations;
@@ -430,13 +427,13 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
     o.max_steps = scene.solve.max_steps;
     o.linear_solver = transient_linear_solver_from_string(scene.solve.linear_solver);
     o.two_dimensional = dimension_ == 2;
-    rep.series = integrate_cvode(out.network, span, o);
+    rep.series = in_scene(scene, [&] { return integrate_cvode(out.network, span, o); });
   } else {
     ExplicitOptions o;
     o.form = explicit_form_from_string(scene.solve.explicit_form);
     o.dt_s = scene.solve.dt_s;
     o.max_steps = scene.solve.max_steps;
-    rep.series = integrate_explicit(out.network, span, o, rep.explicit_report);
+    rep.series = in_scene(scene, [&] { return integrate_explicit(out.network, span, o, rep.explicit_report); });
   }
   // t99: the first recorded time the cold set takes in 99% of the steady heat flow (linear in between).
   const auto& h = rep.series.history;

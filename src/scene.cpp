@@ -11,7 +11,7 @@
 
 #include "material_tables.hpp"
 #include "toml_access.hpp"
-#include "tpdnet/embedded_data.hpp"
+#include "embedded_data.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -207,6 +207,21 @@ MaterialLibrary with_scene_materials(const MaterialLibrary& library, const Scene
   }
   out.add(s);
   return out;
+}
+
+Error error_in_scene(const Scene& scene, const Error& error) {
+  const std::string what = error.what();
+  auto starts_with = [&](const std::string& prefix) { return !prefix.empty() && what.rfind(prefix, 0) == 0; };
+  if (starts_with(scene.source) || starts_with(scene.packing.path.string()) ||
+      (scene.packing.contacts_path && starts_with(scene.packing.contacts_path->string())))
+    return error;
+  // The subjects of the lower layers and the scene sections their options are read from.
+  static constexpr std::pair<std::string_view, std::string_view> sections[] = {
+      {"DEM bed: ", "[packing] "},        {"DEM settling: ", "[dem] "},  {"explicit update: ", "[solve] "},
+      {"implicit integration: ", "[solve] "}, {"steady solver: ", "[solve] "}};
+  for (const auto& [subject, section] : sections)
+    if (what.rfind(subject, 0) == 0) return Error(scene.source, std::string(section) + what.substr(subject.size()));
+  return Error(scene.source, what);
 }
 
 std::string to_string(PackingSource source) {

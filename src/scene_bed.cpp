@@ -1,13 +1,13 @@
 // Where a scene's packing and contact forces come from: lattice, CSV, LIGGGHTS dump, embedded file, DEM.
-#include "tpdnet/scene_bed.hpp"
+#include "scene_bed.hpp"
 
 #include <cmath>
 #include <cstring>
 
 #include "format.hpp"
-#include "tpdnet/embedded_data.hpp"
+#include "embedded_data.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/lammps_dump.hpp"
+#include "tpdnet/input/lammps_dump.hpp"
 
 namespace tpdnet {
 
@@ -28,6 +28,15 @@ std::string embedded_text(const std::filesystem::path& path) {
 
 namespace {
 
+// The scene's DEM bed settled with `solid`; the DEM's errors in the scene's terms.
+dem::GeneratedBed generate_in_scene(const Scene& scene, const Solid& solid, const dem::SettleProgressFn& progress) {
+  try {
+    return dem::generate_bed(scene.packing.bed, solid, scene.packing.dem, progress);
+  } catch (const Error& e) {
+    throw error_in_scene(scene, e);
+  }
+}
+
 // The settled bed whose core porosity is within the tolerance of [dem] target_porosity, found by bisection on
 // the settling's friction coefficient in [0, 1]: friction holds a bed looser (frictionless spheres under a
 // load pack densest). Each trial is a full settle of the same initial placement.
@@ -45,7 +54,7 @@ dem::GeneratedBed settle_to_porosity(const Scene& scene, Solid solid, const dem:
       bed = it->second;
     } else {
       solid.friction_coefficient = friction;
-      bed = dem::generate_bed(scene.packing.bed, solid, settings, progress);
+      bed = generate_in_scene(scene, solid, progress);
       ++settles;
       if (trials) (*trials)[friction] = bed;
     }
@@ -101,7 +110,7 @@ dem::GeneratedBed settle_scene_bed(const Scene& scene, const MaterialLibrary& ma
   const dem::DemSettings& settings = scene.packing.dem;
   dem::GeneratedBed bed = settings.target_porosity
                               ? settle_to_porosity(scene, library.solid(scene.material), progress, trials)
-                              : dem::generate_bed(scene.packing.bed, library.solid(scene.material), settings, progress);
+                              : generate_in_scene(scene, library.solid(scene.material), progress);
   const dem::SettleReport& r = bed.summary.settle;
   if (!r.converged)
     throw Error(scene.source + ": [dem]",

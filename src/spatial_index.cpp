@@ -123,7 +123,7 @@ void CellGrid::build_hash_table() {
 }
 
 void CellGrid::insert(const Point3& p) {
-  if (!order_.empty()) throw Error("spatial index", "insert() into a grid built from points");
+  if (!order_.empty()) throw InternalError("spatial index", "insert() into a grid built from points");
   for (int d = 0; d < 3; ++d)
     if (!std::isfinite(p[d]) || !(std::abs(p[d] - origin_m_[d]) / width_m_[d] < max_cells_per_axis))
       throw Error("spatial index", "an inserted point lies beyond 2^40 cells of the origin");

@@ -30,7 +30,7 @@ set(TPDNET_TESTS
   test_validate)
 foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
-  target_link_libraries(${t} PRIVATE tpdnet_lib GTest::gtest_main Eigen3::Eigen)
+  target_link_libraries(${t} PRIVATE tpdnet_apps GTest::gtest_main Eigen3::Eigen)  # the apps bring src/: tests see private headers
   target_include_directories(${t} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_options(${t} PRIVATE ${TPDNET_WARNINGS})
   target_compile_definitions(${t} PRIVATE
@@ -42,18 +42,17 @@ foreach(t ${TPDNET_TESTS})
 endforeach()
 add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
-target_include_directories(test_figures PRIVATE "${PROJECT_SOURCE_DIR}/src")  # csv.hpp
-target_include_directories(test_dem PRIVATE "${PROJECT_SOURCE_DIR}/src")  # dem/team_size.hpp
 add_dependencies(test_robustness tpdnet)
 
 # A short seeded fuzzing run of the CLI (scripts/fuzz.py; about 200 mutated scenes, packings and dumps):
 # fails on a signal, an internal error, a time-out, a leftover file or a non-finite number.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
+  # Includes run down the layers of README's Layout only.
+  add_test(NAME Layers.IncludesRunDownOnly COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py" "${PROJECT_SOURCE_DIR}")
   add_test(NAME Fuzz.ShortSeededRun
            COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/scripts/fuzz.py" --tpdnet "$<TARGET_FILE:tpdnet>"
                    --cases 200 --seed 1 --timeout 60)
 else()
   message(WARNING "python3 not found: the fuzzing test is skipped (scripts/install-deps.sh installs python3)")
 endif()
-target_include_directories(test_validate PRIVATE "${PROJECT_SOURCE_DIR}/src")  # csv.hpp

@@ -4,8 +4,8 @@
 
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/results.hpp"
-#include "tpdnet/solvers/solver_rule.hpp"
+#include "tpdnet/output/results.hpp"
+#include "solvers/solver_rule.hpp"
 #include "tpdnet/solvers/steady.hpp"
 
 using namespace tpdnet;

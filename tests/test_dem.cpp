@@ -12,7 +12,7 @@
 #include "tpdnet/materials.hpp"
 #include "tpdnet/scene.hpp"
 #include "tpdnet/run.hpp"
-#include "tpdnet/scene_bed.hpp"
+#include "scene_bed.hpp"
 #include "test_support.hpp"
 
 using namespace tpdnet;

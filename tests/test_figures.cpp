@@ -7,7 +7,7 @@
 
 #include "csv.hpp"
 #include "test_support.hpp"
-#include "tpdnet/figures.hpp"
+#include "apps/figures.hpp"
 
 using namespace tpdnet;
 

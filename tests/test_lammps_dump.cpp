@@ -3,7 +3,7 @@
 
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/lammps_dump.hpp"
+#include "tpdnet/input/lammps_dump.hpp"
 
 using namespace tpdnet;
 

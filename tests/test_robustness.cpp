@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "tpdnet/contacts.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/sweep.hpp"

@@ -109,6 +109,22 @@ TEST(Scene, BadInputNamesFileLineAndKey) {
   }
 }
 
+TEST(Scene, LowerLayerErrorsComeBackInTheScenesTerms) {
+  Scene scene = default_scene();
+  scene.source = "bed.toml";
+  auto said = [&](const Error& e) { return std::string(error_in_scene(scene, e).what()); };
+  EXPECT_EQ(said(Error("DEM bed", "initial_fraction: random placement works up to 0.33, got 0.5")),
+            "bed.toml: [packing] initial_fraction: random placement works up to 0.33, got 0.5");
+  EXPECT_EQ(said(Error("DEM settling", "restitution: must lie in [0.05, 1], got 2")),
+            "bed.toml: [dem] restitution: must lie in [0.05, 1], got 2");
+  EXPECT_EQ(said(Error("explicit update", "dt_s = 10 s exceeds the stability bound 1 s")),
+            "bed.toml: [solve] dt_s = 10 s exceeds the stability bound 1 s");
+  EXPECT_EQ(said(Error("steady solver", "solver \"mumps\": unknown")), "bed.toml: [solve] solver \"mumps\": unknown");
+  // Anything else gets the file in front; a message that names the file already stays as it is.
+  EXPECT_EQ(said(Error("contact 3", "radius too large")), "bed.toml: contact 3: radius too large");
+  EXPECT_EQ(said(Error("bed.toml:4", "bad")), "bed.toml:4: bad");
+}
+
 TEST(Scene, FilePacking) {
   TempDir dir;
   const auto path = dir.write("s.toml", "[packing]\nsource = \"file\"\npath = \"nope.csv\"\n[boundary]\n");

@@ -41,8 +41,9 @@ PairSet grid_pairs(const std::vector<Point3>& p, double cut, const PeriodicBox& 
   CellGrid(p, cut, box).for_each_candidate_pair([&](int i, int j) {
     EXPECT_LT(i, j);
     ++candidates;
-    if (distance(box, p[static_cast<std::size_t>(i)], p[static_cast<std::size_t>(j)]) < cut)
+    if (distance(box, p[static_cast<std::size_t>(i)], p[static_cast<std::size_t>(j)]) < cut) {
       EXPECT_TRUE(out.insert({i, j}).second) << "pair (" << i << ", " << j << ") emitted twice";
+    }
   });
   return out;
 }
@@ -99,7 +100,9 @@ TEST(SpatialIndex, InsertedPointsAreFoundByNeighbourhoodQueries) {
   for (const auto& x : q) {
     std::set<int> found, found_built, brute;
     grid.for_each_candidate_near(x, [&](int j) {
-      if (distance({}, x, p[static_cast<std::size_t>(j)]) < 3e-3) EXPECT_TRUE(found.insert(j).second);
+      if (distance({}, x, p[static_cast<std::size_t>(j)]) < 3e-3) {
+        EXPECT_TRUE(found.insert(j).second);
+      }
     });
     built.for_each_candidate_near(x, [&](int j) {
       if (distance({}, x, p[static_cast<std::size_t>(j)]) < 3e-3) found_built.insert(j);

@@ -5,7 +5,7 @@
 
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/sweep_output.hpp"
+#include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/sweep.hpp"
 
 namespace tpdnet::test {

@@ -8,7 +8,7 @@
 
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/transient_output.hpp"
+#include "tpdnet/output/transient_output.hpp"
 
 namespace tpdnet::test {
 namespace {

@@ -11,7 +11,7 @@
 #include "tpdnet/correlations.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/porosity.hpp"
-#include "tpdnet/validate.hpp"
+#include "apps/validate.hpp"
 
 namespace tpdnet::test {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/measurements.hpp"
+#include "apps/measurements.hpp"
 #include "tpdnet/materials.hpp"
 
 namespace tpdnet::test {

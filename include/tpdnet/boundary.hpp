@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tpdnet/network.hpp"
 #include "tpdnet/packing.hpp"
 
 namespace tpdnet {
@@ -17,8 +18,6 @@ enum class BoundaryKind {
 BoundaryKind boundary_kind_from_string(std::string_view name);
 std::string to_string(BoundaryKind kind);
 int axis_from_string(std::string_view name);  // "x" | "y" | "z" -> 0, 1, 2
-
-enum class NodeRole : std::uint8_t { free, hot, cold };
 
 struct BoundarySpec {
   BoundaryKind kind = BoundaryKind::slab;

@@ -8,19 +8,12 @@
 
 #include "tpdnet/contacts.hpp"
 #include "tpdnet/materials.hpp"
+#include "tpdnet/network.hpp"
 #include "tpdnet/packing.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/physics/hertz.hpp"
 
 namespace tpdnet {
-
-// The parts of one contact's conductance, in W/K.
-struct EdgeConductance {
-  double contact_W_per_K = 0.0;
-  double gas_W_per_K = 0.0;
-  double liquid_W_per_K = 0.0;
-  double total_W_per_K() const { return contact_W_per_K + gas_W_per_K + liquid_W_per_K; }
-};
 
 struct ConductanceOptions {
   const ConductionModel* model = nullptr;                 // the scene's [conduction] model (required)

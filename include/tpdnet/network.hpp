@@ -1,17 +1,23 @@
-// The conductance graph that every solver uses: nodes are particles (capacity rho c V, a role: free,
-// hot or cold), edges are contacts with H_t and its parts. Built with pruning of unreachable parts.
+// The conductance graph that every solver uses, as numbers: nodes are particles (capacity rho c V, a
+// role: free, hot or cold), edges carry H_t and its parts; and the heat flows through its hot and cold
+// sets. Built from a bed by bed_network.hpp; knows no physics.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
-#include "tpdnet/boundary.hpp"
-#include "tpdnet/conductance.hpp"
-#include "tpdnet/contacts.hpp"
-#include "tpdnet/materials.hpp"
-#include "tpdnet/packing.hpp"
-
 namespace tpdnet {
+
+enum class NodeRole : std::uint8_t { free, hot, cold };
+
+// The parts of one contact's conductance, in W/K.
+struct EdgeConductance {
+  double contact_W_per_K = 0.0;
+  double gas_W_per_K = 0.0;
+  double liquid_W_per_K = 0.0;
+  double total_W_per_K() const { return contact_W_per_K + gas_W_per_K + liquid_W_per_K; }
+};
 
 struct NetworkEdge {
   int i = 0;  // node indices
@@ -50,11 +56,5 @@ struct BoundaryHeatFlows {
   double liquid_W = 0.0;
 };
 BoundaryHeatFlows boundary_heat_flows(const Network& network, const std::vector<double>& rise_K);
-
-// Builds the network, dropping zero-conductance contacts and pruning every connected component that
-// holds no hot or cold node. Throws tpdnet::Error when no component joins the hot and the cold set.
-Network build_network(const Packing& packing, const std::vector<const Solid*>& solids,
-                      const std::vector<Contact>& contacts, const ContactConductances& conductances,
-                      const BoundaryAssignment& boundary, double hot_K, double cold_K);
 
 }  // namespace tpdnet

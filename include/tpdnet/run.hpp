@@ -18,7 +18,7 @@
 #include "tpdnet/porosity.hpp"
 #include "tpdnet/scene.hpp"
 #include "tpdnet/solvers/explicit.hpp"
-#include "tpdnet/solvers/solver_rule.hpp"
+#include "solvers/solver_rule.hpp"
 #include "tpdnet/solvers/steady.hpp"
 #include "tpdnet/solvers/transient.hpp"
 

@@ -10,8 +10,9 @@
 #include <vector>
 
 #include "tpdnet/boundary.hpp"
+#include "tpdnet/error.hpp"
 #include "tpdnet/dem/generators.hpp"
-#include "tpdnet/io/lammps_dump.hpp"
+#include "tpdnet/input/lammps_dump.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/physics/gas_models.hpp"
 #include "tpdnet/physics/hertz.hpp"
@@ -132,6 +133,12 @@ std::string_view default_scene_text();
 // `library` with the scene's own materials added and its [solid] overrides applied to [solid] material
 // (each override's source reads "scene [solid] KEY"). Throws naming [solid] material when it is unknown.
 MaterialLibrary with_scene_materials(const MaterialLibrary& library, const Scene& scene);
+
+// An error of a layer below the scene, in the scene's terms. The DEM and the solvers name the option
+// they refuse by its field under a subject ("DEM bed: initial_fraction: ..."); the scene layer knows
+// which section each subject's options come from and names the file and the key instead ("bed.toml:
+// [packing] initial_fraction: ..."). Messages that name no scene file get the scene's in front.
+Error error_in_scene(const Scene& scene, const Error& error);
 
 std::string to_string(PackingSource source);
 std::string to_string(PackingFormat format);

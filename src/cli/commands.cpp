@@ -13,20 +13,20 @@
 #include <unistd.h>
 
 #include "format.hpp"
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "tpdnet/contacts.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/figures.hpp"
-#include "tpdnet/io/results.hpp"
-#include "tpdnet/io/sweep_output.hpp"
-#include "tpdnet/io/transient_output.hpp"
+#include "apps/figures.hpp"
+#include "tpdnet/output/results.hpp"
+#include "tpdnet/output/sweep_output.hpp"
+#include "tpdnet/output/transient_output.hpp"
 #include "tpdnet/materials.hpp"
-#include "tpdnet/parallel.hpp"
+#include "parallel.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
-#include "tpdnet/validate.hpp"
+#include "apps/validate.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
-#include "tpdnet/scene_bed.hpp"
+#include "scene_bed.hpp"
 #include "tpdnet/sweep.hpp"
 
 namespace tpdnet::cli {

@@ -13,7 +13,7 @@
 
 #include "cli/commands.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/parallel.hpp"
+#include "parallel.hpp"
 
 int main(int argc, char** argv) {
   using namespace tpdnet::cli;

@@ -45,7 +45,7 @@ double restitution_for_damping(double damping_coefficient) {
 
 double damping_for_restitution(double restitution) {
   if (!(restitution >= 0.05 && restitution <= 1.0))
-    throw Error("[dem] restitution", "must lie in [0.05, 1], got " + detail::format_number(restitution, "%g"));
+    throw Error("DEM settling", "restitution: must lie in [0.05, 1], got " + detail::format_number(restitution, "%g"));
   if (restitution == 1.0) return 0.0;
   double lo = 0.0, hi = 1.0;
   while (restitution_for_damping(hi) > restitution) hi *= 2.0;
@@ -58,7 +58,7 @@ double damping_for_restitution(double restitution) {
 
 DemContactLaw make_contact_law(const Solid& solid, double restitution, double modulus_scale) {
   if (!(modulus_scale > 0.0 && modulus_scale <= 1.0))
-    throw Error("[dem] modulus_scale", "must lie in (0, 1], got " + detail::format_number(modulus_scale, "%g"));
+    throw Error("DEM settling", "modulus_scale: must lie in (0, 1], got " + detail::format_number(modulus_scale, "%g"));
   const double E = solid.youngs_modulus_Pa * modulus_scale, nu = solid.poisson_ratio;
   DemContactLaw law;
   law.effective_modulus_Pa = hertz::effective_modulus_Pa(E, nu, E, nu);  // like spheres

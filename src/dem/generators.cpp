@@ -33,9 +33,9 @@ struct Setup {
 };
 
 Setup setup_bed2d(const BedSpec& s, std::mt19937_64& rng) {
-  if (s.per_row < 2 || s.rows < 2) throw Error("[packing] per_row, rows", "bed2d needs at least 2 x 2 spheres");
+  if (s.per_row < 2 || s.rows < 2) throw Error("DEM bed", "per_row, rows: bed2d needs at least 2 x 2 spheres");
   if (!(s.removal_fraction >= 0.0 && s.removal_fraction < 0.5))
-    throw Error("[packing] removal_fraction", "must lie in [0, 0.5), got " + detail::format_number(s.removal_fraction, "%g"));
+    throw Error("DEM bed", "removal_fraction: must lie in [0, 0.5), got " + detail::format_number(s.removal_fraction, "%g"));
   const double r = s.radius_m, gap = 0.005, spacing = 2.0 * r * (1.0 + gap), jitter = 0.002 * r;
   std::vector<Vec3> sites;
   for (int row = 0; row < s.rows; ++row)
@@ -90,10 +90,10 @@ Setup setup_bed2d(const BedSpec& s, std::mt19937_64& rng) {
 
 Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
   const double r = s.radius_m, R = s.cylinder_radius_m;
-  if (s.particles < 10) throw Error("[packing] particles", "coaxial3d needs at least 10 particles");
-  if (!(R > 3.0 * r)) throw Error("[packing] cylinder_radius_m", "must exceed three particle radii");
+  if (s.particles < 10) throw Error("DEM bed", "particles: coaxial3d needs at least 10 particles");
+  if (!(R > 3.0 * r)) throw Error("DEM bed", "cylinder_radius_m: must exceed three particle radii");
   if (!(s.initial_fraction > 0.0 && s.initial_fraction <= 0.33))
-    throw Error("[packing] initial_fraction", "random placement works up to 0.33, got " + detail::format_number(s.initial_fraction, "%g"));
+    throw Error("DEM bed", "initial_fraction: random placement works up to 0.33, got " + detail::format_number(s.initial_fraction, "%g"));
   const double v_sphere = 4.0 / 3.0 * pi * r * r * r;
   const double length = s.particles * v_sphere / (s.initial_fraction * pi * R * R);
   // Random sequential placement without overlaps, checked on the spatial index (cells 2r wide).
@@ -104,7 +104,7 @@ Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
   long long attempts = 0;
   while (static_cast<int>(pos.size()) < s.particles) {
     if (++attempts > max_attempts)
-      throw Error("[packing] initial_fraction", "random placement could not fit the particles; lower initial_fraction");
+      throw Error("DEM bed", "initial_fraction: random placement could not fit the particles; lower initial_fraction");
     const double rho = (R - r) * std::sqrt(unit(rng)), theta = 2.0 * pi * unit(rng);
     const Vec3 p{rho * std::cos(theta), rho * std::sin(theta), r + (length - 2.0 * r) * unit(rng)};
     bool free = true;
@@ -149,13 +149,13 @@ std::string to_string(Generator g) { return g == Generator::bed2d ? "bed2d" : "c
 GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSettings& settings,
                           const SettleProgressFn& progress) {
   if (!(spec.radius_m > 0.0 && std::isfinite(spec.radius_m)))
-    throw Error("[packing] radius_m", "must be a positive finite number");
-  if (!(spec.load_N > 0.0 && std::isfinite(spec.load_N))) throw Error("[packing] load_kg", "must be positive");
+    throw Error("DEM bed", "radius_m: must be a positive finite number");
+  if (!(spec.load_N > 0.0 && std::isfinite(spec.load_N))) throw Error("DEM bed", "load_N: must be positive");
   std::mt19937_64 rng(spec.seed);
   Setup setup = spec.generator == Generator::bed2d ? setup_bed2d(spec, rng) : setup_coaxial3d(spec, rng);
   setup.system.gravity_m_per_s2 = settings.gravity_m_per_s2;
   if (setup.system.planar && settings.gravity_m_per_s2[2] != 0.0)
-    throw Error("[dem] gravity_m_per_s2", "the 2-D bed moves in the x-y plane: gravity must have no z component");
+    throw Error("DEM settling", "gravity_m_per_s2: the 2-D bed moves in the x-y plane: gravity must have no z component");
   const double r = spec.radius_m;
   const double mass = solid.density_kg_per_m3 * 4.0 / 3.0 * pi * r * r * r;
 
@@ -166,7 +166,7 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
   double scale = settings.modulus_scale;
   if (scale <= 0.0) {
     if (!(settings.target_overlap_ratio > 0.0 && settings.target_overlap_ratio < 0.05))
-      throw Error("[dem] target_overlap_ratio", "must lie in (0, 0.05)");
+      throw Error("DEM settling", "target_overlap_ratio: must lie in (0, 0.05)");
     // Hertz's force is proportional to E*: the E* that gives the reference force at the target overlap.
     const double E_star = setup.reference_force_N / hertz::force_from_overlap_N(target, 0.5 * r, 1.0);
     scale = std::min(1.0, E_star / real_E_star);

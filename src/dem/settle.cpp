@@ -43,7 +43,7 @@ class Integrator {
     x_ = system.position_m;
     v_.assign(n_, {0.0, 0.0, 0.0});
     if (!system.velocity_m_per_s.empty()) {
-      if (system.velocity_m_per_s.size() != n_) throw Error("DEM", "initial velocities and positions differ in number");
+      if (system.velocity_m_per_s.size() != n_) throw InternalError("DEM", "initial velocities and positions differ in number");
       v_ = system.velocity_m_per_s;
     }
     w_.assign(n_, {0.0, 0.0, 0.0});
@@ -335,7 +335,7 @@ class Integrator {
 SettledState settle(const DemSystem& system, const DemContactLaw& law, const DemParameters& parameters,
                     const SettleProgressFn& progress) {
   if (system.radius_m.size() != system.position_m.size())
-    throw Error("DEM", "positions and radii differ in number");
+    throw InternalError("DEM", "positions and radii differ in number");
   if (parameters.stop.check_interval < 1) throw Error("DEM", "check_interval must be at least 1");
   Integrator integrator(system, law, parameters);
   return integrator.run(progress);

@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "format.hpp"
-#include "tpdnet/parallel.hpp"
+#include "parallel.hpp"
 
 namespace tpdnet {
 

@@ -10,7 +10,8 @@
 
 #include "tpdnet/error.hpp"
 #include "solvers/time_series.hpp"
-#include "tpdnet/solvers/free_system.hpp"
+#include "solvers/free_system.hpp"
+#include "solvers/stable_step.hpp"
 
 namespace tpdnet {
 

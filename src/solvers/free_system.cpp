@@ -1,5 +1,5 @@
 // Free-node assembly of the network.
-#include "tpdnet/solvers/free_system.hpp"
+#include "solvers/free_system.hpp"
 
 #include <algorithm>
 
@@ -126,7 +126,7 @@ FreeSystem::FreeSystem(const Network& network, FreeOrdering ordering) {
 
 void FreeSystem::fill(const Network& network) {
   if (network.edges.size() != edge_count_ || network.node_count() != free_index_.size())
-    throw Error("free system", "network topology differs from the one the problem was built for");
+    throw InternalError("free system", "network topology differs from the one the problem was built for");
   std::fill(matrix_.values.begin(), matrix_.values.end(), 0.0);
   rhs_.assign(free_nodes_.size(), 0.0);
   capacity_.resize(free_nodes_.size());

@@ -1,5 +1,5 @@
 // The steady solver rule.
-#include "tpdnet/solvers/solver_rule.hpp"
+#include "solvers/solver_rule.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -14,7 +14,7 @@ SolverChoice choose_steady_solver(std::string_view requested, int dimension, std
   if (requested == "cholmod" || requested == "amg")
     return {std::string(requested), "requested by [solve] solver"};
   if (requested != "auto")
-    throw Error("[solve] solver \"" + std::string(requested) + "\"", "unknown solver (known: auto, cholmod, amg)");
+    throw Error("steady solver", "solver \"" + std::string(requested) + "\": unknown (known: auto, cholmod, amg)");
   if (dimension == 2) {
     if (free_nodes <= rule.cholmod_max_2d)
       return {"cholmod", "2-D bed of " + n + " free nodes: Cholesky fill stays small, the direct solve is exact"};

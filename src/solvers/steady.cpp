@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "solvers/free_system.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -23,16 +24,16 @@ double norm2(const std::vector<double>& v) {
 
 SteadyProblem::SteadyProblem(const Network& network, std::string_view solver_name, FactorReuse reuse,
                              const IterativeOptions& iterative, FreeOrdering ordering)
-    : system_(network, ordering), solver_(make_sparse_spd_solver(solver_name, iterative)), reuse_(reuse) {
+    : system_(std::make_unique<FreeSystem>(network, ordering)), solver_(make_sparse_spd_solver(solver_name, iterative)), reuse_(reuse) {
   // Re-using a factorization as a CG preconditioner is for direct solvers; AMG rebuilds its hierarchy.
   if (solver_name != "cholmod") reuse_.enabled = false;
   const auto t0 = std::chrono::steady_clock::now();
-  if (system_.size() > 0) analysis_ = solver_->analyze(system_.matrix());
+  if (system_->size() > 0) analysis_ = solver_->analyze(system_->matrix());
   analyze_s_ = seconds_since(t0);
 }
 
 int SteadyProblem::preconditioned_cg(const std::vector<double>& b, std::vector<double>& x) {
-  const SymmetricCsc& matrix_ = system_.matrix();
+  const SymmetricCsc& matrix_ = system_->matrix();
   const std::size_t n = b.size();
   std::vector<double> r(n), z, p(n), Ap;
   matrix_.multiply(x, Ap);
@@ -63,15 +64,21 @@ int SteadyProblem::preconditioned_cg(const std::vector<double>& b, std::vector<d
   return -1;
 }
 
+SteadyProblem::~SteadyProblem() = default;
+SteadyProblem::SteadyProblem(SteadyProblem&&) noexcept = default;
+SteadyProblem& SteadyProblem::operator=(SteadyProblem&&) noexcept = default;
+const SymmetricCsc& SteadyProblem::matrix() const { return system_->matrix(); }
+std::size_t SteadyProblem::free_count() const { return system_->size(); }
+
 SteadySolution SteadyProblem::solve(const Network& network) {
   SteadySolution out;
   out.solver = solver_->name();
-  system_.fill(network);
-  const std::vector<double>& rhs = system_.rhs();
-  const SymmetricCsc& matrix_ = system_.matrix();
+  system_->fill(network);
+  const std::vector<double>& rhs = system_->rhs();
+  const SymmetricCsc& matrix_ = system_->matrix();
 
   std::vector<double> theta_free;
-  if (system_.size() > 0) {
+  if (system_->size() > 0) {
     if (!analysis_.ok()) {
       out.status = analysis_.status;
       out.message = analysis_.message;
@@ -125,7 +132,7 @@ SteadySolution SteadyProblem::solve(const Network& network) {
     last_solution_ = theta_free;
   }
 
-  out.rise_K = system_.expand(network, theta_free);
+  out.rise_K = system_->expand(network, theta_free);
   return out;
 }
 

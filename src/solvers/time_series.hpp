@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "tpdnet/network.hpp"
-#include "tpdnet/solvers/free_system.hpp"
+#include "solvers/free_system.hpp"
 #include "tpdnet/solvers/transient.hpp"
 
 namespace tpdnet {

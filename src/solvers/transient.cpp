@@ -17,8 +17,8 @@
 
 #include "tpdnet/error.hpp"
 #include "solvers/time_series.hpp"
-#include "tpdnet/solvers/explicit.hpp"
-#include "tpdnet/solvers/free_system.hpp"
+#include "solvers/stable_step.hpp"
+#include "solvers/free_system.hpp"
 
 namespace tpdnet {
 

@@ -10,7 +10,6 @@
 #include <string_view>
 
 #include "tpdnet/network.hpp"
-#include "tpdnet/solvers/free_system.hpp"
 #include "tpdnet/solvers/transient.hpp"
 
 namespace tpdnet {
@@ -20,7 +19,6 @@ ExplicitForm explicit_form_from_string(std::string_view name);  // exponential |
 std::string to_string(ExplicitForm form);
 
 // The largest dt with sum_j w_ij(dt) <= 1 at every free node (infinite when no node constrains it).
-double explicit_stable_dt_s(const FreeSystem& system, ExplicitForm form);
 double explicit_stable_dt_s(const Network& network, ExplicitForm form);
 
 struct ExplicitOptions {

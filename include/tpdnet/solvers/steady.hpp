@@ -8,10 +8,23 @@
 #include <vector>
 
 #include "tpdnet/network.hpp"
-#include "tpdnet/solvers/free_system.hpp"
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 
 namespace tpdnet {
+
+// How free nodes are numbered in L_ff: in network order, or by reverse Cuthill-McKee for locality
+// (neighbours close in memory, which iterative solvers' matrix products feel; CHOLMOD reorders anyway).
+enum class FreeOrdering { natural, rcm };
+FreeOrdering free_ordering_from_string(std::string_view name);  // "natural" | "rcm"
+std::string to_string(FreeOrdering ordering);
+
+// The back end a run's steady solve takes, and why (the solver rule's answer).
+struct SolverChoice {
+  std::string solver;  // "cholmod" | "amg"
+  std::string reason;
+};
+
+class FreeSystem;  // the free-node operator (private: src/solvers/free_system.hpp)
 
 struct SteadySolution {
   SolveStatus status = SolveStatus::ok;
@@ -41,18 +54,21 @@ class SteadyProblem {
   // Builds the free-node pattern of `network` and runs the solver's symbolic analysis.
   SteadyProblem(const Network& network, std::string_view solver_name, FactorReuse reuse = {},
                 const IterativeOptions& iterative = {}, FreeOrdering ordering = FreeOrdering::natural);
+  ~SteadyProblem();
+  SteadyProblem(SteadyProblem&&) noexcept;
+  SteadyProblem& operator=(SteadyProblem&&) noexcept;
   // Solves with the edge conductances of `network`, which must have the topology given at construction.
   SteadySolution solve(const Network& network);
 
-  const SymmetricCsc& matrix() const { return system_.matrix(); }
+  const SymmetricCsc& matrix() const;
   double analyze_s() const { return analyze_s_; }
-  std::size_t free_count() const { return system_.size(); }
+  std::size_t free_count() const;
 
  private:
   // Iterations to converge from x, or -1 when CG does not reach the tolerance.
   int preconditioned_cg(const std::vector<double>& rhs, std::vector<double>& x);
 
-  FreeSystem system_;
+  std::unique_ptr<FreeSystem> system_;
   std::unique_ptr<SparseSpdSolver> solver_;
   LinearSolveSummary analysis_;
   double analyze_s_ = 0.0;

@@ -1,5 +1,5 @@
 // gnuplot rendering of LinePlot and DiscPlot.
-#include "tpdnet/io/plot.hpp"
+#include "output/plot.hpp"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <random>
 
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {

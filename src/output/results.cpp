@@ -1,5 +1,5 @@
 // JSON, text and CSV output of a run.
-#include "tpdnet/io/results.hpp"
+#include "tpdnet/output/results.hpp"
 
 #include "format.hpp"
 
@@ -9,7 +9,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 
 namespace tpdnet {
 

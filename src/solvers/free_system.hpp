@@ -1,4 +1,4 @@
-// The heat operator: the network restricted to its free nodes, in the unknowns theta = T - T_cold, as
+// Private: the heat operator: the network restricted to its free nodes, in the unknowns theta = T - T_cold, as
 // L_ff (lower CSC), the couplings to the hot and cold sets (L_fb, edge by edge) with the right-hand side
 // b = -L_fb theta_b, and the free nodes' capacities: C dtheta/dt = b - L_ff theta. The steady solve,
 // CVODE and the explicit update all use it. The pattern is built once; fill() refills values.
@@ -10,14 +10,9 @@
 
 #include "tpdnet/network.hpp"
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
+#include "tpdnet/solvers/steady.hpp"
 
 namespace tpdnet {
-
-// How free nodes are numbered in L_ff: in network order, or by reverse Cuthill-McKee for locality
-// (neighbours close in memory, which iterative solvers' matrix products feel; CHOLMOD reorders anyway).
-enum class FreeOrdering { natural, rcm };
-FreeOrdering free_ordering_from_string(std::string_view name);  // "natural" | "rcm"
-std::string to_string(FreeOrdering ordering);
 
 // One edge from a free node to a hot or cold node.
 struct BoundaryCoupling {

@@ -1,19 +1,13 @@
-// The rule that picks the steady solver back end from the bed: CHOLMOD where factorization is cheap or
+// Private: the rule that picks the steady solver back end from the bed: CHOLMOD where factorization is cheap or
 // re-used across many right-hand sides, AMG-PCG for large 3-D beds where Cholesky fill explodes.
 #pragma once
 
 #include <cstddef>
-#include <string>
 #include <string_view>
 
-#include <cstddef>
+#include "tpdnet/solvers/steady.hpp"
 
 namespace tpdnet {
-
-struct SolverChoice {
-  std::string solver;  // "cholmod" | "amg"
-  std::string reason;
-};
 
 // Thresholds of the rule (free nodes), set from the measurements in bench/bench_scaling.
 struct SolverRule {

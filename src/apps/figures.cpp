@@ -1,6 +1,6 @@
 // The figure set: scenes built around the shipped packings, sweeps and load series, CSV + PNG per
 // figure, temperature snapshots, and report.md.
-#include "tpdnet/figures.hpp"
+#include "apps/figures.hpp"
 
 #include <array>
 #include <chrono>
@@ -11,17 +11,17 @@
 #include <sstream>
 
 #include "format.hpp"
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "tpdnet/dem/generators.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/plot.hpp"
-#include "tpdnet/io/results.hpp"
-#include "tpdnet/io/sweep_output.hpp"
+#include "output/plot.hpp"
+#include "tpdnet/output/results.hpp"
+#include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
 #include "tpdnet/sweep.hpp"
-#include "tpdnet/validate.hpp"
+#include "apps/validate.hpp"
 
 namespace tpdnet {
 

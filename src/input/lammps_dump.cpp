@@ -1,5 +1,5 @@
 // LIGGGHTS/LAMMPS text dump readers (the format of LAMMPS' dump custom and dump local, text mode).
-#include "tpdnet/io/lammps_dump.hpp"
+#include "tpdnet/input/lammps_dump.hpp"
 #include "input_file.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Reading data/validation/measurements.csv.
-#include "tpdnet/io/measurements.hpp"
+#include "apps/measurements.hpp"
 
 #include <cmath>
 #include <set>

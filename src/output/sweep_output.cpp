@@ -1,12 +1,12 @@
 // Sweep CSV and PNG output.
-#include "tpdnet/io/sweep_output.hpp"
+#include "tpdnet/output/sweep_output.hpp"
 
 #include <cstdio>
 
 #include "format.hpp"
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/plot.hpp"
+#include "output/plot.hpp"
 
 namespace tpdnet {
 

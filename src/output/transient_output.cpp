@@ -1,12 +1,12 @@
 // CSV and VTK output of transient runs.
-#include "tpdnet/io/transient_output.hpp"
+#include "tpdnet/output/transient_output.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "format.hpp"
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {

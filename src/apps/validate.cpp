@@ -1,5 +1,5 @@
 // tpdnet validate: measured beds against every gas model, ZBS and Hadley.
-#include "tpdnet/validate.hpp"
+#include "apps/validate.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,17 +10,17 @@
 
 #include "csv.hpp"
 #include "format.hpp"
-#include "tpdnet/atomic_file.hpp"
+#include "atomic_file.hpp"
 #include "tpdnet/correlations.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/io/measurements.hpp"
-#include "tpdnet/io/plot.hpp"
+#include "apps/measurements.hpp"
+#include "output/plot.hpp"
 #include "tpdnet/packing.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/porosity.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
-#include "tpdnet/scene_bed.hpp"
+#include "scene_bed.hpp"
 
 namespace tpdnet {
 

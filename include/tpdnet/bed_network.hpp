@@ -1,0 +1,22 @@
+// The network of a bed: particles become nodes (capacity from their material, role from the boundary
+// sets), contacts and near pairs with their conductances become edges; unreachable parts are pruned.
+#pragma once
+
+#include <vector>
+
+#include "tpdnet/boundary.hpp"
+#include "tpdnet/conductance.hpp"
+#include "tpdnet/contacts.hpp"
+#include "tpdnet/materials.hpp"
+#include "tpdnet/network.hpp"
+#include "tpdnet/packing.hpp"
+
+namespace tpdnet {
+
+// Builds the network, dropping zero-conductance contacts and pruning every connected component that
+// holds no hot or cold node. Throws tpdnet::Error when no component joins the hot and the cold set.
+Network build_network(const Packing& packing, const std::vector<const Solid*>& solids,
+                      const std::vector<Contact>& contacts, const ContactConductances& conductances,
+                      const BoundaryAssignment& boundary, double hot_K, double cold_K);
+
+}  // namespace tpdnet
