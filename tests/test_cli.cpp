@@ -164,18 +164,7 @@ TEST(Cli, BadSweepWritesNothing) {
 
 TEST(Cli, PackWritesTheSettledBedAndItRuns) {
   TempDir dir;
-  const auto scene = dir.write("bed.toml", R"(name = "small-bed2d"
-[packing]
-source = "dem"
-generator = "bed2d"
-seed = 3
-load_kg = 1.0
-per_row = 8
-rows = 8
-[boundary]
-kind = "slab"
-axis = "y"
-)");
+  const auto scene = dir.write("bed.toml", scene_text("small_bed2d"));
   const auto out = dir.path() / "bed.csv";
   const Outcome o = run_cli("pack " + scene.string() + " -o " + out.string(), dir.path() / "err");
   ASSERT_EQ(o.exit_code, 0) << slurp(dir.path() / "err");
@@ -184,14 +173,7 @@ axis = "y"
   EXPECT_TRUE(report["dem"]["converged"].get<bool>());
   EXPECT_NEAR(report["dem"]["piston_force_N"].get<double>(), 9.80665, 0.01 * 9.80665);
   // The written bed is a packing with forces: `run` reads it without DEM and closes its energy balance.
-  const auto run_scene_file = dir.write("run.toml", R"([packing]
-source = "file"
-path = "bed.csv"
-contacts = "bed.contacts.csv"
-[boundary]
-kind = "slab"
-axis = "y"
-)");
+  const auto run_scene_file = dir.write("run.toml", scene_text("packed_bed_file"));
   const Outcome r = run_cli("run " + run_scene_file.string() + " --json -", dir.path() / "err2");
   ASSERT_EQ(r.exit_code, 0) << slurp(dir.path() / "err2");
   const auto j = nlohmann::json::parse(r.out);
@@ -222,18 +204,7 @@ TEST(Cli, PackRejectsBadDemScenes) {
     EXPECT_FALSE(std::filesystem::exists(out));
   }
   // A bed that cannot settle in the steps allowed is an input error naming [dem] and the figures reached.
-  const auto scene = dir.write("short.toml", R"([packing]
-source = "dem"
-generator = "bed2d"
-load_kg = 1.0
-per_row = 6
-rows = 6
-[dem]
-max_steps = 200
-[boundary]
-kind = "slab"
-axis = "y"
-)");
+  const auto scene = dir.write("short.toml", scene_text("short_settle"));
   const Outcome o = run_cli("pack " + scene.string() + " -o " + (dir.path() / "b.csv").string(), dir.path() / "err");
   EXPECT_EQ(o.exit_code, 1);
   EXPECT_NE(slurp(dir.path() / "err").find("did not settle within max_steps = 200"), std::string::npos)

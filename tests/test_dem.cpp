@@ -220,14 +220,7 @@ TEST(DemSettle, ForceNetworkIsInsensitiveToTheSoftening) {
     const auto& dir = tmp.path();
     write_packing_csv(bed.packing, dir / "bed.csv");
     write_contact_forces_csv(bed.contacts, dir / "bed.contacts.csv");
-    const Scene s = parse_scene(R"([packing]
-source = "file"
-path = "bed.csv"
-contacts = "bed.contacts.csv"
-[boundary]
-kind = "slab"
-axis = "y"
-)", "soft.toml", dir);
+    const Scene s = parse_scene(test::scene_text("soft_bed_file"), "soft.toml", dir);
     const RunResult run = run_scene(s, MaterialLibrary::builtin());
     ASSERT_TRUE(run.ok());
     keff.push_back(run.keff.k_eff_W_per_mK);

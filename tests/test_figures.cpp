@@ -60,6 +60,7 @@ class FigureSet : public ::testing::Test {
     FigureOptions o;
     o.out_dir = dir_->path() / "figs";
     o.data_dir = std::filesystem::path(TPDNET_SOURCE_DIR) / "data";
+    o.settle_missing = false;  // a test never writes into the source tree
     summary_ = make_figures(o, MaterialLibrary::builtin());
   }
   static void TearDownTestSuite() { delete dir_; }

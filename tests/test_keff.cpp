@@ -111,19 +111,7 @@ TEST(SeriesChain, ResistancesAdd) {
   std::string contacts = "i,j,force_N\n";
   for (int k = 0; k < 4; ++k) contacts += std::to_string(k) + "," + std::to_string(k + 1) + "," + num(forces[k]) + "\n";
   dir.write("chain_contacts.csv", contacts);
-  const std::string scene = R"(
-[packing]
-source = "file"
-path = "chain.csv"
-contacts = "chain_contacts.csv"
-[solid]
-material = "glass"
-[boundary]
-kind = "slab"
-axis = "x"
-hot_K = 400
-cold_K = 300
-)";
+  const std::string scene = scene_text("chain_glass_400K");
   const RunResult r = run_text(scene, dir.path());
   ASSERT_TRUE(r.ok());
   double resistance = 0.0;

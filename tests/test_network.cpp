@@ -19,15 +19,7 @@ std::string block_csv(const std::string& extra_rows) {
   return csv + extra_rows;
 }
 
-const char* file_scene = R"(
-[packing]
-source = "file"
-path = "bed.csv"
-contact_force_N = 1.0
-[boundary]
-kind = "slab"
-axis = "z"
-)";
+const std::string file_scene = scene_text("block_file_uniform_force");
 
 TEST(Pruning, RattlerAndFloatingClusterAreRemovedAndCounted) {
   TempDir dir;
@@ -75,14 +67,7 @@ TEST(Network, ZeroForceContactsConductNothingAndAreReported) {
   // Spheres that only touch (no overlap, no contact file, no uniform force) carry no Hertz force: the
   // bed does not conduct in vacuum, and the error says why.
   dir.write("bed.csv", block_csv(""));
-  const std::string scene = R"(
-[packing]
-source = "file"
-path = "bed.csv"
-[boundary]
-kind = "slab"
-axis = "z"
-)";
+  const std::string scene = scene_text("block_file_no_force");
   EXPECT_THROW(run_text(scene, dir.path()), Error);
 }
 

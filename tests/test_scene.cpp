@@ -8,21 +8,7 @@
 namespace tpdnet::test {
 namespace {
 
-const std::string good = R"(name = "t"
-[packing]
-source = "lattice"
-lattice = "sc"
-cells = [3, 3, 3]
-radius_m = 1e-3
-contact_force_N = 1.0
-[solid]
-material = "glass"
-[boundary]
-kind = "slab"
-axis = "x"
-hot_K = 320.0
-cold_K = 300
-)";
+const std::string good = scene_text("glass_sc3_320K");
 
 std::string error_of(const std::string& text) {
   try {

@@ -41,6 +41,14 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// A scene of tests/data/scenes/ as text (its expected values are asserted by the test that reads it).
+inline std::string scene_text(const std::string& name) {
+  const auto path = std::filesystem::path(TPDNET_SOURCE_DIR) / "tests" / "data" / "scenes" / (name + ".toml");
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("missing test scene " + path.string());
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
 inline RunResult run_text(const std::string& toml, const std::filesystem::path& base = ".") {
   return run_scene(parse_scene(toml, "test.toml", base), MaterialLibrary::builtin());
 }

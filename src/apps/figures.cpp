@@ -130,6 +130,7 @@ class Figures {
       for (auto d : {dem::LoadDirection::parallel, dem::LoadDirection::perpendicular}) {
         const std::string stem = bed2d_stem(kg, d);
         if (fs::exists(packing(stem)) && fs::exists(contacts(stem))) continue;
+        if (!o_.settle_missing) throw Error(packing(stem).string(), "missing packing: run scripts/make-packings.sh");
         say("settling " + stem + " by DEM (saved to " + packing(stem).string() + ")");
         dem::BedSpec spec;  // the seed's 2-D bed: 32 x 36 hexagonal, 5% removed, seed 1 (as the .dem.toml scenes)
         spec.load_N = kg * 9.80665;
