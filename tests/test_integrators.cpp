@@ -164,13 +164,14 @@ TEST_P(IntegratorConformance, UntilSteadyEndsAtTheSteadyState) {
   EXPECT_NEAR(r.history.back().hot_W / -r.history.back().cold_W, 1.0, 1e-3) << in.name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, IntegratorConformance, ::testing::Range<std::size_t>(0, 5),
-                         [](const ::testing::TestParamInfo<std::size_t>& info) {
-                           std::string s = integrators()[info.param].name;
-                           for (char& c : s)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return s;
-                         });
+std::string integrator_name(const ::testing::TestParamInfo<std::size_t>& param) {
+  std::string s = integrators()[param.param].name;
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Integrators, IntegratorConformance, ::testing::Range<std::size_t>(0, 5), integrator_name);
 
 }  // namespace
 }  // namespace tpdnet
