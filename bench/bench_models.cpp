@@ -16,13 +16,15 @@ using namespace tpdnet;
 std::string lattice_scene(const std::string& model) {
   return "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [22, 22, 22]\nradius_m = 3e-3\n"
          "contact_force_N = 3.0\n[solid]\nmaterial = \"ss304\"\n[fluid]\ngas = \"air\"\npressure_Pa = 101325.0\n"
-         "[conduction]\nmodel = \"" + model + "\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
+         "[conduction]\nmodel = \"" +
+         model + "\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
 }
 
 std::string dem_scene(const std::string& model) {
   return "[packing]\nsource = \"file\"\npath = \"packings/coaxial3d_ss304_10kg.csv\"\n"
          "contacts = \"packings/coaxial3d_ss304_10kg.contacts.csv\"\n[fluid]\ngas = \"air\"\npressure_Pa = 101325.0\n"
-         "[conduction]\nmodel = \"" + model + "\"\n[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.012\nR2_m = 0.054\n";
+         "[conduction]\nmodel = \"" +
+         model + "\"\n[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.012\nR2_m = 0.054\n";
 }
 
 struct Cost {

@@ -15,11 +15,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "tpdnet/packing.hpp"
 
@@ -44,8 +43,10 @@ std::size_t write_bed(const fs::path& path, int dim, long target, unsigned seed,
     for (int j = 0; j < per_axis; ++j)
       for (int i = 0; i < per_axis; ++i) {
         if (u(rng) < 0.05) continue;
-        p.particles.push_back({{i * spacing + jitter(rng), j * spacing + jitter(rng), dim == 3 ? k * spacing + jitter(rng) : 0.0},
-                               radius_m, 0});
+        p.particles.push_back(
+            {{i * spacing + jitter(rng), j * spacing + jitter(rng), dim == 3 ? k * spacing + jitter(rng) : 0.0},
+             radius_m,
+             0});
       }
   if (shuffled) std::shuffle(p.particles.begin(), p.particles.end(), rng);
   write_packing_csv(p, path);
@@ -98,7 +99,9 @@ int main(int argc, char** argv) {
 
   std::ofstream csv(out / "scaling.csv");
   csv << "dimension,particles,solver,order,stage,seconds,peak_rss_MB\n";
-  std::printf("dim particles solver   order                  read   contacts  network  analyze  factor   solve    keff     total    wall   peak MB\n");
+  std::printf(
+      "dim particles solver   order                  read   contacts  network  analyze  factor   solve    keff     "
+      "total    wall   peak MB\n");
   struct Case {
     int dim;
     long n;
@@ -121,13 +124,15 @@ int main(int argc, char** argv) {
   cases.push_back({3, big, "amg", true, "rcm", false});
   cases.push_back({3, big, "amg", true, "rcm", true});
   for (const Case& c : cases) {
-    const fs::path bed = work / ("bed" + std::to_string(c.dim) + "d_" + std::to_string(c.n) + (c.shuffled ? "_shuffled" : "") + ".csv");
+    const fs::path bed =
+        work / ("bed" + std::to_string(c.dim) + "d_" + std::to_string(c.n) + (c.shuffled ? "_shuffled" : "") + ".csv");
     if (!fs::exists(bed)) write_bed(bed, c.dim, c.n, static_cast<unsigned>(c.n), c.shuffled);
     const std::string order =
         std::string(c.shuffled ? "shuffled" : "lattice") + (c.renumber ? "+morton" : "") + "+" + c.ordering;
     const fs::path scene = work / "scene.toml";
     std::ofstream(scene) << "[packing]\nsource = \"file\"\npath = \"" << bed.string()
-                         << "\"\ncontact_tolerance = 1e-6\nrenumber = " << (c.renumber ? "true" : "false") << "\n[boundary]\nkind = \"slab\"\naxis = \"" << (c.dim == 3 ? "z" : "y")
+                         << "\"\ncontact_tolerance = 1e-6\nrenumber = " << (c.renumber ? "true" : "false")
+                         << "\n[boundary]\nkind = \"slab\"\naxis = \"" << (c.dim == 3 ? "z" : "y")
                          << "\"\n[solve]\nsolver = \"" << c.solver << "\"\nordering = \"" << c.ordering << "\"\n";
     const Run r = run_tpdnet(exe, scene, work / "result.json");
     const auto& t = r.result["timings_s"];
@@ -136,13 +141,14 @@ int main(int argc, char** argv) {
     for (const char* stage : {"packing", "contacts", "network", "analyze", "factorize", "solve", "keff", "total"})
       csv << c.dim << "," << particles << "," << solver << "," << order << "," << stage << "," << t[stage].get<double>()
           << "," << r.peak_rss_MB << "\n";
-    csv << c.dim << "," << particles << "," << solver << "," << order << ",process," << r.wall_s << "," << r.peak_rss_MB << "\n";
+    csv << c.dim << "," << particles << "," << solver << "," << order << ",process," << r.wall_s << "," << r.peak_rss_MB
+        << "\n";
     csv.flush();
-    std::printf("%dD  %9zu %-8s %-22s %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %7.3f %8.1f   k_eff %.6g\n", c.dim,
-                particles, solver.c_str(), order.c_str(), t["packing"].get<double>(), t["contacts"].get<double>(),
-                t["network"].get<double>(), t["analyze"].get<double>(), t["factorize"].get<double>(),
-                t["solve"].get<double>(), t["keff"].get<double>(), t["total"].get<double>(), r.wall_s, r.peak_rss_MB,
-                r.result["k_eff_W_per_mK"].get<double>());
+    std::printf("%dD  %9zu %-8s %-22s %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %8.4f %7.3f %8.1f   k_eff %.6g\n",
+                c.dim, particles, solver.c_str(), order.c_str(), t["packing"].get<double>(),
+                t["contacts"].get<double>(), t["network"].get<double>(), t["analyze"].get<double>(),
+                t["factorize"].get<double>(), t["solve"].get<double>(), t["keff"].get<double>(),
+                t["total"].get<double>(), r.wall_s, r.peak_rss_MB, r.result["k_eff_W_per_mK"].get<double>());
   }
   csv.close();
   fs::remove_all(work);
@@ -150,21 +156,27 @@ int main(int argc, char** argv) {
   // Plot: total in-process time against N per dimension, log-log, with the growth exponent fitted
   // between the two largest sizes of each series.
   const fs::path gp = out / "scaling.gp";
-  std::ofstream(gp) << "set datafile separator ','\nset terminal pngcairo size 900,600\nset output '"
-                    << (out / "scaling.png").string() << "'\nset logscale xy\nset grid\nset key top left\n"
-                    << "set xlabel 'particles N'\nset ylabel 'steady k_{eff} pipeline, wall time in the process (s)'\n"
-                    << "set title 'tpdnet steady pipeline (read CSV, contacts, assemble, solve, k_{eff}); 5%-vacant jittered lattices'\n"
-                    << "f2(x) = a2 * x**b2; a2 = 1e-6; b2 = 1\nf3(x) = a3 * x**b3; a3 = 1e-6; b3 = 1\n"
-                    << "fit [50000:*] f3(x) '" << (out / "scaling.csv").string()
-                    << "' using ($1 == 3 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' && strcol(3) eq 'amg' ? $2 : 1/0):6 via a3, b3\n"
-                    << "fit [5000:*] f2(x) '" << (out / "scaling.csv").string()
-                    << "' using ($1 == 2 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' ? $2 : 1/0):6 via a2, b2\n"
-                    << "plot '" << (out / "scaling.csv").string()
-                    << "' using ($1 == 3 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' && strcol(3) eq 'amg' ? $2 : 1/0):6 with linespoints pt 7 "
-                       "title '3-D, AMG-PCG', '' using ($1 == 3 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' && strcol(3) eq 'cholmod' ? $2 : 1/0):6 "
-                       "with points pt 5 ps 1.5 title '3-D, CHOLMOD', '' using ($1 == 2 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' ? $2 : 1/0):6 "
-                       "with linespoints pt 9 title '2-D, CHOLMOD', f3(x) title sprintf('3-D fit: N^{%.2f}', b3) dt 2, "
-                       "f2(x) title sprintf('2-D fit: N^{%.2f}', b2) dt 3\n";
+  std::ofstream(gp)
+      << "set datafile separator ','\nset terminal pngcairo size 900,600\nset output '"
+      << (out / "scaling.png").string() << "'\nset logscale xy\nset grid\nset key top left\n"
+      << "set xlabel 'particles N'\nset ylabel 'steady k_{eff} pipeline, wall time in the process (s)'\n"
+      << "set title 'tpdnet steady pipeline (read CSV, contacts, assemble, solve, k_{eff}); 5%-vacant jittered "
+         "lattices'\n"
+      << "f2(x) = a2 * x**b2; a2 = 1e-6; b2 = 1\nf3(x) = a3 * x**b3; a3 = 1e-6; b3 = 1\n"
+      << "fit [50000:*] f3(x) '" << (out / "scaling.csv").string()
+      << "' using ($1 == 3 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' && strcol(3) eq 'amg' ? $2 : "
+         "1/0):6 via a3, b3\n"
+      << "fit [5000:*] f2(x) '" << (out / "scaling.csv").string()
+      << "' using ($1 == 2 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' ? $2 : 1/0):6 via a2, b2\n"
+      << "plot '" << (out / "scaling.csv").string()
+      << "' using ($1 == 3 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' && strcol(3) eq 'amg' ? $2 : "
+         "1/0):6 with linespoints pt 7 "
+         "title '3-D, AMG-PCG', '' using ($1 == 3 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' && "
+         "strcol(3) eq 'cholmod' ? $2 : 1/0):6 "
+         "with points pt 5 ps 1.5 title '3-D, CHOLMOD', '' using ($1 == 2 && strcol(5) eq 'total' && strcol(4) eq "
+         "'lattice+morton+rcm' ? $2 : 1/0):6 "
+         "with linespoints pt 9 title '2-D, CHOLMOD', f3(x) title sprintf('3-D fit: N^{%.2f}', b3) dt 2, "
+         "f2(x) title sprintf('2-D fit: N^{%.2f}', b2) dt 3\n";
   const std::string cmd = "gnuplot " + gp.string() + " 2>" + (out / "scaling.fit.log").string();
   if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "bench_scaling: gnuplot failed (see scaling.fit.log)\n");
   std::printf("wrote %s and %s\n", (out / "scaling.csv").c_str(), (out / "scaling.png").c_str());

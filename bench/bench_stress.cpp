@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
                   r.ok() && c_fin ? "ok" : "failed", cv_s, c_viol, r.message.c_str());
       ExplicitOptions e;
       e.form = ExplicitForm::exponential;
-      e.max_steps = std::max<long>(1000, static_cast<long>(1e9 / (6.0 * static_cast<double>(net.node_count()))));  // ~1e9 edge updates
+      e.max_steps = std::max<long>(
+          1000, static_cast<long>(1e9 / (6.0 * static_cast<double>(net.node_count()))));  // ~1e9 edge updates
       ExplicitReport rep;
       t0 = std::chrono::steady_clock::now();
       try {
@@ -102,10 +103,12 @@ int main(int argc, char** argv) {
         const TransientResult x = integrate_explicit(net, xs, e, rep);
         const auto [x_viol, x_fin] = check(x.final_rise_K, dT);
         std::printf("%zu,%g,3,%.3g,%s,%s,%.4g,%.3g,%s\n", net.node_count(), h_dec, stiffness, x.method.c_str(),
-                    x.ok() && x_fin ? "ok" : "stopped", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                    x_viol, x.message.c_str());
+                    x.ok() && x_fin ? "ok" : "stopped",
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), x_viol,
+                    x.message.c_str());
       } catch (const Error& err) {
-        std::printf("%zu,%g,3,%.3g,explicit-exponential,refused,0,0,\"%s\"\n", net.node_count(), h_dec, stiffness, err.what());
+        std::printf("%zu,%g,3,%.3g,explicit-exponential,refused,0,0,\"%s\"\n", net.node_count(), h_dec, stiffness,
+                    err.what());
       }
     }
   }

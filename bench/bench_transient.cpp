@@ -63,11 +63,15 @@ int main(int argc, char** argv) {
                                           : std::filesystem::path(prefix).parent_path());
   const std::string air = "[fluid]\ngas = \"air\"\npressure_Pa = 101325\n";
   std::vector<Bed> beds;
-  beds.push_back({"hex2d-1152", network_of("[packing]\nsource = \"lattice\"\nlattice = \"hex2d\"\ncells = [32, 36]\n"
-                                           "radius_m = 3e-3\ncontact_force_N = 3.0\n" + air +
-                                           "[boundary]\nkind = \"slab\"\naxis = \"y\"\n"), true});
-  const std::string sc = "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [22, 22, 22]\nradius_m = 3e-3\n"
-                         "contact_force_N = 3.0\n" + air + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
+  beds.push_back({"hex2d-1152",
+                  network_of("[packing]\nsource = \"lattice\"\nlattice = \"hex2d\"\ncells = [32, 36]\n"
+                             "radius_m = 3e-3\ncontact_force_N = 3.0\n" +
+                             air + "[boundary]\nkind = \"slab\"\naxis = \"y\"\n"),
+                  true});
+  const std::string sc =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [22, 22, 22]\nradius_m = 3e-3\n"
+      "contact_force_N = 3.0\n" +
+      air + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
   beds.push_back({"sc3d-10648", network_of(sc), false});
   Network stiff = network_of(sc);
   std::mt19937 rng(1);
@@ -96,7 +100,8 @@ int main(int argc, char** argv) {
     probe.until_steady = true;
     probe.steady_tol = 1e-3;
     probe.t_end_s = 1e9;
-    const TransientResult scout = integrate_cvode(net, probe, CvodeOptions{1e-6, 1e-8, 1000000, TransientLinearSolver::automatic, bed.two_d});
+    const TransientResult scout =
+        integrate_cvode(net, probe, CvodeOptions{1e-6, 1e-8, 1000000, TransientLinearSolver::automatic, bed.two_d});
     double t_end = scout.t_final_s;
     for (const auto& h : scout.history)
       if (-h.cold_W >= 0.9 * q_ss) {
@@ -137,7 +142,8 @@ int main(int argc, char** argv) {
           t0 = std::chrono::steady_clock::now();
           integrate_explicit(net, part, o, rep);
           const double per_step = seconds(t0) / 20000.0;
-          rows.push_back({bed.name, to_string(form) == "linear" ? "explicit-linear-estimated" : "explicit-exponential-estimated",
+          rows.push_back({bed.name,
+                          to_string(form) == "linear" ? "explicit-linear-estimated" : "explicit-exponential-estimated",
                           *o.dt_s, per_step * steps, NAN, static_cast<long>(steps)});
           continue;
         }
@@ -164,8 +170,10 @@ int main(int argc, char** argv) {
       t0 = std::chrono::steady_clock::now();
       const TransientResult x = integrate_explicit(net, to_steady, o, rep);
       const double x_s = seconds(t0);
-      rows.push_back({bed.name, "explicit-linear-to-steady", rep.dt_s, x_s, max_error(x.final_rise_K, steady.rise_K, dT), x.steps});
-      std::printf("  steady solve %.4g s; explicit to steady %.4g s (%ld steps): %.0fx\n", steady_s, x_s, x.steps, x_s / steady_s);
+      rows.push_back({bed.name, "explicit-linear-to-steady", rep.dt_s, x_s,
+                      max_error(x.final_rise_K, steady.rise_K, dT), x.steps});
+      std::printf("  steady solve %.4g s; explicit to steady %.4g s (%ld steps): %.0fx\n", steady_s, x_s, x.steps,
+                  x_s / steady_s);
     } else {
       TimeSpan part;
       part.t_end_s = 20000.0 * dt_lin;
@@ -173,7 +181,8 @@ int main(int argc, char** argv) {
       t0 = std::chrono::steady_clock::now();
       integrate_explicit(net, part, o, rep);
       const double x_s = seconds(t0) / 20000.0 * steps_to_steady;
-      rows.push_back({bed.name, "explicit-linear-to-steady-estimated", dt_lin, x_s, NAN, static_cast<long>(steps_to_steady)});
+      rows.push_back(
+          {bed.name, "explicit-linear-to-steady-estimated", dt_lin, x_s, NAN, static_cast<long>(steps_to_steady)});
       std::printf("  steady solve %.4g s; explicit to steady estimated %.4g s (%.3g steps): %.0fx\n", steady_s, x_s,
                   steps_to_steady, x_s / steady_s);
     }
@@ -183,7 +192,8 @@ int main(int argc, char** argv) {
     std::ofstream csv(prefix + ".csv");
     csv << "bed,method,parameter,wall_s,max_error_over_dT,steps\n";
     for (const Row& r : rows)
-      csv << r.bed << ',' << r.method << ',' << r.parameter << ',' << r.wall_s << ',' << r.error << ',' << r.steps << '\n';
+      csv << r.bed << ',' << r.method << ',' << r.parameter << ',' << r.wall_s << ',' << r.error << ',' << r.steps
+          << '\n';
   }
   // Speed-up of CVODE over explicit stepping at equal error: the cheapest measured explicit run (either
   // form) at least as accurate; failing that, the most accurate one extrapolated with the first-order
@@ -237,7 +247,8 @@ int main(int argc, char** argv) {
     gp << "set terminal pngcairo size 900,600 font 'Sans,11'\nset output '" << prefix << "_" << bed.name << ".png'\n"
        << "set title 'Work-precision, " << bed.name << " (error at t_end against CVODE rtol 1e-12)' noenhanced\n"
        << "set logscale xy\nset xlabel 'max |T - T_{ref}| / {/Symbol D}T at t_{end}'\nset ylabel 'wall time (s)'\n"
-       << "set key below\nset grid\n" << plot << '\n';
+       << "set key below\nset grid\n"
+       << plot << '\n';
     gp.close();
     const std::string cmd = "gnuplot '" + prefix + "_" + bed.name + ".gp'";
     if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "gnuplot failed for %s\n", bed.name.c_str());

@@ -1,9 +1,10 @@
 // Temporary-file-and-rename output, for one file and for a command's set of outputs.
 #include "atomic_file.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "tpdnet/error.hpp"
 
@@ -123,7 +124,8 @@ void OutputSet::commit() {
     } else if (!fs::exists(e.target, ec)) {
       moves.push_back({e.temporary, e.target});
     } else {
-      for (const auto& f : fs::directory_iterator(e.temporary)) moves.push_back({f.path(), e.target / f.path().filename()});
+      for (const auto& f : fs::directory_iterator(e.temporary))
+        moves.push_back({f.path(), e.target / f.path().filename()});
       emptied_folders.push_back(e.temporary);
     }
   }
@@ -134,8 +136,10 @@ void OutputSet::commit() {
   auto roll_back = [&] {
     std::error_code ec;
     for (auto it = done.rbegin(); it != done.rend(); ++it) {
-      if (it->backup.empty()) fs::remove_all(it->to, ec);
-      else fs::rename(it->backup, it->to, ec);
+      if (it->backup.empty())
+        fs::remove_all(it->to, ec);
+      else
+        fs::rename(it->backup, it->to, ec);
     }
   };
   for (const Move& m : moves) {

@@ -1,12 +1,11 @@
 // Hot and cold sets for slab and coaxial boundaries.
 #include "tpdnet/boundary.hpp"
 
-#include "format.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "format.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -50,15 +49,19 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
       hi = std::max(hi, p.position_m[ax]);
       r_sum += p.radius_m;
     }
-    const double tol = spec.layer_tolerance_m > 0.0 ? spec.layer_tolerance_m : 0.5 * r_sum / static_cast<double>(ps.size());
+    const double tol =
+        spec.layer_tolerance_m > 0.0 ? spec.layer_tolerance_m : 0.5 * r_sum / static_cast<double>(ps.size());
     out.layer_tolerance_m = tol;
     if (hi - lo <= 2.0 * tol)
-      throw Error("boundary", "the bed is too thin along the slab axis: centres span " + detail::format_number(hi - lo, "%g") +
-                                  " m, not more than twice the layer tolerance " + detail::format_number(tol, "%g") + " m");
+      throw Error("boundary",
+                  "the bed is too thin along the slab axis: centres span " + detail::format_number(hi - lo, "%g") +
+                      " m, not more than twice the layer tolerance " + detail::format_number(tol, "%g") + " m");
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const double x = ps[i].position_m[ax];
-      if (x <= lo + tol) out.role[i] = NodeRole::hot;
-      else if (x >= hi - tol) out.role[i] = NodeRole::cold;
+      if (x <= lo + tol)
+        out.role[i] = NodeRole::hot;
+      else if (x >= hi - tol)
+        out.role[i] = NodeRole::cold;
     }
   } else {
     if (!(spec.R1_m > 0.0 && spec.R2_m > spec.R1_m))
@@ -67,8 +70,10 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
     out.axis_point_m = sphere_bounding_box(packing).centre();
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const double r = radial_distance_m(ps[i].position_m, out.axis_point_m, ax);
-      if (r < spec.R1_m) out.role[i] = NodeRole::hot;
-      else if (r > spec.R2_m) out.role[i] = NodeRole::cold;
+      if (r < spec.R1_m)
+        out.role[i] = NodeRole::hot;
+      else if (r > spec.R2_m)
+        out.role[i] = NodeRole::cold;
     }
   }
   for (NodeRole r : out.role) {

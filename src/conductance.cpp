@@ -19,7 +19,8 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
   out.contact_radius_m.resize(pairs.size());
   auto name = [&](const Contact& c) {
     auto row = [&](int i) { return options.input_row ? (*options.input_row)[static_cast<std::size_t>(i)] : i; };
-    return "contact of particles " + std::to_string(row(c.i)) + " and " + std::to_string(row(c.j)) + " (0-based input rows)";
+    return "contact of particles " + std::to_string(row(c.i)) + " and " + std::to_string(row(c.j)) +
+           " (0-based input rows)";
   };
   const GasPath* gas = options.gas ? &*options.gas : nullptr;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
@@ -31,16 +32,17 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     const Solid& sj = *solids[static_cast<std::size_t>(pj.material)];
     double a = 0.0;
     if (touching) {
-      const double E = hertz::effective_modulus_Pa(si.youngs_modulus_Pa, si.poisson_ratio, sj.youngs_modulus_Pa,
-                                                   sj.poisson_ratio);
+      const double E =
+          hertz::effective_modulus_Pa(si.youngs_modulus_Pa, si.poisson_ratio, sj.youngs_modulus_Pa, sj.poisson_ratio);
       const double R = hertz::contact_law_radius_m(options.hertz_radius, pi.radius_m, pj.radius_m);
       a = hertz::contact_radius_m(c.force_N, R, E);
     }
     const double r = std::min(pi.radius_m, pj.radius_m);
     if (!(a < r))
-      throw Error(name(c), "Hertz contact radius " + detail::format_number(a, "%g") + " m under " +
-                               detail::format_number(c.force_N, "%g") +
-                               " N is not smaller than the particle radius: the load is far past Hertz's small-strain range");
+      throw Error(name(c),
+                  "Hertz contact radius " + detail::format_number(a, "%g") + " m under " +
+                      detail::format_number(c.force_N, "%g") +
+                      " N is not smaller than the particle radius: the load is far past Hertz's small-strain range");
     const PairGeometry geometry{pi.radius_m, pj.radius_m, c.distance_m, a};
     const PairSolids pair_solids{si.conductivity_W_per_mK, sj.conductivity_W_per_mK};
     EdgeConductance& H = out.per_contact[k];

@@ -51,9 +51,11 @@ std::vector<Contact> find_touching_pairs(const Packing& packing, double relative
   grid.for_each_candidate_pair([&](int i, int j) {
     double d = 0.0;
     if (touching(ps[static_cast<std::size_t>(i)], ps[static_cast<std::size_t>(j)], relative_tolerance, d))
-      out.push_back({i, j, d, ps[static_cast<std::size_t>(i)].radius_m + ps[static_cast<std::size_t>(j)].radius_m - d, 0.0});
+      out.push_back(
+          {i, j, d, ps[static_cast<std::size_t>(i)].radius_m + ps[static_cast<std::size_t>(j)].radius_m - d, 0.0});
   });
-  sort_by_pair(out, ps.size(), [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });
+  sort_by_pair(
+      out, ps.size(), [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });
   return out;
 }
 
@@ -96,7 +98,8 @@ std::vector<Contact> find_near_pairs(const Packing& packing, const std::vector<C
     if (!(gap > 0.0) || !(gap < cutoff_gap_m(a.radius_m, b.radius_m)) || is_contact(i, j)) return;
     out.push_back({i, j, d, -gap, 0.0});
   });
-  sort_by_pair(out, n, [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });
+  sort_by_pair(
+      out, n, [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });
   return out;
 }
 
@@ -143,9 +146,8 @@ std::vector<Contact> make_contacts(const Packing& packing, const std::vector<con
                         " m apart, more than r_i + r_j = " + num(reach) + " m");
       contacts.push_back({i, j, d, reach - d, cf.force_N});
     }
-    std::sort(contacts.begin(), contacts.end(), [](const Contact& a, const Contact& b) {
-      return a.i != b.i ? a.i < b.i : a.j < b.j;
-    });
+    std::sort(contacts.begin(), contacts.end(),
+              [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
     for (std::size_t k = 1; k < contacts.size(); ++k)
       if (contacts[k].i == contacts[k - 1].i && contacts[k].j == contacts[k - 1].j)
         throw Error(forces.file_name, "the pair of particles " + std::to_string(contacts[k].i) + " and " +
@@ -159,8 +161,8 @@ std::vector<Contact> make_contacts(const Packing& packing, const std::vector<con
     } else {
       const Solid& si = *solids[static_cast<std::size_t>(ps[c.i].material)];
       const Solid& sj = *solids[static_cast<std::size_t>(ps[c.j].material)];
-      const double E = hertz::effective_modulus_Pa(si.youngs_modulus_Pa, si.poisson_ratio, sj.youngs_modulus_Pa,
-                                                   sj.poisson_ratio);
+      const double E =
+          hertz::effective_modulus_Pa(si.youngs_modulus_Pa, si.poisson_ratio, sj.youngs_modulus_Pa, sj.poisson_ratio);
       const double R = hertz::contact_law_radius_m(forces.hertz_radius, ps[c.i].radius_m, ps[c.j].radius_m);
       c.force_N = hertz::force_from_overlap_N(c.overlap_m, R, E);
     }

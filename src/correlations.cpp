@@ -41,10 +41,13 @@ double smoluchowski_length_m(double a, double T, double P, double M, double k_g,
 std::optional<double> hadley_W_per_mK(double k_s, double k_f, double e) {
   if (!(e >= 0.0 && e < hadley_max_porosity) || !(k_f > 0.0)) return std::nullopt;
   const double alpha = k_s / k_f, f0 = 0.8 + 0.1 * e;
-  const double log_a0 = e < 0.0827 ? -4.898 * e : e < 0.298 ? -0.405 - 3.154 * (e - 0.0827) : -1.084 - 6.778 * (e - 0.298);
+  const double log_a0 = e < 0.0827  ? -4.898 * e
+                        : e < 0.298 ? -0.405 - 3.154 * (e - 0.0827)
+                                    : -1.084 - 6.778 * (e - 0.298);
   const double a0 = std::pow(10.0, log_a0);
   const double first = (1.0 - a0) * (e * f0 + alpha * (1.0 - e * f0)) / (1.0 - e * (1.0 - f0) + alpha * e * (1.0 - f0));
-  const double second = a0 * (2.0 * alpha * alpha * (1.0 - e) + (1.0 + 2.0 * e) * alpha) / ((2.0 + e) * alpha + 1.0 - e);
+  const double second =
+      a0 * (2.0 * alpha * alpha * (1.0 - e) + (1.0 + 2.0 * e) * alpha) / ((2.0 + e) * alpha + 1.0 - e);
   return k_f * (first + second);
 }
 
@@ -55,9 +58,10 @@ double masamune_smith_delta(const MasamuneSmithInputs& in) {
 double masamune_smith_W_per_mK(const MasamuneSmithInputs& in) {
   const double ae = in.alpha * in.porosity;
   const double delta = masamune_smith_delta(in);
-  const double series = in.rarefied_gas_W_per_mK > 0.0
-                            ? 1.0 / (in.film_ratio / in.rarefied_gas_W_per_mK + (1.0 - in.film_ratio) / in.solid_W_per_mK)
-                            : 0.0;
+  const double series =
+      in.rarefied_gas_W_per_mK > 0.0
+          ? 1.0 / (in.film_ratio / in.rarefied_gas_W_per_mK + (1.0 - in.film_ratio) / in.solid_W_per_mK)
+          : 0.0;
   return ae * in.gas_W_per_mK + (1.0 - ae) * (1.0 - delta) * series + (1.0 - ae) * delta * in.solid_W_per_mK;
 }
 

@@ -1,11 +1,12 @@
 // Line-oriented CSV reading (no quoting: the formats tpdnet reads hold numbers and plain names).
 #include "csv.hpp"
-#include "input_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+
+#include "input_file.hpp"
 
 namespace tpdnet::detail {
 
@@ -31,7 +32,8 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 
 CsvReader::CsvReader(const std::filesystem::path& path)
-    : source_(path.string()), in_((detail::require_input_file(path, "CSV file"), std::make_unique<std::ifstream>(path))) {
+    : source_(path.string()),
+      in_((detail::require_input_file(path, "CSV file"), std::make_unique<std::ifstream>(path))) {
   if (!*in_) throw Error(source_, "cannot open file for reading");
   read_header();
 }

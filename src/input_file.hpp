@@ -17,7 +17,8 @@ inline void require_input_file(const std::filesystem::path& path, const std::str
   const auto status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status)) throw Error(path.string(), "cannot open: no such file (" + what + ")");
   if (std::filesystem::is_directory(status)) throw Error(path.string(), "is a folder, not a " + what);
-  if (!std::filesystem::is_regular_file(status)) throw Error(path.string(), "is not a regular file (a " + what + " is read whole)");
+  if (!std::filesystem::is_regular_file(status))
+    throw Error(path.string(), "is not a regular file (a " + what + " is read whole)");
 }
 
 }  // namespace tpdnet::detail

@@ -1,13 +1,12 @@
 // k_eff from the steady heat flows.
 #include "tpdnet/keff.hpp"
 
-#include "format.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
+#include "format.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -21,7 +20,8 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
   const double q_hot = flows.hot_W, q_cold = flows.cold_W;
   out.heat_flow_W = q_hot;
   out.heat_flow_cold_W = q_cold;
-  out.energy_balance = q_hot != 0.0 ? std::abs(q_hot + q_cold) / std::abs(q_hot) : std::numeric_limits<double>::infinity();
+  out.energy_balance =
+      q_hot != 0.0 ? std::abs(q_hot + q_cold) / std::abs(q_hot) : std::numeric_limits<double>::infinity();
   if (q_hot != 0.0) out.breakdown = {flows.contact_W / q_hot, flows.gas_W / q_hot, flows.liquid_W / q_hot};
 
   // Bounding box of the spheres of the network's particles.
@@ -49,8 +49,10 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
     // particle (the layer the heat actually leaves from or enters).
     std::vector<unsigned char> touches_free(network.node_count(), 0);
     for (const auto& e : network.edges) {
-      if (network.role[static_cast<std::size_t>(e.j)] == NodeRole::free) touches_free[static_cast<std::size_t>(e.i)] = 1;
-      if (network.role[static_cast<std::size_t>(e.i)] == NodeRole::free) touches_free[static_cast<std::size_t>(e.j)] = 1;
+      if (network.role[static_cast<std::size_t>(e.j)] == NodeRole::free)
+        touches_free[static_cast<std::size_t>(e.i)] = 1;
+      if (network.role[static_cast<std::size_t>(e.i)] == NodeRole::free)
+        touches_free[static_cast<std::size_t>(e.j)] = 1;
     }
     double r_hot = 0.0, r_cold = 0.0;
     std::size_t n_hot = 0, n_cold = 0;
@@ -67,9 +69,11 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
     out.outer_radius_m = r_cold / static_cast<double>(n_cold);
     if (!(out.outer_radius_m > out.inner_radius_m) || !(out.inner_radius_m > 0.0))
       throw Error("coaxial k_eff", "the effective radii of the hot core and cold shell are not ordered (R1 = " +
-                                       detail::format_number(out.inner_radius_m, "%g") + " m, R2 = " + detail::format_number(out.outer_radius_m, "%g") + " m)");
+                                       detail::format_number(out.inner_radius_m, "%g") +
+                                       " m, R2 = " + detail::format_number(out.outer_radius_m, "%g") + " m)");
     out.height_m = hi[ax] - lo[ax];
-    out.k_eff_W_per_mK = q_hot * std::log(out.outer_radius_m / out.inner_radius_m) / (2.0 * std::numbers::pi * out.height_m * dT);
+    out.k_eff_W_per_mK =
+        q_hot * std::log(out.outer_radius_m / out.inner_radius_m) / (2.0 * std::numbers::pi * out.height_m * dT);
   }
   return out;
 }

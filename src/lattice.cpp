@@ -16,29 +16,33 @@ LatticeKind lattice_kind_from_string(std::string_view name) {
 
 std::string to_string(LatticeKind kind) {
   switch (kind) {
-    case LatticeKind::sc: return "sc";
-    case LatticeKind::bcc: return "bcc";
-    case LatticeKind::fcc: return "fcc";
-    case LatticeKind::hex2d: return "hex2d";
+    case LatticeKind::sc:
+      return "sc";
+    case LatticeKind::bcc:
+      return "bcc";
+    case LatticeKind::fcc:
+      return "fcc";
+    case LatticeKind::hex2d:
+      return "hex2d";
   }
   return "?";
 }
 
 Packing make_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m, const std::string& material) {
-  if (!(std::isfinite(radius_m) && radius_m > 0.0))
-    throw Error("lattice", "radius_m must be a positive finite number");
+  if (!(std::isfinite(radius_m) && radius_m > 0.0)) throw Error("lattice", "radius_m must be a positive finite number");
   const int axes = kind == LatticeKind::hex2d ? 2 : 3;
   for (int d = 0; d < axes; ++d)
     if (cells[d] < 1) throw Error("lattice", "cell counts must be at least 1");
   // Refuse beds that cannot fit (int node indices, and memory) before allocating anything.
   const double n3 = static_cast<double>(cells[0]) * cells[1] * (axes == 3 ? cells[2] : 1);
-  const double expected = kind == LatticeKind::bcc ? 2.0 * (cells[0] + 1.0) * (cells[1] + 1.0) * (cells[2] + 1.0)
-                        : kind == LatticeKind::fcc ? 4.0 * (cells[0] + 1.0) * (cells[1] + 1.0) * (cells[2] + 1.0)
-                                                   : n3;
+  const double expected = kind == LatticeKind::bcc   ? 2.0 * (cells[0] + 1.0) * (cells[1] + 1.0) * (cells[2] + 1.0)
+                          : kind == LatticeKind::fcc ? 4.0 * (cells[0] + 1.0) * (cells[1] + 1.0) * (cells[2] + 1.0)
+                                                     : n3;
   constexpr double kMaxParticles = 2e8;
   if (expected > kMaxParticles)
     throw Error("lattice", "cells " + std::to_string(cells[0]) + " x " + std::to_string(cells[1]) + " x " +
-                               std::to_string(cells[2]) + " make about " + std::to_string(static_cast<long long>(expected)) +
+                               std::to_string(cells[2]) + " make about " +
+                               std::to_string(static_cast<long long>(expected)) +
                                " particles, more than the 2e8 this version handles");
   Packing packing;
   packing.material_names.push_back(material);

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 
+#include "embedded_data.hpp"
 #include "material_tables.hpp"
 #include "toml_access.hpp"
-#include "embedded_data.hpp"
 
 namespace tpdnet {
 
@@ -91,8 +91,8 @@ Gas parse_gas(const std::string& name, const TableView& t) {
 }
 
 Liquid parse_liquid(const std::string& name, const TableView& t) {
-  t.reject_unknown_keys({"density_kg_per_m3", "surface_tension_N_per_m", "conductivity_T_K",
-                         "conductivity_W_per_mK", "source"});
+  t.reject_unknown_keys(
+      {"density_kg_per_m3", "surface_tension_N_per_m", "conductivity_T_K", "conductivity_W_per_mK", "source"});
   Liquid l;
   l.name = name;
   l.density_kg_per_m3 = required_positive(t, "density_kg_per_m3");
@@ -128,7 +128,8 @@ double TemperatureTable::at(double T, const std::string& what) const {
     throw Error(what, "temperature " + TableView::format(T) + " K lies outside the tabulated range [" +
                           TableView::format(T_K.front()) + ", " + TableView::format(T_K.back()) + "] K");
   if (T_K.size() == 1) return value.front();
-  const auto hi = std::max<std::size_t>(1, static_cast<std::size_t>(std::upper_bound(T_K.begin(), T_K.end(), T) - T_K.begin()));
+  const auto hi =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::upper_bound(T_K.begin(), T_K.end(), T) - T_K.begin()));
   const std::size_t k = std::min(hi, T_K.size() - 1);
   const double w = (T - T_K[k - 1]) / (T_K[k] - T_K[k - 1]);
   return value[k - 1] + w * (value[k] - value[k - 1]);

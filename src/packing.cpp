@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "csv.hpp"
 #include "atomic_file.hpp"
+#include "csv.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -56,8 +56,7 @@ void validate_packing(const Packing& packing, const std::string& source) {
     if (!(std::isfinite(p.radius_m) && p.radius_m > 0.0))
       throw Error(who, "radius_m must be a positive finite number, got " + std::to_string(p.radius_m));
     for (int d = 0; d < 3; ++d)
-      if (!std::isfinite(p.position_m[d]))
-        throw Error(who, std::string("position ") + "xyz"[d] + "_m is not finite");
+      if (!std::isfinite(p.position_m[d])) throw Error(who, std::string("position ") + "xyz"[d] + "_m is not finite");
     if (p.material < 0 || static_cast<std::size_t>(p.material) >= packing.material_names.size())
       throw Error(who, "material index out of range");
   }
@@ -80,8 +79,7 @@ Packing read_packing(detail::CsvReader& csv, const std::string& source, const st
     if (!(std::isfinite(p.radius_m) && p.radius_m > 0.0))
       throw Error(csv.where(), "radius_m = " + csv.fields()[cr] + " must be a positive finite number");
     for (int d = 0; d < 3; ++d)
-      if (!std::isfinite(p.position_m[d]))
-        throw Error(csv.where(), std::string(1, "xyz"[d]) + "_m is not finite");
+      if (!std::isfinite(p.position_m[d])) throw Error(csv.where(), std::string(1, "xyz"[d]) + "_m is not finite");
     if (cm >= 0) {
       const std::string& name = csv.fields()[cm];
       if (name.empty()) throw Error(csv.where(), "empty material name");
@@ -123,8 +121,8 @@ void write_packing_csv(const Packing& packing, const std::filesystem::path& path
     char buf[256];
     for (std::size_t i = 0; i < packing.size(); ++i) {
       const Particle& p = packing.particles[i];
-      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,", p.position_m[0], p.position_m[1],
-                    p.position_m[2], p.radius_m);
+      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,", p.position_m[0], p.position_m[1], p.position_m[2],
+                    p.radius_m);
       os << buf << packing.material_of(i) << '\n';
     }
   });

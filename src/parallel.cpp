@@ -1,11 +1,11 @@
 // MPI start-up and shutdown behind a function-local guard (the one process-wide resource MPI imposes).
 #include "parallel.hpp"
 
-#include <cstdlib>
-#include <initializer_list>
-
 #include <HYPRE_utilities.h>
 #include <mpi.h>
+
+#include <cstdlib>
+#include <initializer_list>
 
 namespace tpdnet::parallel {
 

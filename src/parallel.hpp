@@ -8,8 +8,8 @@ namespace tpdnet::parallel {
 void ensure_started();
 // True when this process was started by an MPI launcher (mpirun / mpiexec).
 bool launched_by_mpi();
-int rank();   // 0 when MPI has not been started
-int size();   // 1 when MPI has not been started
+int rank();  // 0 when MPI has not been started
+int size();  // 1 when MPI has not been started
 inline bool is_root() { return rank() == 0; }
 
 }  // namespace tpdnet::parallel

@@ -25,7 +25,8 @@ BedPorosity bed_porosity(const Packing& packing, const BoundarySpec& spec, const
     int flat = 0;
     Vec3 lo_c = packing.particles.front().position_m, hi_c = lo_c;
     for (const auto& p : packing.particles)
-      for (int d = 0; d < 3; ++d) lo_c[d] = std::min(lo_c[d], p.position_m[d]), hi_c[d] = std::max(hi_c[d], p.position_m[d]);
+      for (int d = 0; d < 3; ++d)
+        lo_c[d] = std::min(lo_c[d], p.position_m[d]), hi_c[d] = std::max(hi_c[d], p.position_m[d]);
     for (int d = 1; d < 3; ++d)
       if (hi_c[d] - lo_c[d] < hi_c[flat] - lo_c[flat]) flat = d;
     double area = 1.0;
@@ -33,8 +34,9 @@ BedPorosity bed_porosity(const Packing& packing, const BoundarySpec& spec, const
       if (d != flat) area *= box.hi[d] - box.lo[d];
     out.porosity = 1.0 - spheres_m3 / box.volume();
     out.area_porosity = 1.0 - circles_m2 / area;
-    out.region = "2-D bed one particle deep: porosity is of the monolayer's box (depth one diameter); area_porosity is "
-                 "1 - the circles' area fraction in their bounding rectangle";
+    out.region =
+        "2-D bed one particle deep: porosity is of the monolayer's box (depth one diameter); area_porosity is "
+        "1 - the circles' area fraction in their bounding rectangle";
     return out;
   }
   if (spec.kind == BoundaryKind::coaxial) {
@@ -55,7 +57,8 @@ double cylinder_core_porosity(const Packing& packing, const Vec3& c, double radi
   constexpr double pi = std::numbers::pi;
   if (!(radius_m > 0.0) || !(z_hi > z_lo))
     throw Error("core porosity", "the core region is empty (radius " + detail::format_number(radius_m, "%g") +
-                                     " m, height " + detail::format_number(z_hi - z_lo, "%g") + " m): the bed is too small");
+                                     " m, height " + detail::format_number(z_hi - z_lo, "%g") +
+                                     " m): the bed is too small");
   auto inside = [&](double x, double y, double z) {
     const double dx = x - c[0], dy = y - c[1];
     return dx * dx + dy * dy <= radius_m * radius_m && z >= z_lo && z <= z_hi;

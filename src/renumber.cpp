@@ -67,7 +67,8 @@ std::vector<Pair> reorder_pairs(const std::vector<Pair>& pairs, const std::vecto
 }
 }  // namespace
 
-std::vector<ContactForce> reorder_contact_forces(const std::vector<ContactForce>& forces, const std::vector<int>& order) {
+std::vector<ContactForce> reorder_contact_forces(const std::vector<ContactForce>& forces,
+                                                 const std::vector<int>& order) {
   return reorder_pairs(forces, order);
 }
 

@@ -17,7 +17,8 @@ std::vector<int> morton_order(const Packing& packing);
 Packing reorder_packing(const Packing& packing, const std::vector<int>& order);
 
 // Contact forces re-indexed to the new numbering (i < j kept, sorted by (i, j)).
-std::vector<ContactForce> reorder_contact_forces(const std::vector<ContactForce>& forces, const std::vector<int>& order);
+std::vector<ContactForce> reorder_contact_forces(const std::vector<ContactForce>& forces,
+                                                 const std::vector<int>& order);
 
 // Contacts re-indexed the same way (i < j kept, sorted by (i, j)).
 std::vector<Contact> reorder_contacts(const std::vector<Contact>& contacts, const std::vector<int>& order);

@@ -1,8 +1,6 @@
 // The steady k_eff pipeline for one scene, and its re-use across the points of a sweep.
 #include "tpdnet/run.hpp"
 
-#include "tpdnet/bed_network.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,12 +8,13 @@
 #include <numbers>
 
 #include "format.hpp"
-#include "tpdnet/correlations.hpp"
-#include "tpdnet/physics/liquid_models.hpp"
-#include "tpdnet/error.hpp"
 #include "renumber.hpp"
 #include "scene_bed.hpp"
 #include "solvers/solver_rule.hpp"
+#include "tpdnet/bed_network.hpp"
+#include "tpdnet/correlations.hpp"
+#include "tpdnet/error.hpp"
+#include "tpdnet/physics/liquid_models.hpp"
 
 namespace tpdnet {
 
@@ -241,7 +240,8 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
       const int m = static_cast<int>(&name - packing->material_names.data());
       for (const auto& p : packing->particles) n += p.material == m;
       setup_warnings_.push_back("the packing's material column names \"" + name + "\" for " + std::to_string(n) +
-                                " particles: there it overrides the scene's [solid] material = \"" + base.material + "\"");
+                                " particles: there it overrides the scene's [solid] material = \"" + base.material +
+                                "\"");
     }
   setup_.packing_s = clock.lap();
 
@@ -250,8 +250,8 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
   forces.hertz_radius = base.models.hertz_radius;
   forces.file = contact_file_;
   forces.file_name = base.packing.source == PackingSource::dem ? base.source + ": the settled DEM bed's contacts"
-                     : base.packing.contacts_path                ? base.packing.contacts_path->string()
-                                                                 : "contact file";
+                     : base.packing.contacts_path              ? base.packing.contacts_path->string()
+                                                               : "contact file";
   std::vector<Contact> contacts =
       in_scene(base, [&] { return make_contacts(*packing, solids_, forces, base.packing.contact_tolerance); });
   check_overlaps(*packing, contacts, order, base.source + ": packing");
@@ -274,7 +274,8 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
   std::vector<Contact> near;
   if (model_->info().has_near_pairs && base.fluid.gas != "vacuum") {
     const ConductionModel& model = *model_;
-    near = find_near_pairs(*packing_, *contacts_, [&](double ri, double rj) { return model.near_cutoff_gap_m(ri, rj); });
+    near =
+        find_near_pairs(*packing_, *contacts_, [&](double ri, double rj) { return model.near_cutoff_gap_m(ri, rj); });
   }
   near_ = std::make_shared<const std::vector<Contact>>(std::move(near));
   setup_.near_pairs_s = clock.lap();
@@ -343,7 +344,9 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.times.network_s = clock.lap();
 
   if (!problem_ || !same_topology(out.network, problem_edges_)) {
-    choice_ = in_scene(scene, [&] { return choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_); });
+    choice_ = in_scene(scene, [&] {
+      return choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_);
+    });
     IterativeOptions iterative;
     iterative.tolerance = scene.solve.amg_tolerance;
     iterative.max_iterations = scene.solve.amg_max_iterations;
@@ -362,7 +365,9 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.times.solve_s = out.steady.solve_s;
   clock.lap();
   if (out.steady.ok()) {
-    out.keff = in_scene(scene, [&] { return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_, dimension_); });
+    out.keff = in_scene(scene, [&] {
+      return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_, dimension_);
+    });
     if (!(out.keff.energy_balance <= max_energy_balance)) {
       double h_min = INFINITY, h_max = 0.0;
       for (const auto& e : out.network.edges) {
@@ -388,7 +393,8 @@ double SceneRunner::vacuum_keff(const Scene& scene, const std::shared_ptr<const 
   // The vacuum k_eff depends on the contact forces only: a pressure or temperature sweep solves it once.
   if (vacuum_cache_ && vacuum_cache_->first == contacts) return vacuum_cache_->second;
   const RunResult vac = solve(scene, contacts, false);
-  if (!vac.ok()) throw Error("Masamune-Smith correlation", "the vacuum solve that fixes delta failed: " + vac.steady.message);
+  if (!vac.ok())
+    throw Error("Masamune-Smith correlation", "the vacuum solve that fixes delta failed: " + vac.steady.message);
   vacuum_cache_ = std::make_pair(contacts, vac.keff.k_eff_W_per_mK);
   return vac.keff.k_eff_W_per_mK;
 }
@@ -407,14 +413,17 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
     // Probes name input rows; the network numbers particles after renumbering.
     int internal = particle;
     if (input_index_ && particle >= 0 && particle < static_cast<int>(input_index_->size()))
-      internal = static_cast<int>(std::find(input_index_->begin(), input_index_->end(), particle) - input_index_->begin());
+      internal =
+          static_cast<int>(std::find(input_index_->begin(), input_index_->end(), particle) - input_index_->begin());
     const auto it = std::find(out.network.particle.begin(), out.network.particle.end(), internal);
     if (particle >= static_cast<int>(packing_->size()))
-      throw Error(scene.source + ": [solve] probes", "particle " + std::to_string(particle) + " does not exist (the bed has " +
+      throw Error(scene.source + ": [solve] probes", "particle " + std::to_string(particle) +
+                                                         " does not exist (the bed has " +
                                                          std::to_string(packing_->size()) + ")");
     if (it == out.network.particle.end())
-      throw Error(scene.source + ": [solve] probes", "particle " + std::to_string(particle) +
-                                                         " was pruned (a rattler or a floating cluster): it has no temperature");
+      throw Error(scene.source + ": [solve] probes",
+                  "particle " + std::to_string(particle) +
+                      " was pruned (a rattler or a floating cluster): it has no temperature");
     span.probe_nodes.push_back(static_cast<int>(it - out.network.particle.begin()));
   }
   if (out.network.free_count() == 0)
@@ -448,8 +457,10 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
   if (!rep.series.final_rise_K.empty()) {
     const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
     for (std::size_t v = 0; v < rep.series.final_rise_K.size(); ++v)
-      rep.steady_deviation = std::max(rep.steady_deviation, std::abs(rep.series.final_rise_K[v] - out.steady.rise_K[v]) / dT);
-    const KeffResult final_state = compute_keff(*packing_, out.network, rep.series.final_rise_K, scene.boundary, boundary_, dimension_);
+      rep.steady_deviation =
+          std::max(rep.steady_deviation, std::abs(rep.series.final_rise_K[v] - out.steady.rise_K[v]) / dT);
+    const KeffResult final_state =
+        compute_keff(*packing_, out.network, rep.series.final_rise_K, scene.boundary, boundary_, dimension_);
     rep.final_hot_W = final_state.heat_flow_W;
     rep.final_cold_W = final_state.heat_flow_cold_W;
     rep.final_state_steady = rep.series.reached_steady || rep.steady_deviation <= scene.solve.steady_tol;
@@ -484,8 +495,10 @@ RunResult SceneRunner::run(const Scene& scene) {
     c.porosity = e;
     c.solid_W_per_mK = solids_.front()->conductivity_W_per_mK;
     c.fluid_W_per_mK = scene.fluid.has_gas() ? out.fluid.gas_conductivity_W_per_mK : 0.0;
-    c.hashin_shtrikman_lower_W_per_mK = correlations::hashin_shtrikman_lower_W_per_mK(c.solid_W_per_mK, c.fluid_W_per_mK, e);
-    c.hashin_shtrikman_upper_W_per_mK = correlations::hashin_shtrikman_upper_W_per_mK(c.solid_W_per_mK, c.fluid_W_per_mK, e);
+    c.hashin_shtrikman_lower_W_per_mK =
+        correlations::hashin_shtrikman_lower_W_per_mK(c.solid_W_per_mK, c.fluid_W_per_mK, e);
+    c.hashin_shtrikman_upper_W_per_mK =
+        correlations::hashin_shtrikman_upper_W_per_mK(c.solid_W_per_mK, c.fluid_W_per_mK, e);
     correlations::ZbsInputs z;
     z.solid_W_per_mK = c.solid_W_per_mK;
     z.fluid_W_per_mK = c.fluid_W_per_mK;
@@ -505,7 +518,8 @@ RunResult SceneRunner::run(const Scene& scene) {
     } else {
       c.hadley_W_per_mK = correlations::hadley_W_per_mK(c.solid_W_per_mK, c.fluid_W_per_mK, e);
       if (!c.hadley_W_per_mK)
-        c.hadley_note = "Hadley's fit covers porosity 0 to 0.58; this bed's is " + fmt("%.3g", e) + ": not extrapolated";
+        c.hadley_note =
+            "Hadley's fit covers porosity 0 to 0.58; this bed's is " + fmt("%.3g", e) + ": not extrapolated";
     }
     // Every isotropic two-phase medium lies within the Hashin-Shtrikman bounds; a network that leaves them
     // is physically impossible there (vargas2002 is expected to at small k_s/k_f: the seed's model).
@@ -514,13 +528,14 @@ RunResult SceneRunner::run(const Scene& scene) {
       const double hi = c.hashin_shtrikman_upper_W_per_mK, lo = c.hashin_shtrikman_lower_W_per_mK;
       if (k > hi)
         out.warnings.push_back("k_eff = " + fmt("%.4g", k) + " W/(m K) lies above the Hashin-Shtrikman upper bound " +
-                               fmt("%.4g", hi) + " W/(m K) at porosity " + fmt("%.3g", e) + " (ratio " + fmt("%.3g", k / hi) +
-                               "): no isotropic bed of these phases conducts that well; the " + out.conduction_model +
+                               fmt("%.4g", hi) + " W/(m K) at porosity " + fmt("%.3g", e) + " (ratio " +
+                               fmt("%.3g", k / hi) + "): no isotropic bed of these phases conducts that well; the " +
+                               out.conduction_model +
                                " model over-predicts here (tpdnet models lists the alternatives)");
       else if (k < lo)
         out.warnings.push_back("k_eff = " + fmt("%.4g", k) + " W/(m K) lies below the Hashin-Shtrikman lower bound " +
-                               fmt("%.4g", lo) + " W/(m K) at porosity " + fmt("%.3g", e) + " (ratio " + fmt("%.3g", k / lo) +
-                               "): the " + out.conduction_model + " model under-predicts here");
+                               fmt("%.4g", lo) + " W/(m K) at porosity " + fmt("%.3g", e) + " (ratio " +
+                               fmt("%.3g", k / lo) + "): the " + out.conduction_model + " model under-predicts here");
     }
     if (scene.correlations.masamune_alpha) {
       correlations::MasamuneSmithInputs m;
@@ -532,9 +547,8 @@ RunResult SceneRunner::run(const Scene& scene) {
       // k_g* over the bed's mean dry gap length l_g at a -> 0 (seed eq. 9), the length the network uses.
       const double l_g = gas::dry_gas_length_m(0.5 * z.particle_diameter_m, 0.0);
       m.rarefied_gas_W_per_mK =
-          scene.fluid.has_gas()
-              ? gas::rarefied_conductivity_W_per_mK(c.fluid_W_per_mK, out.fluid.jump_distance_m, l_g)
-              : 0.0;
+          scene.fluid.has_gas() ? gas::rarefied_conductivity_W_per_mK(c.fluid_W_per_mK, out.fluid.jump_distance_m, l_g)
+                                : 0.0;
       m.vacuum_keff_W_per_mK = scene.fluid.has_gas() ? vacuum_keff(scene, contacts) : out.keff.k_eff_W_per_mK;
       c.vacuum_keff_W_per_mK = m.vacuum_keff_W_per_mK;
       c.masamune_smith_W_per_mK = correlations::masamune_smith_W_per_mK(m);

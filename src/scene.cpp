@@ -1,6 +1,5 @@
 // Scene parsing and validation (toml11).
 #include "tpdnet/scene.hpp"
-#include "input_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +8,10 @@
 #include <set>
 #include <sstream>
 
+#include "embedded_data.hpp"
+#include "input_file.hpp"
 #include "material_tables.hpp"
 #include "toml_access.hpp"
-#include "embedded_data.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -51,7 +51,8 @@ void parse_dem_bed(const TableView& t, dem::BedSpec& b) {
   const auto gen = enum_key(t, "generator", dem::generator_from_string);
   if (!gen) throw Error(t.place("generator"), "missing required key (bed2d or coaxial3d)");
   b.generator = *gen;
-  if (auto seed = t.integer("seed", 0, std::numeric_limits<long long>::max())) b.seed = static_cast<std::uint64_t>(*seed);
+  if (auto seed = t.integer("seed", 0, std::numeric_limits<long long>::max()))
+    b.seed = static_cast<std::uint64_t>(*seed);
   if (auto r = t.positive_number("radius_m")) b.radius_m = *r;
   const auto load = t.positive_number("load_kg");
   if (!load) throw Error(t.place("load_kg"), "missing required key (the piston load, in kg)");
@@ -66,15 +67,18 @@ void parse_dem_bed(const TableView& t, dem::BedSpec& b) {
   if (auto f = t.non_negative_number("removal_fraction")) b.removal_fraction = *f;
   if (auto d = enum_key(t, "direction", dem::load_direction_from_string)) b.direction = *d;
   if (auto n = t.integer("particles", 10, 10000000)) b.particles = static_cast<int>(*n);
-  if (auto R = t.positive_number("cylinder_radius_m")) b.cylinder_radius_m = *R;
-  else if (!two_d) b.cylinder_radius_m = 22.0 * b.radius_m;  // 11 diameters
+  if (auto R = t.positive_number("cylinder_radius_m"))
+    b.cylinder_radius_m = *R;
+  else if (!two_d)
+    b.cylinder_radius_m = 22.0 * b.radius_m;  // 11 diameters
   if (auto f = t.positive_number("initial_fraction")) b.initial_fraction = *f;
 }
 
 void parse_dem_settings(const TableView& t, dem::DemSettings& d) {
-  t.reject_unknown_keys({"restitution", "modulus_scale", "target_overlap_ratio", "local_damping", "relax_local_damping", "viscous_decay_steps", "rattler_decay_steps",
-                         "time_step_s", "kinetic_ratio", "force_ratio", "load_ratio", "max_steps", "gravity_m_per_s2",
-                         "target_porosity", "target_porosity_tolerance"});
+  t.reject_unknown_keys({"restitution", "modulus_scale", "target_overlap_ratio", "local_damping", "relax_local_damping",
+                         "viscous_decay_steps", "rattler_decay_steps", "time_step_s", "kinetic_ratio", "force_ratio",
+                         "load_ratio", "max_steps", "gravity_m_per_s2", "target_porosity",
+                         "target_porosity_tolerance"});
   if (auto x = t.positive_number("target_porosity")) {
     if (!(*x < 1.0)) throw Error(t.place("target_porosity"), "must lie in (0, 1)");
     d.target_porosity = *x;
@@ -85,7 +89,8 @@ void parse_dem_settings(const TableView& t, dem::DemSettings& d) {
   }
   if (auto e = t.positive_number("restitution")) d.restitution = *e;
   if (auto x = t.positive_number("modulus_scale")) {
-    if (*x > 1.0) throw Error(t.place("modulus_scale"), "must lie in (0, 1] (a softening), got " + TableView::format(*x));
+    if (*x > 1.0)
+      throw Error(t.place("modulus_scale"), "must lie in (0, 1] (a softening), got " + TableView::format(*x));
     d.modulus_scale = *x;
   }
   if (auto x = t.positive_number("target_overlap_ratio")) d.target_overlap_ratio = *x;
@@ -126,10 +131,28 @@ SolveMode solve_mode_from_string(std::string_view s) {
 }
 
 void parse_packing(const TableView& t, const std::filesystem::path& base_dir, PackingOptions& p) {
-  t.reject_unknown_keys({"source", "lattice", "cells", "radius_m", "contact_force_N", "path", "contacts",
-                         "contact_tolerance", "renumber", "format", "pair_id_columns", "pair_force_columns", "generator", "seed",
-                         "load_kg", "per_row", "rows", "removal_fraction", "direction", "particles",
-                         "cylinder_radius_m", "initial_fraction"});
+  t.reject_unknown_keys({"source",
+                         "lattice",
+                         "cells",
+                         "radius_m",
+                         "contact_force_N",
+                         "path",
+                         "contacts",
+                         "contact_tolerance",
+                         "renumber",
+                         "format",
+                         "pair_id_columns",
+                         "pair_force_columns",
+                         "generator",
+                         "seed",
+                         "load_kg",
+                         "per_row",
+                         "rows",
+                         "removal_fraction",
+                         "direction",
+                         "particles",
+                         "cylinder_radius_m",
+                         "initial_fraction"});
   p.source = enum_key(t, "source", packing_source_from_string).value_or(PackingSource::lattice);
   p.contact_force_N = t.positive_number("contact_force_N");
   if (auto tol = t.non_negative_number("contact_tolerance")) p.contact_tolerance = *tol;
@@ -169,7 +192,8 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
     p.path = base_dir / t.required_string("path");
     if (auto c = t.string("contacts")) p.contacts_path = base_dir / *c;
     for (const char* key : {"pair_id_columns", "pair_force_columns"})
-      if (p.format != PackingFormat::liggghts && t.has(key)) throw Error(t.place(key), "only for format = \"liggghts\"");
+      if (p.format != PackingFormat::liggghts && t.has(key))
+        throw Error(t.place(key), "only for format = \"liggghts\"");
     if (auto ids = t.integer_array("pair_id_columns")) {
       if (ids->size() != 2) throw Error(t.place("pair_id_columns"), "expected two column numbers (1-based)");
       p.pair_columns.id1 = static_cast<int>((*ids)[0]), p.pair_columns.id2 = static_cast<int>((*ids)[1]);
@@ -197,12 +221,18 @@ MaterialLibrary with_scene_materials(const MaterialLibrary& library, const Scene
   if (!out.has_solid(scene.material)) out.solid(scene.material);  // throws naming the known solids
   Solid s = out.solid(scene.material);
   for (const auto& [key, value] : scene.solid_overrides) {
-    if (key == "density_kg_per_m3") s.density_kg_per_m3 = value;
-    else if (key == "poisson_ratio") s.poisson_ratio = value;
-    else if (key == "youngs_modulus_Pa") s.youngs_modulus_Pa = value;
-    else if (key == "conductivity_W_per_mK") s.conductivity_W_per_mK = value;
-    else if (key == "heat_capacity_J_per_kgK") s.heat_capacity_J_per_kgK = value;
-    else if (key == "friction_coefficient") s.friction_coefficient = value;
+    if (key == "density_kg_per_m3")
+      s.density_kg_per_m3 = value;
+    else if (key == "poisson_ratio")
+      s.poisson_ratio = value;
+    else if (key == "youngs_modulus_Pa")
+      s.youngs_modulus_Pa = value;
+    else if (key == "conductivity_W_per_mK")
+      s.conductivity_W_per_mK = value;
+    else if (key == "heat_capacity_J_per_kgK")
+      s.heat_capacity_J_per_kgK = value;
+    else if (key == "friction_coefficient")
+      s.friction_coefficient = value;
     s.sources[key] = "scene [solid] " + key;
   }
   out.add(s);
@@ -216,9 +246,11 @@ Error error_in_scene(const Scene& scene, const Error& error) {
       (scene.packing.contacts_path && starts_with(scene.packing.contacts_path->string())))
     return error;
   // The subjects of the lower layers and the scene sections their options are read from.
-  static constexpr std::pair<std::string_view, std::string_view> sections[] = {
-      {"DEM bed: ", "[packing] "},        {"DEM settling: ", "[dem] "},  {"explicit update: ", "[solve] "},
-      {"implicit integration: ", "[solve] "}, {"steady solver: ", "[solve] "}};
+  static constexpr std::pair<std::string_view, std::string_view> sections[] = {{"DEM bed: ", "[packing] "},
+                                                                               {"DEM settling: ", "[dem] "},
+                                                                               {"explicit update: ", "[solve] "},
+                                                                               {"implicit integration: ", "[solve] "},
+                                                                               {"steady solver: ", "[solve] "}};
   for (const auto& [subject, section] : sections)
     if (what.rfind(subject, 0) == 0) return Error(scene.source, std::string(section) + what.substr(subject.size()));
   return Error(scene.source, what);
@@ -235,8 +267,8 @@ std::string to_string(SolveMode mode) {
 Scene parse_scene(std::string_view toml_text, const std::string& source_name, const std::filesystem::path& base_dir) {
   const toml::value root = detail::parse_toml(toml_text, source_name);
   const TableView top(root, "", source_name);
-  top.reject_unknown_keys({"name", "packing", "dem", "solid", "gas", "liquid", "fluid", "conduction", "boundary",
-                           "correlations", "solve"});
+  top.reject_unknown_keys(
+      {"name", "packing", "dem", "solid", "gas", "liquid", "fluid", "conduction", "boundary", "correlations", "solve"});
 
   Scene scene;
   scene.source = source_name;
@@ -248,7 +280,8 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
   if (!packing) throw Error(source_name, "missing required table [packing]");
   parse_packing(*packing, base_dir, scene.packing);
   if (const auto d = top.subtable("dem")) {
-    if (scene.packing.source != PackingSource::dem) throw Error(d->place("restitution"), "[dem] is only for source = \"dem\"");
+    if (scene.packing.source != PackingSource::dem)
+      throw Error(d->place("restitution"), "[dem] is only for source = \"dem\"");
     parse_dem_settings(*d, scene.packing.dem);
   }
 
@@ -257,8 +290,10 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
     if (!t.has(key)) return;
     std::string names;
     for (const auto& n : conduction_model_names()) names += (names.empty() ? "" : " | ") + n;
-    throw Error(t.place(key), "this key is gone: the conduction model (solid, gas and liquid paths together) is "
-                              "chosen by [conduction] model = " + names + " (vargas2002 is the seed's; tpdnet models lists them)");
+    throw Error(t.place(key),
+                "this key is gone: the conduction model (solid, gas and liquid paths together) is "
+                "chosen by [conduction] model = " +
+                    names + " (vargas2002 is the seed's; tpdnet models lists them)");
   };
   if (const auto solid = top.subtable("solid")) {
     moved_to_conduction(*solid, "model");
@@ -268,10 +303,11 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
           !std::set<std::string>{"material", "hertz_radius", "density_kg_per_m3", "poisson_ratio", "youngs_modulus_Pa",
                                  "conductivity_W_per_mK", "heat_capacity_J_per_kgK", "friction_coefficient"}
                .count(key))
-        throw Error(solid->place(key), "unknown key (known keys: material, hertz_radius, a property of the material to "
-                                       "override: density_kg_per_m3, poisson_ratio, youngs_modulus_Pa, "
-                                       "conductivity_W_per_mK, heat_capacity_J_per_kgK, friction_coefficient; or a "
-                                       "[solid.NAME] table defining a material)");
+        throw Error(solid->place(key),
+                    "unknown key (known keys: material, hertz_radius, a property of the material to "
+                    "override: density_kg_per_m3, poisson_ratio, youngs_modulus_Pa, "
+                    "conductivity_W_per_mK, heat_capacity_J_per_kgK, friction_coefficient; or a "
+                    "[solid.NAME] table defining a material)");
     scene.materials.solids = detail::read_solids(*solid, true);
     for (const char* key : {"density_kg_per_m3", "poisson_ratio", "youngs_modulus_Pa", "conductivity_W_per_mK",
                             "heat_capacity_J_per_kgK", "friction_coefficient"})
@@ -285,15 +321,16 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
         scene.solid_overrides.emplace_back(key, *x);
       }
     scene.material = solid->string("material").value_or(scene.material);
-    scene.models.hertz_radius = enum_key(*solid, "hertz_radius", hertz_radius_from_string).value_or(HertzRadius::textbook);
+    scene.models.hertz_radius =
+        enum_key(*solid, "hertz_radius", hertz_radius_from_string).value_or(HertzRadius::textbook);
   }
 
   if (const auto fluid = top.subtable("fluid")) {
     const TableView& f = *fluid;
     moved_to_conduction(f, "gas_model");
     moved_to_conduction(f, "liquid_model");
-    f.reject_unknown_keys({"gas", "pressure_Pa", "temperature_K", "accommodation", "kennard", "liquid",
-                           "saturation", "filling_angle_deg", "max_filling_angle_deg"});
+    f.reject_unknown_keys({"gas", "pressure_Pa", "temperature_K", "accommodation", "kennard", "liquid", "saturation",
+                           "filling_angle_deg", "max_filling_angle_deg"});
     FluidOptions& o = scene.fluid;
     o.gas = f.string("gas").value_or("vacuum");
     if (auto p = f.non_negative_number("pressure_Pa")) o.pressure_Pa = *p;
@@ -365,9 +402,9 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
   }
 
   if (const auto s = top.subtable("solve")) {
-    s->reject_unknown_keys({"mode", "solver", "rtol", "atol", "t_end_s", "until_steady", "steady_tol",
-                            "output_times_s", "initial_K", "dt_s", "explicit_form", "linear_solver", "max_steps",
-                            "probes", "amg_tolerance", "amg_max_iterations", "ordering"});
+    s->reject_unknown_keys({"mode", "solver", "rtol", "atol", "t_end_s", "until_steady", "steady_tol", "output_times_s",
+                            "initial_K", "dt_s", "explicit_form", "linear_solver", "max_steps", "probes",
+                            "amg_tolerance", "amg_max_iterations", "ordering"});
     SolveOptions& o = scene.solve;
     o.mode = enum_key(*s, "mode", solve_mode_from_string).value_or(SolveMode::steady);
     o.solver = s->string("solver").value_or(o.solver);
@@ -375,9 +412,10 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
       throw Error(s->place("solver"), "unknown solver \"" + o.solver + "\" (known: auto, cholmod, amg)");
     if (auto tol = s->positive_number("amg_tolerance")) {
       if (*tol > 1e-8)
-        throw Error(s->place("amg_tolerance"), "must not exceed 1e-8 (a relative residual; looser ones leave the "
-                                               "energy balance above 1e-6, which is a failed solve), got " +
-                                                   TableView::format(*tol));
+        throw Error(s->place("amg_tolerance"),
+                    "must not exceed 1e-8 (a relative residual; looser ones leave the "
+                    "energy balance above 1e-6, which is a failed solve), got " +
+                        TableView::format(*tol));
       o.amg_tolerance = *tol;
     }
     if (auto it = s->integer("amg_max_iterations", 1, 1000000)) o.amg_max_iterations = static_cast<int>(*it);
@@ -386,12 +424,15 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
       throw Error(s->place("ordering"), "unknown ordering \"" + o.ordering + "\" (known: rcm, natural)");
     o.rtol = s->positive_number("rtol").value_or(o.rtol);
     if (!(o.rtol >= 1e-15 && o.rtol <= 1e-2))
-      throw Error(s->place("rtol"), "must lie in [1e-15, 1e-2] (a relative tolerance; looser ones let BDF leave the "
-                                    "boundary temperatures' range), got " + TableView::format(o.rtol));
+      throw Error(s->place("rtol"),
+                  "must lie in [1e-15, 1e-2] (a relative tolerance; looser ones let BDF leave the "
+                  "boundary temperatures' range), got " +
+                      TableView::format(o.rtol));
     o.atol_K = s->positive_number("atol").value_or(o.atol_K);
     o.t_end_s = s->positive_number("t_end_s").value_or(0.0);
     if (!(o.t_end_s <= max_t_end_s))
-      throw Error(s->place("t_end_s"), "must not exceed 1e12 s (about 32 000 years), got " + TableView::format(o.t_end_s));
+      throw Error(s->place("t_end_s"),
+                  "must not exceed 1e12 s (about 32 000 years), got " + TableView::format(o.t_end_s));
     if (s->has("until_steady")) {
       if (!s->raw("until_steady").is_boolean()) throw Error(s->place("until_steady"), "expected true or false");
       o.until_steady = s->raw("until_steady").as_boolean();
@@ -416,7 +457,8 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
     o.linear_solver = s->string("linear_solver").value_or(o.linear_solver);
     if (o.linear_solver != "auto" && o.linear_solver != "klu" && o.linear_solver != "gmres-cholmod" &&
         o.linear_solver != "gmres-amg")
-      throw Error(s->place("linear_solver"), "unknown \"" + o.linear_solver + "\" (known: auto, klu, gmres-cholmod, gmres-amg)");
+      throw Error(s->place("linear_solver"),
+                  "unknown \"" + o.linear_solver + "\" (known: auto, klu, gmres-cholmod, gmres-amg)");
     if (auto m = s->integer("max_steps", 1, 1'000'000'000'000LL)) o.max_steps = static_cast<long>(*m);
     if (auto probes = s->integer_array("probes"))
       for (long long i : *probes) {
@@ -445,14 +487,16 @@ void validate_scene(const Scene& s) {
     const auto model = make_conduction_model(s.models.conduction);
     const ConductionModelInfo& info = model->info();
     if (s.fluid.has_gas() && !info.has_gas_path)
-      throw Error("[conduction] model", "\"" + info.name + "\" has no gas path (" + info.validity +
-                                            "): run it in vacuum, or choose a model with a gas path (tpdnet models lists them)");
+      throw Error("[conduction] model",
+                  "\"" + info.name + "\" has no gas path (" + info.validity +
+                      "): run it in vacuum, or choose a model with a gas path (tpdnet models lists them)");
     if (s.fluid.liquid && !info.has_liquid_path)
-      throw Error("[conduction] model", "\"" + info.name +
-                                            "\" has no liquid path: choose vargas2002 or gap_integral for liquid bridges");
+      throw Error("[conduction] model",
+                  "\"" + info.name + "\" has no liquid path: choose vargas2002 or gap_integral for liquid bridges");
   }
   if (!(s.boundary.hot_K > s.boundary.cold_K))
-    throw Error("[boundary] hot_K", "hot_K = " + fmt(s.boundary.hot_K) + " must exceed cold_K = " + fmt(s.boundary.cold_K));
+    throw Error("[boundary] hot_K",
+                "hot_K = " + fmt(s.boundary.hot_K) + " must exceed cold_K = " + fmt(s.boundary.cold_K));
   if (s.boundary.kind == BoundaryKind::coaxial && !(s.boundary.R2_m > s.boundary.R1_m))
     throw Error("[boundary] R2_m", "R2_m = " + fmt(s.boundary.R2_m) + " must exceed R1_m = " + fmt(s.boundary.R1_m));
   const FluidOptions& f = s.fluid;
@@ -471,25 +515,25 @@ void validate_scene(const Scene& s) {
     if (f.saturation && !(*f.saturation > 0.0 && *f.saturation <= 1.0))
       throw Error("[fluid] saturation", "must lie in (0, 1], got " + fmt(*f.saturation));
     if (f.filling_angle_deg && !(*f.filling_angle_deg > 0.0 && *f.filling_angle_deg <= f.max_filling_angle_deg))
-      throw Error("[fluid] filling_angle_deg", "must lie in (0, max_filling_angle_deg = " + fmt(f.max_filling_angle_deg) +
-                                                   "] deg, got " + fmt(*f.filling_angle_deg) +
-                                                   " (the pendular bridge model does not hold past that limit)");
+      throw Error("[fluid] filling_angle_deg",
+                  "must lie in (0, max_filling_angle_deg = " + fmt(f.max_filling_angle_deg) + "] deg, got " +
+                      fmt(*f.filling_angle_deg) + " (the pendular bridge model does not hold past that limit)");
   } else if (f.saturation || f.filling_angle_deg) {
     throw Error(f.saturation ? "[fluid] saturation" : "[fluid] filling_angle_deg", "needs [fluid] liquid");
   }
   // atol bounds the error of temperatures that span dT: a tolerance near dT allows any answer.
   const double dT = s.boundary.hot_K - s.boundary.cold_K;
   if (s.solve.mode == SolveMode::transient && !(s.solve.atol_K > 0.0 && s.solve.atol_K <= 1e-2 * dT))
-    throw Error("[solve] atol", "must lie in (0, 0.01 (hot_K - cold_K)] = (0, " + fmt(1e-2 * dT) + "] K, got " +
-                                    fmt(s.solve.atol_K));
+    throw Error("[solve] atol",
+                "must lie in (0, 0.01 (hot_K - cold_K)] = (0, " + fmt(1e-2 * dT) + "] K, got " + fmt(s.solve.atol_K));
   if (s.packing.contact_force_N && !(*s.packing.contact_force_N > 0.0))
     throw Error("[packing] contact_force_N", "must be positive, got " + fmt(*s.packing.contact_force_N));
 }
 
 const std::vector<std::string>& sweepable_scene_keys() {
-  static const std::vector<std::string> keys{"fluid.pressure_Pa",   "fluid.temperature_K", "fluid.accommodation",
-                                             "fluid.saturation",    "fluid.filling_angle_deg",
-                                             "packing.contact_force_N", "boundary.hot_K", "boundary.cold_K"};
+  static const std::vector<std::string> keys{"fluid.pressure_Pa", "fluid.temperature_K",     "fluid.accommodation",
+                                             "fluid.saturation",  "fluid.filling_angle_deg", "packing.contact_force_N",
+                                             "boundary.hot_K",    "boundary.cold_K"};
   return keys;
 }
 
@@ -517,13 +561,13 @@ double* scene_number(Scene& s, std::string_view key) {
 void set_scene_number(Scene& scene, std::string_view key, double value) {
   if (!std::isfinite(value)) throw Error("parameter \"" + std::string(key) + "\"", "value is not finite");
   if (key == "fluid.pressure_Pa" && scene.fluid.gas == "vacuum")
-    throw Error("parameter \"fluid.pressure_Pa\"", "the scene's gas is vacuum; name a gas in [fluid] to sweep its pressure");
+    throw Error("parameter \"fluid.pressure_Pa\"",
+                "the scene's gas is vacuum; name a gas in [fluid] to sweep its pressure");
   if (key == "fluid.saturation") scene.fluid.filling_angle_deg.reset();
   if (key == "fluid.filling_angle_deg") scene.fluid.saturation.reset();
   *scene_number(scene, key) = value;
   validate_scene(scene);
 }
-
 
 Scene load_scene(const std::filesystem::path& path) {
   detail::require_input_file(path, "scene file");

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "format.hpp"
 #include "embedded_data.hpp"
+#include "format.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/input/lammps_dump.hpp"
 
@@ -63,8 +63,9 @@ dem::GeneratedBed settle_to_porosity(const Scene& scene, Solid solid, const dem:
                                                 detail::format_number(friction, "%.3g") +
                                                 ") did not converge within max_steps; raise max_steps");
     if (!bed.summary.core_porosity)
-      throw Error(where, "the bed is too small to have a core two diameters from every wall; add particles or widen "
-                         "cylinder_radius_m");
+      throw Error(where,
+                  "the bed is too small to have a core two diameters from every wall; add particles or widen "
+                  "cylinder_radius_m");
     return bed;
   };
   auto done = [&](dem::GeneratedBed bed) {
@@ -77,8 +78,10 @@ dem::GeneratedBed settle_to_porosity(const Scene& scene, Solid solid, const dem:
   dem::GeneratedBed hi = trial(1.0);
   if (std::abs(porosity(hi) - target) <= tol) return done(std::move(hi));
   if (target > porosity(hi))
-    throw Error(where, detail::format_number(target, "%.4g") + " is out of reach: friction 1 settles to a core porosity "
-                       "of " + detail::format_number(porosity(hi), "%.4g") + ", the loosest this packer makes");
+    throw Error(where, detail::format_number(target, "%.4g") +
+                           " is out of reach: friction 1 settles to a core porosity "
+                           "of " +
+                           detail::format_number(porosity(hi), "%.4g") + ", the loosest this packer makes");
   double f_lo = 0.0, f_hi = 1.0;
   bool lo_known = false;  // porosity(f_lo) <= target is established
   dem::GeneratedBed best = std::move(hi);
@@ -88,11 +91,15 @@ dem::GeneratedBed settle_to_porosity(const Scene& scene, Solid solid, const dem:
     const double e = porosity(mid);
     if (std::abs(e - target) <= tol) return done(std::move(mid));
     if (f == 0.0 && e > target)
-      throw Error(where, detail::format_number(target, "%.4g") + " is out of reach: frictionless spheres settle to a "
-                         "core porosity of " + detail::format_number(e, "%.4g") + ", the densest this packer makes");
+      throw Error(where, detail::format_number(target, "%.4g") +
+                             " is out of reach: frictionless spheres settle to a "
+                             "core porosity of " +
+                             detail::format_number(e, "%.4g") + ", the densest this packer makes");
     if (std::abs(e - target) < std::abs(porosity(best) - target)) best = mid;
-    if (e < target) f_lo = f, lo_known = true;
-    else f_hi = f;
+    if (e < target)
+      f_lo = f, lo_known = true;
+    else
+      f_hi = f;
   }
   throw Error(where, detail::format_number(target, "%.4g") + " was not reached within " +
                          detail::format_number(tol, "%g") + " in " + std::to_string(settles) +

@@ -28,7 +28,8 @@ CellGrid::CellGrid(const std::vector<Point3>& points, double cell_m, const Perio
   const std::size_t n = points.size();
   if (!(cell_m > 0.0) || !std::isfinite(cell_m))
     throw Error("spatial index", "the cell edge must be positive and finite, got " + num(cell_m));
-  if (n > static_cast<std::size_t>(std::numeric_limits<int>::max())) throw Error("spatial index", "more than 2^31 points");
+  if (n > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw Error("spatial index", "more than 2^31 points");
   width_m_.fill(cell_m);
   Point3 lo{0.0, 0.0, 0.0}, hi{0.0, 0.0, 0.0};
   if (n > 0) lo = hi = points[0];
@@ -38,7 +39,8 @@ CellGrid::CellGrid(const std::vector<Point3>& points, double cell_m, const Perio
     if (box.periodic[d]) {
       const double L = box.length_m[d];
       if (!(L >= 2.0 * cell_m) || !std::isfinite(L))
-        throw Error("spatial index", "the periodic length " + num(L) + " m along " + std::string(1, static_cast<char>('x' + d)) +
+        throw Error("spatial index", "the periodic length " + num(L) + " m along " +
+                                         std::string(1, static_cast<char>('x' + d)) +
                                          " is less than twice the search distance " + num(cell_m) +
                                          " m: the minimum image would be ambiguous");
       const auto cells = static_cast<std::int64_t>(std::floor(L / cell_m));
@@ -50,8 +52,9 @@ CellGrid::CellGrid(const std::vector<Point3>& points, double cell_m, const Perio
     } else {
       if (!((hi[d] - lo[d]) / cell_m < max_cells_per_axis))
         throw Error("spatial index", "the points span " + num(hi[d] - lo[d]) + " m along " +
-                                         std::string(1, static_cast<char>('x' + d)) + ", more than 2^40 search distances (" +
-                                         num(cell_m) + " m): double-precision positions cannot resolve contacts over that range");
+                                         std::string(1, static_cast<char>('x' + d)) +
+                                         ", more than 2^40 search distances (" + num(cell_m) +
+                                         " m): double-precision positions cannot resolve contacts over that range");
       origin_m_[d] = lo[d];
     }
   }
@@ -99,7 +102,8 @@ CellGrid::CellGrid(const std::vector<Point3>& points, double cell_m, const Perio
   }
   if (dense_) {
     table_.assign(static_cast<std::size_t>(total), -1);
-    for (std::size_t c = 0; c < cells_.size(); ++c) table_[static_cast<std::size_t>(flat(cells_[c].key))] = static_cast<std::int64_t>(c);
+    for (std::size_t c = 0; c < cells_.size(); ++c)
+      table_[static_cast<std::size_t>(flat(cells_[c].key))] = static_cast<std::int64_t>(c);
     return;
   }
   build_hash_table();
@@ -149,9 +153,12 @@ CellGrid::Key CellGrid::key_of(const Point3& p) const {
   Key k{};
   for (int d = 0; d < 3; ++d) {
     const auto c = static_cast<std::int64_t>(std::floor((p[d] - origin_m_[d]) / width_m_[d]));
-    if (!periodic_[d]) k[d] = c;
-    else if (wrap_[d]) k[d] = ((c % dims_[d]) + dims_[d]) % dims_[d];
-    else k[d] = 0;  // a periodic axis of one cell
+    if (!periodic_[d])
+      k[d] = c;
+    else if (wrap_[d])
+      k[d] = ((c % dims_[d]) + dims_[d]) % dims_[d];
+    else
+      k[d] = 0;  // a periodic axis of one cell
   }
   return k;
 }

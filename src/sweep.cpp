@@ -1,14 +1,13 @@
 // Parameter sweeps over one scene.
 #include "tpdnet/sweep.hpp"
 
-#include "format.hpp"
-
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <chrono>
-#include <cctype>
 #include <cmath>
 
+#include "format.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {

@@ -2,12 +2,11 @@
 // line and key (used by the scene and material readers).
 #pragma once
 
-#include <toml.hpp>
-
 #include <cmath>
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <toml.hpp>
 #include <vector>
 
 #include "format.hpp"

@@ -1,9 +1,10 @@
 // Shared helpers for the tests that run the tpdnet executable: run it, capture stdout, exit code.
 #pragma once
 
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 #include "test_support.hpp"
 

@@ -2,10 +2,10 @@
 // and failures reported as a status (never a k_eff).
 #include <gtest/gtest.h>
 
+#include "solvers/solver_rule.hpp"
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/output/results.hpp"
-#include "solvers/solver_rule.hpp"
 #include "tpdnet/solvers/steady.hpp"
 
 using namespace tpdnet;
@@ -13,7 +13,9 @@ using namespace tpdnet::test;
 
 namespace {
 
-std::string with_solve(const std::string& scene, const std::string& solve) { return scene + "[solve]\n" + solve + "\n"; }
+std::string with_solve(const std::string& scene, const std::string& solve) {
+  return scene + "[solve]\n" + solve + "\n";
+}
 
 }  // namespace
 
@@ -50,7 +52,7 @@ TEST(SolverRule, PicksCholmodForSmallBedsAndAmgForLarge3D) {
   EXPECT_EQ(choose_steady_solver("auto", 3, 100'000, 1).solver, "amg");
   EXPECT_EQ(choose_steady_solver("auto", 3, 100'000, 25).solver, "cholmod");  // a sweep re-uses the factor
   EXPECT_EQ(choose_steady_solver("auto", 2, 1'000'000, 1).solver, "cholmod");
-  EXPECT_EQ(choose_steady_solver("amg", 3, 10, 1).solver, "amg");             // the override
+  EXPECT_EQ(choose_steady_solver("amg", 3, 10, 1).solver, "amg");  // the override
   EXPECT_EQ(choose_steady_solver("cholmod", 3, 10'000'000, 1).solver, "cholmod");
   EXPECT_FALSE(choose_steady_solver("auto", 3, 1'000'000, 1).reason.empty());
   EXPECT_THROW(choose_steady_solver("mumps", 3, 10, 1), Error);
@@ -83,8 +85,8 @@ TEST(Renumbering, LeavesKeffUnchangedToRounding) {
 }
 
 TEST(Amg, NonConvergenceIsAStatusNotAKeff) {
-  const RunResult r = run_text(
-      with_solve(lattice_scene("sc", "[12, 12, 12]", 1e-3, 2.0, "z"), "solver = \"amg\"\namg_max_iterations = 1\namg_tolerance = 1e-12"));
+  const RunResult r = run_text(with_solve(lattice_scene("sc", "[12, 12, 12]", 1e-3, 2.0, "z"),
+                                          "solver = \"amg\"\namg_max_iterations = 1\namg_tolerance = 1e-12"));
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.steady.status, SolveStatus::failed);
   EXPECT_NE(r.failure().find("did not reach"), std::string::npos) << r.failure();

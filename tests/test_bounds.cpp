@@ -21,7 +21,8 @@ constexpr double air_k_300K = 0.0262;  // CRC, 300 K (data/fluids.toml)
 
 std::string beads(double k_s) {
   return "[solid]\nmaterial = \"beads\"\n[solid.beads]\ndensity_kg_per_m3 = 2600.0\npoisson_ratio = 0.25\n"
-         "youngs_modulus_Pa = 70.0e9\nconductivity_W_per_mK = " + num(k_s) +
+         "youngs_modulus_Pa = 70.0e9\nconductivity_W_per_mK = " +
+         num(k_s) +
          "\nheat_capacity_J_per_kgK = 800.0\n[solid.beads.source]\ndensity_kg_per_m3 = \"user\"\n"
          "poisson_ratio = \"user\"\nyoungs_modulus_Pa = \"user\"\nconductivity_W_per_mK = \"user\"\n"
          "heat_capacity_J_per_kgK = \"user\"\n"
@@ -48,10 +49,11 @@ std::vector<BedCase> beds(const std::filesystem::path& dir) {
   std::filesystem::copy_file(std::string(TPDNET_SOURCE_DIR) + "/data/packings/coaxial3d_ss304_10kg.contacts.csv",
                              dir / "contacts.csv");
   const std::string slab = "[boundary]\nkind = \"slab\"\naxis = \"z\"\nhot_K = 310.0\ncold_K = 300.0\n";
-  return {{"sc", lattice("sc", 8), slab},
-          {"fcc", lattice("fcc", 5), slab},
-          {"dem", "[packing]\nsource = \"file\"\npath = \"bed.csv\"\ncontacts = \"contacts.csv\"\n",
-           "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nhot_K = 310.0\ncold_K = 300.0\nR1_m = 0.012\nR2_m = 0.054\n"}};
+  return {
+      {"sc", lattice("sc", 8), slab},
+      {"fcc", lattice("fcc", 5), slab},
+      {"dem", "[packing]\nsource = \"file\"\npath = \"bed.csv\"\ncontacts = \"contacts.csv\"\n",
+       "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nhot_K = 310.0\ncold_K = 300.0\nR1_m = 0.012\nR2_m = 0.054\n"}};
 }
 
 struct ModelRange {
@@ -62,17 +64,18 @@ struct ModelRange {
 TEST(HashinShtrikman, EveryCoveredModelStaysWithinTheBounds) {
   TempDir dir;
   const auto cases = beds(dir.path());
-  for (const ModelRange& m : {ModelRange{"gap_integral", 30.0}, ModelRange{"voronoi_core", 10.0},
-                              ModelRange{"batchelor_obrien", 100.0}}) {
+  for (const ModelRange& m :
+       {ModelRange{"gap_integral", 30.0}, ModelRange{"voronoi_core", 10.0}, ModelRange{"batchelor_obrien", 100.0}}) {
     // The validity note states the range the bounds test covers.
-    EXPECT_NE(make_conduction_model(m.model)->info().validity.find(">= " + std::to_string(static_cast<int>(m.min_ratio))),
-              std::string::npos)
+    EXPECT_NE(
+        make_conduction_model(m.model)->info().validity.find(">= " + std::to_string(static_cast<int>(m.min_ratio))),
+        std::string::npos)
         << m.model;
     for (double alpha : {m.min_ratio, 100.0, 1e3, 1e4})
       for (const auto& bed : cases) {
-        const RunResult r = run_text(bed.packing + beads(alpha * air_k_300K) + "[conduction]\nmodel = \"" + m.model +
-                                         "\"\n" + bed.boundary,
-                                     dir.path());
+        const RunResult r = run_text(
+            bed.packing + beads(alpha * air_k_300K) + "[conduction]\nmodel = \"" + m.model + "\"\n" + bed.boundary,
+            dir.path());
         ASSERT_TRUE(r.ok()) << m.model << " " << bed.name;
         const double e = r.porosity.porosity, k_s = alpha * air_k_300K;
         const double k_f = r.fluid.gas_conductivity_W_per_mK;
@@ -98,7 +101,8 @@ TEST(HashinShtrikman, TheSeedsModelWarnsAboveTheUpperBound) {
   ASSERT_TRUE(r.correlations.applicable);
   EXPECT_GT(r.keff.k_eff_W_per_mK, r.correlations.hashin_shtrikman_upper_W_per_mK);
   bool warned = false;
-  for (const auto& w : r.warnings) warned = warned || w.find("above the Hashin-Shtrikman upper bound") != std::string::npos;
+  for (const auto& w : r.warnings)
+    warned = warned || w.find("above the Hashin-Shtrikman upper bound") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -108,8 +112,8 @@ TEST(BedPorosity, LatticeSlabAndCoaxialCylinder) {
   EXPECT_NEAR(sc.porosity.porosity, 1.0 - std::numbers::pi / 6.0, 1e-12);
   // Coaxial: an sc lattice 10 x 10 x 4 about its own axis is measured in the cylinder that reaches the
   // outermost surfaces, not in its box.
-  const RunResult co = run_text(lattice("sc", 10) +
-                                "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.0025\nR2_m = 0.008\n");
+  const RunResult co =
+      run_text(lattice("sc", 10) + "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.0025\nR2_m = 0.008\n");
   ASSERT_TRUE(co.ok());
   const double r = 1e-3;
   double r_out = 0.0;

@@ -1,11 +1,11 @@
 // The tpdnet executable end to end: default scene, JSON result contract, exit codes, and no output
 // file after a failed run.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 
 #include "cli_support.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
@@ -86,7 +86,8 @@ TEST(Cli, BadSceneFailsWithMessageAndWritesNothing) {
   const auto json = dir.path() / "r.json";
   const Outcome o = run_cli("run " + scene.string() + " --json " + json.string(), dir.path() / "err");
   EXPECT_EQ(o.exit_code, 1);
-  EXPECT_NE(slurp(dir.path() / "err").find("radius_m: must be positive"), std::string::npos) << slurp(dir.path() / "err");
+  EXPECT_NE(slurp(dir.path() / "err").find("radius_m: must be positive"), std::string::npos)
+      << slurp(dir.path() / "err");
   EXPECT_FALSE(std::filesystem::exists(json));
   // No temporary file left behind either.
   int files = 0;
@@ -124,11 +125,12 @@ TEST(Cli, DisconnectedBedIsAnInputError) {
 
 TEST(Cli, SweepWritesCsvAndPng) {
   TempDir dir;
-  const auto scene = dir.write("s.toml", lattice_scene("hex2d", "[10, 12]", 3e-3, 3.0, "y") +
-                                             "[fluid]\ngas = \"air\"\npressure_Pa = 1000\n");
+  const auto scene = dir.write(
+      "s.toml", lattice_scene("hex2d", "[10, 12]", 3e-3, 3.0, "y") + "[fluid]\ngas = \"air\"\npressure_Pa = 1000\n");
   const auto prefix = dir.path() / "p";
-  const Outcome o = run_cli("sweep " + scene.string() + " --param fluid.pressure_Pa --log 1:1e5:6 --out " +
-                                prefix.string(), dir.path() / "err");
+  const Outcome o =
+      run_cli("sweep " + scene.string() + " --param fluid.pressure_Pa --log 1:1e5:6 --out " + prefix.string(),
+              dir.path() / "err");
   ASSERT_EQ(o.exit_code, 0) << slurp(dir.path() / "err");
   EXPECT_NE(o.out.find("1 symbolic analysis"), std::string::npos) << o.out;
   std::ifstream csv(prefix.string() + ".csv");
@@ -144,8 +146,8 @@ TEST(Cli, SweepWritesCsvAndPng) {
 
 TEST(Cli, BadSweepWritesNothing) {
   TempDir dir;
-  const auto scene = dir.write("s.toml", lattice_scene("hex2d", "[10, 12]", 3e-3, 3.0, "y") +
-                                             "[fluid]\ngas = \"air\"\npressure_Pa = 1000\n");
+  const auto scene = dir.write(
+      "s.toml", lattice_scene("hex2d", "[10, 12]", 3e-3, 3.0, "y") + "[fluid]\ngas = \"air\"\npressure_Pa = 1000\n");
   const auto prefix = dir.path() / "p";
   Outcome o = run_cli("sweep " + scene.string() + " --param packing.radius_m --lin 1:2:3 --out " + prefix.string(),
                       dir.path() / "err");
@@ -168,7 +170,8 @@ TEST(Cli, PackWritesTheSettledBedAndItRuns) {
   const auto out = dir.path() / "bed.csv";
   const Outcome o = run_cli("pack " + scene.string() + " -o " + out.string(), dir.path() / "err");
   ASSERT_EQ(o.exit_code, 0) << slurp(dir.path() / "err");
-  for (const char* f : {"bed.csv", "bed.contacts.csv", "bed.dem.json"}) EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  for (const char* f : {"bed.csv", "bed.contacts.csv", "bed.dem.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
   const auto report = nlohmann::json::parse(slurp(dir.path() / "bed.dem.json"));
   EXPECT_TRUE(report["dem"]["converged"].get<bool>());
   EXPECT_NEAR(report["dem"]["piston_force_N"].get<double>(), 9.80665, 0.01 * 9.80665);
@@ -196,7 +199,8 @@ TEST(Cli, PackRejectsBadDemScenes) {
        "tpdnet pack needs source = \"dem\""},
   };
   for (const auto& c : cases) {
-    const auto scene = dir.write("bad.toml", "[packing]\n" + c.packing + "\n[boundary]\nkind = \"slab\"\naxis = \"y\"\n");
+    const auto scene =
+        dir.write("bad.toml", "[packing]\n" + c.packing + "\n[boundary]\nkind = \"slab\"\naxis = \"y\"\n");
     const auto out = dir.path() / "bed.csv";
     const Outcome o = run_cli("pack " + scene.string() + " -o " + out.string(), dir.path() / "err");
     EXPECT_EQ(o.exit_code, 1) << c.packing;
@@ -221,8 +225,8 @@ TEST(Cli, TwoMpiProcessesGiveTheSameKeff) {
   const Outcome one = run_cli("run " + scene.string() + " --json -", dir.path() / "err1");
   ASSERT_EQ(one.exit_code, 0) << slurp(dir.path() / "err1");
   const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
-                          std::string(TPDNET_EXE) + " run " + scene.string() + " --json " + (dir.path() / "two.json").string() +
-                          " -q 2>" + (dir.path() / "err2").string();
+                          std::string(TPDNET_EXE) + " run " + scene.string() + " --json " +
+                          (dir.path() / "two.json").string() + " -q 2>" + (dir.path() / "err2").string();
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir.path() / "err2");
   const auto a = nlohmann::json::parse(one.out);
   const auto b = nlohmann::json::parse(slurp(dir.path() / "two.json"));

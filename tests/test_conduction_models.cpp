@@ -92,7 +92,9 @@ TEST(BatchelorObrien, BranchesAndTheirIdentity) {
   const double a_large = 2.0 * r;  // beta = 200 (only the formula is exercised here)
   EXPECT_NEAR(conduction::batchelor_obrien_W_per_K(r, -1e-6, a_large, k_s, k_f),
               2.0 * k_s * a_large + 2.0 * pi * k_f * r * std::log(r / a_large), 1e-15);
-  auto at_beta = [&](double beta) { return conduction::batchelor_obrien_W_per_K(r, -1e-9, beta * r / alpha, k_s, k_f); };
+  auto at_beta = [&](double beta) {
+    return conduction::batchelor_obrien_W_per_K(r, -1e-9, beta * r / alpha, k_s, k_f);
+  };
   EXPECT_NEAR(at_beta(1.0), pi * k_f * r * (0.17 + std::log(alpha * alpha)), 1e-15);
   EXPECT_NEAR(at_beta(1.0 + 1e-9), at_beta(1.0), 1e-12);
   EXPECT_NEAR(at_beta(100.0 - 1e-9), at_beta(100.0), 1e-12);
@@ -172,8 +174,10 @@ TEST(ConductionModels, LimitsAndMonotonicity) {
 TEST(ConductionScene, OldModelKeysPointToConduction) {
   for (const char* old : {"[solid]\nmodel = \"vargas2002\"\n", "[fluid]\ngas_model = \"vargas2002\"\n",
                           "[fluid]\nliquid_model = \"vargas2002\"\n"}) {
-    const std::string text = "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [2, 2, 2]\nradius_m = 1e-3\n"
-                             "contact_force_N = 1.0\n" + std::string(old) + "[boundary]\nkind = \"slab\"\n";
+    const std::string text =
+        "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [2, 2, 2]\nradius_m = 1e-3\n"
+        "contact_force_N = 1.0\n" +
+        std::string(old) + "[boundary]\nkind = \"slab\"\n";
     try {
       parse_scene(text, "old.toml", ".");
       FAIL() << old;
@@ -185,14 +189,16 @@ TEST(ConductionScene, OldModelKeysPointToConduction) {
 
 std::string sc_scene(const std::string& extra) {
   return "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [4, 4, 4]\nradius_m = 1e-3\n"
-         "contact_force_N = 1.0\n" + extra + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
+         "contact_force_N = 1.0\n" +
+         extra + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
 }
 
 TEST(ConductionScene, PeerLawsRefuseAGasAndUnknownModelsAreNamed) {
   for (const char* peer : {"liggghts", "lammps_radius"}) {
     try {
-      parse_scene(sc_scene("[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n[conduction]\nmodel = \"" + std::string(peer) + "\"\n"),
-                  "peer.toml", ".");
+      parse_scene(
+          sc_scene("[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n[conduction]\nmodel = \"" + std::string(peer) + "\"\n"),
+          "peer.toml", ".");
       FAIL() << peer;
     } catch (const Error& e) {
       EXPECT_NE(std::string(e.what()).find("has no gas path"), std::string::npos) << e.what();
@@ -208,7 +214,8 @@ TEST(ConductionScene, PeerLawsRefuseAGasAndUnknownModelsAreNamed) {
   const Scene s = parse_scene(sc_scene("[conduction]\nmodel = \"gap_integral\"\n"), "gi.toml", ".");
   EXPECT_EQ(s.models.conduction, "gap_integral");
   EXPECT_EQ(s.models.interior, InteriorModel::cylinder);  // the model's default
-  const Scene t = parse_scene(sc_scene("[conduction]\nmodel = \"gap_integral\"\ninterior = \"none\"\n"), "gi.toml", ".");
+  const Scene t =
+      parse_scene(sc_scene("[conduction]\nmodel = \"gap_integral\"\ninterior = \"none\"\n"), "gi.toml", ".");
   EXPECT_EQ(t.models.interior, InteriorModel::none);
   EXPECT_EQ(parse_scene(sc_scene(""), "v.toml", ".").models.conduction, "vargas2002");
 }

@@ -81,8 +81,8 @@ TEST(NeighbourSearch, LatticeCoordination) {
     LatticeKind kind;
     int max_coordination;
   };
-  for (const Case c : {Case{LatticeKind::sc, 6}, Case{LatticeKind::bcc, 8}, Case{LatticeKind::fcc, 12},
-                       Case{LatticeKind::hex2d, 6}}) {
+  for (const Case c :
+       {Case{LatticeKind::sc, 6}, Case{LatticeKind::bcc, 8}, Case{LatticeKind::fcc, 12}, Case{LatticeKind::hex2d, 6}}) {
     const Packing p = make_lattice(c.kind, {5, 5, 5}, 1e-3, "glass");
     std::vector<int> z(p.size(), 0);
     for (const auto& e : find_touching_pairs(p, 1e-6)) ++z[e.i], ++z[e.j];

@@ -17,7 +17,8 @@ TEST(HashinShtrikman, HandValuesAndLimits) {
   EXPECT_NEAR(hashin_shtrikman_lower_W_per_mK(15.0, 0.026, 0.4), 0.026 + 0.6 / (1.0 / 14.974 + 0.4 / 0.078), 1e-15);
   EXPECT_NEAR(hashin_shtrikman_lower_W_per_mK(15.0, 0.026, 0.4), 0.141496, 1e-6);
   // upper = 15 + 0.4 / (1/(0.026 - 15) + 0.6/45) = 15 + 0.4 / (-0.0667824 + 0.0133333) = 7.5163...
-  EXPECT_NEAR(hashin_shtrikman_upper_W_per_mK(15.0, 0.026, 0.4), 15.0 + 0.4 / (1.0 / (0.026 - 15.0) + 0.6 / 45.0), 1e-12);
+  EXPECT_NEAR(hashin_shtrikman_upper_W_per_mK(15.0, 0.026, 0.4), 15.0 + 0.4 / (1.0 / (0.026 - 15.0) + 0.6 / 45.0),
+              1e-12);
   for (double e : {0.0, 1.0}) {
     EXPECT_NEAR(hashin_shtrikman_lower_W_per_mK(15.0, 0.026, e), e == 0.0 ? 15.0 : 0.026, 1e-12);
     EXPECT_NEAR(hashin_shtrikman_upper_W_per_mK(15.0, 0.026, e), e == 0.0 ? 15.0 : 0.026, 1e-12);
@@ -87,7 +88,8 @@ TEST(Hadley, CheckValuesAndRange) {
   EXPECT_NEAR(*hadley_W_per_mK(26.0, 0.026, 0.40), 18.4566 * 0.026, 5e-5 * 0.026);  // scales with k_f
   // The branches join at their limits (log10 alpha0 is continuous to the printed digits).
   for (double e : {0.0827, 0.298})
-    EXPECT_NEAR(*hadley_W_per_mK(50.0, 1.0, e - 1e-9), *hadley_W_per_mK(50.0, 1.0, e + 1e-9), 2e-3 * *hadley_W_per_mK(50.0, 1.0, e));
+    EXPECT_NEAR(*hadley_W_per_mK(50.0, 1.0, e - 1e-9), *hadley_W_per_mK(50.0, 1.0, e + 1e-9),
+                2e-3 * *hadley_W_per_mK(50.0, 1.0, e));
   // No fit outside 0 <= e < 0.58, and none in vacuum: never extrapolated.
   EXPECT_FALSE(hadley_W_per_mK(100.0, 1.0, 0.58).has_value());
   EXPECT_FALSE(hadley_W_per_mK(100.0, 1.0, -0.01).has_value());
@@ -110,16 +112,19 @@ TEST(MasamuneSmith, LimitsFollowTheFormula) {
   in.gas_W_per_mK = 0.0262;
   in.rarefied_gas_W_per_mK = 0.0262;
   const double delta = 0.28 / 9.0;
-  EXPECT_NEAR(masamune_smith_W_per_mK(in), 0.4 * 0.0262 + 0.6 * (1 - delta) / (0.1 / 0.0262 + 0.9 / 15.0) + 0.28, 1e-12);
+  EXPECT_NEAR(masamune_smith_W_per_mK(in), 0.4 * 0.0262 + 0.6 * (1 - delta) / (0.1 / 0.0262 + 0.9 / 15.0) + 0.28,
+              1e-12);
 }
 
 TEST(Correlations, ReportedBesideKeffForDryBedsOnly) {
-  const std::string dry = lattice_scene("sc", "[4, 4, 4]", 3e-3, 3.0, "z") + "[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n";
+  const std::string dry =
+      lattice_scene("sc", "[4, 4, 4]", 3e-3, 3.0, "z") + "[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n";
   const RunResult r = run_text(dry);
   ASSERT_TRUE(r.correlations.applicable);
   EXPECT_GT(r.correlations.zbs_W_per_mK, r.correlations.hashin_shtrikman_lower_W_per_mK);
   EXPECT_FALSE(r.correlations.masamune_smith_W_per_mK.has_value());
-  const std::string wet = lattice_scene("sc", "[4, 4, 4]", 3e-3, 3.0, "z") + "[fluid]\nliquid = \"water\"\nfilling_angle_deg = 20\n";
+  const std::string wet =
+      lattice_scene("sc", "[4, 4, 4]", 3e-3, 3.0, "z") + "[fluid]\nliquid = \"water\"\nfilling_angle_deg = 20\n";
   EXPECT_FALSE(run_text(wet).correlations.applicable);
   // Masamune-Smith with the network's vacuum k_eff as delta's anchor.
   const RunResult ms = run_text(dry + "[correlations]\nmasamune_alpha = 1.0\nmasamune_film_ratio = 0.1\n");

@@ -6,14 +6,14 @@
 #include <cmath>
 #include <random>
 
-#include "tpdnet/dem/dem.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/dem/generators.hpp"
-#include "tpdnet/materials.hpp"
-#include "tpdnet/scene.hpp"
-#include "tpdnet/run.hpp"
 #include "scene_bed.hpp"
 #include "test_support.hpp"
+#include "tpdnet/dem/dem.hpp"
+#include "tpdnet/dem/generators.hpp"
+#include "tpdnet/error.hpp"
+#include "tpdnet/materials.hpp"
+#include "tpdnet/run.hpp"
+#include "tpdnet/scene.hpp"
 
 using namespace tpdnet;
 using namespace tpdnet::dem;
@@ -82,8 +82,8 @@ TEST(DemContactLaw, NormalForceIsHertz) {
     const PairForce f = pair_force(k, law, 1e-6, shear);
     const double hertz = 4.0 / 3.0 * E_star * std::sqrt(R) * std::pow(delta, 1.5);
     EXPECT_NEAR(f.elastic_normal_N, hertz, 1e-12 * hertz) << delta;
-    EXPECT_NEAR(f.normal_N, hertz, 1e-12 * hertz);              // at rest: no damping
-    EXPECT_NEAR(f.force_on_i_N[0], -hertz, 1e-12 * hertz);      // pushes i away from j
+    EXPECT_NEAR(f.normal_N, hertz, 1e-12 * hertz);          // at rest: no damping
+    EXPECT_NEAR(f.force_on_i_N[0], -hertz, 1e-12 * hertz);  // pushes i away from j
     EXPECT_EQ(f.tangential_N[0] + f.tangential_N[1] + f.tangential_N[2], 0.0);
   }
   Vec3 shear{1.0, 1.0, 1.0};
@@ -175,7 +175,8 @@ TEST(DemSettle, SmallBedCarriesTheLoadInForceBalance) {
   for (std::size_t i = 0; i < bed.packing.size(); ++i) {
     const Vec3& p = bed.packing.particles[i].position_m;
     const double rad = spec.radius_m;
-    if (p[0] < box.lo[0] + 1.5 * rad || p[0] > box.hi[0] - 1.5 * rad || p[1] < box.lo[1] + 1.5 * rad || p[1] > box.hi[1] - 1.5 * rad)
+    if (p[0] < box.lo[0] + 1.5 * rad || p[0] > box.hi[0] - 1.5 * rad || p[1] < box.lo[1] + 1.5 * rad ||
+        p[1] > box.hi[1] - 1.5 * rad)
       continue;
     EXPECT_LT(norm3(net[i]), 2.0 * st.stop.force_ratio * mean) << "particle " << i;
   }
@@ -193,7 +194,8 @@ TEST(DemSettle, SameSeedSameBedOnAnyThreadCount) {
   ASSERT_EQ(one.packing.size(), two.packing.size());
   ASSERT_EQ(one.contacts.size(), two.contacts.size());
   for (std::size_t i = 0; i < one.packing.size(); ++i)
-    for (int d = 0; d < 3; ++d) EXPECT_EQ(one.packing.particles[i].position_m[d], two.packing.particles[i].position_m[d]);
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(one.packing.particles[i].position_m[d], two.packing.particles[i].position_m[d]);
   for (std::size_t k = 0; k < one.contacts.size(); ++k) EXPECT_EQ(one.contacts[k].force_N, two.contacts[k].force_N);
   BedSpec other = spec;
   other.seed = spec.seed + 1;
@@ -319,10 +321,12 @@ TEST(DemSettle, SceneSolidOverridesReachTheDynamics) {
   auto settle = [](const std::string& solid_extra) {
     const std::string text =
         "[packing]\nsource = \"dem\"\ngenerator = \"bed2d\"\nper_row = 8\nrows = 6\nradius_m = 3e-3\nload_kg = 1.0\n"
-        "seed = 3\n[solid]\nmaterial = \"ss304\"\n" + solid_extra + "[boundary]\nkind = \"slab\"\naxis = \"y\"\n";
+        "seed = 3\n[solid]\nmaterial = \"ss304\"\n" +
+        solid_extra + "[boundary]\nkind = \"slab\"\naxis = \"y\"\n";
     return settle_scene_bed(parse_scene(text, "dem.toml", "."), MaterialLibrary::builtin()).packing;
   };
-  const Packing plain = settle(""), same = settle("friction_coefficient = 0.29\n"), slick = settle("friction_coefficient = 0.0\n");
+  const Packing plain = settle(""), same = settle("friction_coefficient = 0.29\n"),
+                slick = settle("friction_coefficient = 0.0\n");
   ASSERT_EQ(plain.size(), same.size());
   bool identical = true, differs = false;
   for (std::size_t i = 0; i < plain.size(); ++i) {
@@ -339,11 +343,14 @@ TEST(DemSettle, SceneSolidOverridesReachTheDynamics) {
 // (from the first search's friction-1 settle, shared). (500 spheres: frictionless 0.36, friction 1 0.44 in the core.)
 TEST(DemSettle, TargetPorosityIsReachedInTheCore) {
   auto scene = [](double target) {
-    return parse_scene("[packing]\nsource = \"dem\"\ngenerator = \"coaxial3d\"\nparticles = 500\nradius_m = 3e-3\n"
-                       "cylinder_radius_m = 0.021\ninitial_fraction = 0.25\nload_kg = 10.0\nseed = 1\n[dem]\n"
-                       "target_porosity = " + num(target) + "\n[solid]\nmaterial = \"ss304\"\n"
-                       "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.006\nR2_m = 0.015\n",
-                       "target.toml", ".");
+    return parse_scene(
+        "[packing]\nsource = \"dem\"\ngenerator = \"coaxial3d\"\nparticles = 500\nradius_m = 3e-3\n"
+        "cylinder_radius_m = 0.021\ninitial_fraction = 0.25\nload_kg = 10.0\nseed = 1\n[dem]\n"
+        "target_porosity = " +
+            num(target) +
+            "\n[solid]\nmaterial = \"ss304\"\n"
+            "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.006\nR2_m = 0.015\n",
+        "target.toml", ".");
   };
   FrictionTrials trials;  // the second search (same bed spec) re-uses the first one's settles
   const dem::GeneratedBed bed = settle_scene_bed(scene(0.40), MaterialLibrary::builtin(), {}, &trials);

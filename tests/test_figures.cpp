@@ -5,9 +5,9 @@
 #include <map>
 #include <sstream>
 
+#include "apps/figures.hpp"
 #include "csv.hpp"
 #include "test_support.hpp"
-#include "apps/figures.hpp"
 
 using namespace tpdnet;
 
@@ -172,7 +172,8 @@ TEST_F(FigureSet, LoadRaisesKeffWithDiminishingGainsAndTheContactShareGrows) {
   // Fig. 9: in air the contacts carry a growing share as the load rises.
   std::vector<double> contact;
   for (std::size_t r = 0; r < t.rows.size(); ++r)
-    if (t.rows[r].at("direction") == "parallel" && t.rows[r].at("fluid") == "air 1 atm") contact.push_back(t.num(r, "contact"));
+    if (t.rows[r].at("direction") == "parallel" && t.rows[r].at("fluid") == "air 1 atm")
+      contact.push_back(t.num(r, "contact"));
   for (std::size_t k = 1; k < contact.size(); ++k) EXPECT_GT(contact[k], contact[k - 1]);
   // In vacuum all the heat goes through the contacts.
   for (std::size_t r = 0; r < t.rows.size(); ++r)

@@ -25,7 +25,8 @@ std::string gas_scene(const std::string& gas, double pressure_Pa, double r, doub
 double air_gas_conductance(double r, double a, double T, double P, double gamma_factor_scale = 1.0) {
   constexpr double kB = 1.380649e-23, pi = std::numbers::pi;
   const double mfp = kB * T / (std::sqrt(2.0) * pi * air_d * air_d * P);
-  const double M = 2.0 * (2.0 - air_acc) / air_acc * (2.0 * air_gamma / (air_gamma + 1.0)) * gamma_factor_scale * mfp / air_Pr;
+  const double M =
+      2.0 * (2.0 - air_acc) / air_acc * (2.0 * air_gamma / (air_gamma + 1.0)) * gamma_factor_scale * mfp / air_Pr;
   const double A = 2.0 * pi * r * r * (1.0 - 0.5 * (a / r) * (a / r));
   const double l = r * r * (1.0 - pi / 4.0) / (r - a);
   return air_k(T) / (1.0 + M / l) * A / l;
@@ -66,9 +67,9 @@ TEST(GasConductance, LowPressureApproachesVacuumAndHighPressureTheContinuum) {
   ASSERT_TRUE(vacuum.ok() && low.ok() && lower.ok());
   EXPECT_NEAR(lower.keff.k_eff_W_per_mK / vacuum.keff.k_eff_W_per_mK, 1.0, 1e-6);
   // Free-molecule regime: the gas term is proportional to the pressure (seed 3.1.1).
-  EXPECT_NEAR((low.keff.k_eff_W_per_mK - vacuum.keff.k_eff_W_per_mK) /
-                  (lower.keff.k_eff_W_per_mK - vacuum.keff.k_eff_W_per_mK),
-              10.0, 1e-3);
+  EXPECT_NEAR(
+      (low.keff.k_eff_W_per_mK - vacuum.keff.k_eff_W_per_mK) / (lower.keff.k_eff_W_per_mK - vacuum.keff.k_eff_W_per_mK),
+      10.0, 1e-3);
   // At 1 GPa of an ideal gas M is negligible against l_g: k_g* -> k_g.
   const double a = equal_sphere_contact_radius(ss304_E, ss304_nu, r, F);
   const double l = r * r * (1.0 - std::numbers::pi / 4.0) / (r - a);
@@ -100,7 +101,8 @@ TEST(GasConductance, TransitionWhereMeanFreePathIsNearTheGapLength) {
   // M = l_g there, and M = (2 (2-a)/a) (2 gamma/(gamma+1)) Lambda / Pr = 3.65 Lambda for air: Lambda ~ l_g / 3.65.
   EXPECT_GT(mfp / l_g, 0.1);
   EXPECT_LT(mfp / l_g, 1.0);
-  EXPECT_NEAR(mfp / l_g, 1.0 / (2.0 * (2.0 - air_acc) / air_acc * (2.0 * air_gamma / (air_gamma + 1.0)) / air_Pr), 0.01);
+  EXPECT_NEAR(mfp / l_g, 1.0 / (2.0 * (2.0 - air_acc) / air_acc * (2.0 * air_gamma / (air_gamma + 1.0)) / air_Pr),
+              0.01);
   // Helium (small molecules, accommodation 0.3) stays rarefied to far higher pressure (seed 3.1.1).
   EXPECT_GT(half_pressure_Pa("helium"), 5.0 * P_air);
 }

@@ -40,13 +40,15 @@ TEST(Hertz, StiffnessesAndInversesAgreeWithTheForceLaw) {
     EXPECT_NEAR(c.force_N / (4.0 / 3.0 * E * std::sqrt(R) * std::pow(delta, 1.5)), 1.0, 1e-13);
     // dF/ddelta by central differences of the force law
     const double h = 1e-4 * delta;
-    const double dF = (hertz::force_from_overlap_N(delta + h, R, E) - hertz::force_from_overlap_N(delta - h, R, E)) / (2 * h);
+    const double dF =
+        (hertz::force_from_overlap_N(delta + h, R, E) - hertz::force_from_overlap_N(delta - h, R, E)) / (2 * h);
     EXPECT_NEAR(c.stiffness_N_per_m / dF, 1.0, 1e-7);
     EXPECT_NEAR(hertz::overlap_from_force_m(c.force_N, R, E) / delta, 1.0, 1e-12);
   }
   // Like spheres: E* = E / (2 (1 - nu^2)), G* = G / (2 (2 - nu)) with G = E / (2 (1 + nu)) (Johnson 7.2).
   EXPECT_NEAR(hertz::effective_modulus_Pa(E_real, nu, E_real, nu) / (E_real / (2 * (1 - nu * nu))), 1.0, 1e-14);
-  EXPECT_NEAR(hertz::effective_shear_modulus_Pa(E_real, nu, E_real, nu) / (E_real / (4 * (2 - nu) * (1 + nu))), 1.0, 1e-14);
+  EXPECT_NEAR(hertz::effective_shear_modulus_Pa(E_real, nu, E_real, nu) / (E_real / (4 * (2 - nu) * (1 + nu))), 1.0,
+              1e-14);
   EXPECT_DOUBLE_EQ(hertz::tangential_stiffness_N_per_m(2e-5, 3e10), 8 * 3e10 * 2e-5);
 }
 

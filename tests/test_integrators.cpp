@@ -40,7 +40,8 @@ Problem irregular_grid(int n, unsigned seed) {
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const int v = id(i, j, k);
-        for (int w : {i + 1 < n ? id(i + 1, j, k) : -1, j + 1 < n ? id(i, j + 1, k) : -1, k + 1 < n ? id(i, j, k + 1) : -1}) {
+        for (int w :
+             {i + 1 < n ? id(i + 1, j, k) : -1, j + 1 < n ? id(i, j + 1, k) : -1, k + 1 < n ? id(i, j, k + 1) : -1}) {
           if (w < 0) continue;
           EdgeConductance h;
           h.contact_W_per_K = std::pow(10.0, -u(rng));
@@ -59,7 +60,8 @@ Problem irregular_grid(int n, unsigned seed) {
   p.L = Eigen::MatrixXd::Zero(nf, nf);
   p.b = Eigen::VectorXd::Zero(nf);
   p.C.resize(nf);
-  for (int f = 0; f < nf; ++f) p.C(f) = net.capacity_J_per_K[static_cast<std::size_t>(p.free_nodes[static_cast<std::size_t>(f)])];
+  for (int f = 0; f < nf; ++f)
+    p.C(f) = net.capacity_J_per_K[static_cast<std::size_t>(p.free_nodes[static_cast<std::size_t>(f)])];
   for (const auto& e : net.edges) {
     const double H = e.H.total_W_per_K();
     const int a = index[static_cast<std::size_t>(e.i)], c = index[static_cast<std::size_t>(e.j)];
@@ -106,11 +108,16 @@ TransientResult explicit_update(const Network& net, const TimeSpan& span, Explic
 
 std::vector<Integrator> integrators() {
   return {
-      {"cvode-bdf/klu", [](const Network& n, const TimeSpan& s) { return cvode(n, s, TransientLinearSolver::klu); }, 1e-6},
-      {"cvode-bdf/gmres-cholmod", [](const Network& n, const TimeSpan& s) { return cvode(n, s, TransientLinearSolver::gmres_cholmod); }, 1e-6},
-      {"cvode-bdf/gmres-amg", [](const Network& n, const TimeSpan& s) { return cvode(n, s, TransientLinearSolver::gmres_amg); }, 1e-6},
-      {"explicit-linear", [](const Network& n, const TimeSpan& s) { return explicit_update(n, s, ExplicitForm::linear); }, 2e-2},
-      {"explicit-exponential", [](const Network& n, const TimeSpan& s) { return explicit_update(n, s, ExplicitForm::exponential); }, 2e-2},
+      {"cvode-bdf/klu", [](const Network& n, const TimeSpan& s) { return cvode(n, s, TransientLinearSolver::klu); },
+       1e-6},
+      {"cvode-bdf/gmres-cholmod",
+       [](const Network& n, const TimeSpan& s) { return cvode(n, s, TransientLinearSolver::gmres_cholmod); }, 1e-6},
+      {"cvode-bdf/gmres-amg",
+       [](const Network& n, const TimeSpan& s) { return cvode(n, s, TransientLinearSolver::gmres_amg); }, 1e-6},
+      {"explicit-linear",
+       [](const Network& n, const TimeSpan& s) { return explicit_update(n, s, ExplicitForm::linear); }, 2e-2},
+      {"explicit-exponential",
+       [](const Network& n, const TimeSpan& s) { return explicit_update(n, s, ExplicitForm::exponential); }, 2e-2},
   };
 }
 
@@ -133,7 +140,8 @@ TEST_P(IntegratorConformance, MatchesTheExactTransient) {
     const Eigen::VectorXd ex = exact(p, r.snapshot_times_s[k]);
     double worst = 0.0;
     for (std::size_t f = 0; f < p.free_nodes.size(); ++f)
-      worst = std::max(worst, std::abs(r.snapshots[k][static_cast<std::size_t>(p.free_nodes[f])] - ex(static_cast<Eigen::Index>(f))));
+      worst = std::max(worst, std::abs(r.snapshots[k][static_cast<std::size_t>(p.free_nodes[f])] -
+                                       ex(static_cast<Eigen::Index>(f))));
     EXPECT_LT(worst, in.tolerance_K) << in.name << " at t = " << r.snapshot_times_s[k];
     // Dirichlet nodes hold their values.
     EXPECT_EQ(r.snapshots[k][0], 10.0);
@@ -160,7 +168,8 @@ TEST_P(IntegratorConformance, UntilSteadyEndsAtTheSteadyState) {
   // The exponential form's fixed point is biased by O(dt) (its weights are not proportional to H).
   const double tol = std::string(in.name) == "explicit-exponential" ? 2e-2 : 1e-4;
   for (std::size_t f = 0; f < p.free_nodes.size(); ++f)
-    EXPECT_NEAR(r.final_rise_K[static_cast<std::size_t>(p.free_nodes[f])], ss(static_cast<Eigen::Index>(f)), tol) << in.name;
+    EXPECT_NEAR(r.final_rise_K[static_cast<std::size_t>(p.free_nodes[f])], ss(static_cast<Eigen::Index>(f)), tol)
+        << in.name;
   EXPECT_NEAR(r.history.back().hot_W / -r.history.back().cold_W, 1.0, 1e-3) << in.name;
 }
 

@@ -60,7 +60,7 @@ TEST(SimpleCubicSlab, TwoDimensionalBedOneParticleDeep) {
 // that leading term, so the extrapolated value must approach the infinite-lattice one closely.
 struct LatticeLimit {
   std::string lattice;
-  int n;  // cells of the smaller bed along each axis
+  int n;          // cells of the smaller bed along each axis
   double factor;  // k / (H / r)
   bool two_d;
 };
@@ -133,9 +133,11 @@ TEST(Coaxial, FineLatticeApproachesSlabValue) {
   // 161 spheres across).
   const double rp = 1e-3, F = 2.0;
   auto run = [&](int n) {
-    const std::string scene = "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [" + std::to_string(n) + ", " +
-                              std::to_string(n) + ", 1]\nradius_m = 1e-3\ncontact_force_N = 2.0\n[boundary]\nkind = "
-                              "\"coaxial\"\naxis = \"z\"\nR1_m = " + num(0.25 * n * rp) + "\nR2_m = " + num(0.9 * n * rp) + "\n";
+    const std::string scene = "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [" + std::to_string(n) +
+                              ", " + std::to_string(n) +
+                              ", 1]\nradius_m = 1e-3\ncontact_force_N = 2.0\n[boundary]\nkind = "
+                              "\"coaxial\"\naxis = \"z\"\nR1_m = " +
+                              num(0.25 * n * rp) + "\nR2_m = " + num(0.9 * n * rp) + "\n";
     return run_text(scene);
   };
   const RunResult coarse = run(81), fine = run(161);

@@ -87,7 +87,8 @@ TEST(LammpsDump, MalformedDumpsNameTheLineAndWhatWasExpected) {
       {head + "ITEM: ATOMS id xs ys zs radius\n1 0 0 0 1\n2 1 0 0 1\n", "unscaled"},
       {head + "ITEM: ATOMS id x y z radius\n1 0 0 0 0.1\n2 1 0 0.1\n", "a.dump:11: expected 5 values"},
       {head + "ITEM: ATOMS id x y z radius\n1 0 0 0 0.1\n", "a.dump:10: unexpected end of file: expected 2 rows"},
-      {head + "ITEM: ATOMS id x y z radius\n1 0 0 0 0.1\n2 1 0 zero 0.1\n", "a.dump:11: z = \"zero\" is not a finite number"},
+      {head + "ITEM: ATOMS id x y z radius\n1 0 0 0 0.1\n2 1 0 zero 0.1\n",
+       "a.dump:11: z = \"zero\" is not a finite number"},
       {head + "ITEM: ATOMS id x y z radius\n1 0 0 0 0.1\n1 1 0 0 0.1\n", "a.dump:11: duplicate atom id 1"},
       {head + "ITEM: ATOMS id x y z radius\n1 0 0 0 0.1\n2 1 0 0 -0.1\n", "a.dump:11: radius must be positive"},
       {"ITEM: NUMBER OF ATOMS\n2\n", "a.dump:1: expected \"ITEM: TIMESTEP\""},
@@ -110,7 +111,8 @@ TEST(LammpsDump, MalformedDumpsNameTheLineAndWhatWasExpected) {
     read_lammps_pair_dump(dir.write("p.dump", bad), atoms, PairDumpColumns{});
     ADD_FAILURE() << "unknown id accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("p.dump:10: atom id 99 is not in the atom dump"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("p.dump:10: atom id 99 is not in the atom dump"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(read_lammps_pair_dump(dir.path() / "p.dump", atoms, PairDumpColumns{7, 8, {13, 14, 15}}), Error);
 }

@@ -45,8 +45,9 @@ TEST(LiquidBridge, GapAreaIsTheIntegralOfTheGap) {
 
 TEST(LiquidBridge, ToroidalVolumeClosedFormMatchesQuadrature) {
   for (double phi_deg : {2.0, 10.0, 20.0, 30.0, 40.0, 45.0})
-    EXPECT_NEAR(liquid::bridge_volume_m3(1.0, phi_deg * deg) / liquid::bridge_volume_quadrature_m3(1.0, phi_deg * deg, 20000),
-                1.0, 1e-9)
+    EXPECT_NEAR(
+        liquid::bridge_volume_m3(1.0, phi_deg * deg) / liquid::bridge_volume_quadrature_m3(1.0, phi_deg * deg, 20000),
+        1.0, 1e-9)
         << phi_deg;
   // DESIGN.md 3.3 reference values (r = 1).
   EXPECT_NEAR(liquid::bridge_volume_m3(1.0, 10 * deg), 0.00113, 0.000005);
@@ -104,15 +105,18 @@ TEST(LiquidBridge, SimpleCubicWithWaterAndAirIsSumOverTwoR) {
   // H_t = H_c + H_l + H_g with eqs. 14-18 written out here; water k at 305 K interpolated from
   // Incropera Table A.6 (0.613 at 300 K, 0.645 at 325 K); air as in test_gas.
   const double r = 3e-3, F = 3.0, phi = 20 * deg, P = 101325.0, T = 305.0, pi = std::numbers::pi;
-  const std::string scene = lattice_scene("sc", "[4, 4, 5]", r, F, "z") +
-                            "[fluid]\ngas = \"air\"\npressure_Pa = 101325\nliquid = \"water\"\nfilling_angle_deg = 20\n";
+  const std::string scene =
+      lattice_scene("sc", "[4, 4, 5]", r, F, "z") +
+      "[fluid]\ngas = \"air\"\npressure_Pa = 101325\nliquid = \"water\"\nfilling_angle_deg = 20\n";
   const RunResult res = run_text(scene);
   ASSERT_TRUE(res.ok());
   const double E_star = ss304_E / (2.0 * (1.0 - ss304_nu * ss304_nu));
   const double a = std::cbrt(3.0 * F * (r / 2.0) / (4.0 * E_star));
   const double rc = r * std::sin(phi);
   const double G = rc * r - (r * r * phi / 2.0 + rc * std::sqrt(r * r - rc * rc) / 2.0);
-  const double A_l = 4 * pi * r * r * ((pi / 2 - phi) * std::tan(phi) - (1 - std::cos(phi))) * ((1 - std::cos(phi)) / std::cos(phi)) - pi * a * a;
+  const double A_l =
+      4 * pi * r * r * ((pi / 2 - phi) * std::tan(phi) - (1 - std::cos(phi))) * ((1 - std::cos(phi)) / std::cos(phi)) -
+      pi * a * a;
   const double l_l = G / (rc - a);
   const double A_g = 2 * pi * r * r - A_l - pi * a * a;
   const double l_g = (r * r * (1 - pi / 4) - G) / (r - rc);
@@ -127,8 +131,8 @@ TEST(LiquidBridge, SimpleCubicWithWaterAndAirIsSumOverTwoR) {
 }
 
 TEST(LiquidBridge, SaturationInTheSceneSetsTheFillingAngle) {
-  const std::string scene = lattice_scene("sc", "[6, 6, 6]", 3e-3, 3.0, "z") +
-                            "[fluid]\nliquid = \"glycerin\"\nsaturation = 0.03\n";
+  const std::string scene =
+      lattice_scene("sc", "[6, 6, 6]", 3e-3, 3.0, "z") + "[fluid]\nliquid = \"glycerin\"\nsaturation = 0.03\n";
   const RunResult r = run_text(scene);
   ASSERT_TRUE(r.ok());
   // Check against the bed's own numbers: contacts * V_b(phi) / V_void = S.
@@ -140,8 +144,8 @@ TEST(LiquidBridge, SaturationInTheSceneSetsTheFillingAngle) {
 
 TEST(LiquidBridge, MergedBridgesAreReported) {
   // hex2d neighbours are 60 deg apart: bridges of 35 deg overlap (2 phi > 60 deg).
-  const std::string scene = lattice_scene("hex2d", "[6, 6]", 3e-3, 3.0, "y") +
-                            "[fluid]\nliquid = \"water\"\nfilling_angle_deg = 35\n";
+  const std::string scene =
+      lattice_scene("hex2d", "[6, 6]", 3e-3, 3.0, "y") + "[fluid]\nliquid = \"water\"\nfilling_angle_deg = 35\n";
   const RunResult r = run_text(scene);
   ASSERT_TRUE(r.ok());
   EXPECT_GT(r.fluid.merged_bridge_fraction, 0.0);

@@ -2,8 +2,8 @@
 // materials and overrides a scene defines.
 #include <gtest/gtest.h>
 
-#include "tpdnet/error.hpp"
 #include "test_support.hpp"
+#include "tpdnet/error.hpp"
 #include "tpdnet/materials.hpp"
 
 namespace tpdnet {
@@ -25,7 +25,8 @@ TEST(Materials, BuiltinHoldsSeedTableOne) {
   // The corrected glass conductivity is the one the seed's own diffusivity implies: k = alpha rho c.
   EXPECT_NEAR(glass.conductivity_W_per_mK, 5.1e-7 * 2600.0 * 800.0, 0.001);
   // Steel's diffusivity in Table 1 is consistent with its k, rho, c to the printed digits.
-  EXPECT_NEAR(steel.conductivity_W_per_mK / (steel.density_kg_per_m3 * steel.heat_capacity_J_per_kgK), 3.95e-6, 0.01e-6);
+  EXPECT_NEAR(steel.conductivity_W_per_mK / (steel.density_kg_per_m3 * steel.heat_capacity_J_per_kgK), 3.95e-6,
+              0.01e-6);
 }
 
 TEST(Materials, EveryValueNamesItsSource) {
@@ -66,16 +67,19 @@ TEST(Materials, BadTablesAreErrorsNamingTheKey) {
   const std::string ok_rest =
       "poisson_ratio = 0.3\nyoungs_modulus_Pa = 1e9\nconductivity_W_per_mK = 1.0\nheat_capacity_J_per_kgK = 1.0\n";
   EXPECT_NE(message("[solid.x]\ndensity_kg_per_m3 = -1.0\n" + ok_rest).find("density_kg_per_m3"), std::string::npos);
-  EXPECT_NE(message("[solid.x]\ndensity_kg_per_m3 = \"heavy\"\n" + ok_rest).find("expected a number"), std::string::npos);
+  EXPECT_NE(message("[solid.x]\ndensity_kg_per_m3 = \"heavy\"\n" + ok_rest).find("expected a number"),
+            std::string::npos);
   EXPECT_NE(message("[solid.x]\n" + ok_rest).find("density_kg_per_m3: missing"), std::string::npos);
-  EXPECT_NE(message("[solid.x]\ndensity_kg_per_m3 = 1.0\nrho = 3.0\n" + ok_rest).find("unknown key"), std::string::npos);
+  EXPECT_NE(message("[solid.x]\ndensity_kg_per_m3 = 1.0\nrho = 3.0\n" + ok_rest).find("unknown key"),
+            std::string::npos);
   EXPECT_NE(message("[solid.x\n").find("syntax"), std::string::npos);
 }
 
 // A scene may define its own materials (every value with a source) and override one property of a named
 // one. In vacuum the sc lattice's k_eff is H/(2r) with H = 2 k a (Hertz), so it scales with k_s exactly.
 std::string chain_scene(const std::string& solid) {
-  return "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 1.0\n" +
+  return "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = "
+         "1.0\n" +
          solid + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
 }
 
@@ -130,7 +134,8 @@ TEST(SceneMaterials, PackingMaterialColumnOverridingTheSceneWarns) {
       dir.path());
   ASSERT_TRUE(r.ok());
   bool warned = false;
-  for (const auto& w : r.warnings) warned = warned || w.find("material column names \"ss304\" for 2 particles") != std::string::npos;
+  for (const auto& w : r.warnings)
+    warned = warned || w.find("material column names \"ss304\" for 2 particles") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 

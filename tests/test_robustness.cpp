@@ -6,8 +6,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "cli_support.hpp"
 #include "atomic_file.hpp"
+#include "cli_support.hpp"
 #include "tpdnet/contacts.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/sweep.hpp"
@@ -45,7 +45,8 @@ struct Workdir {
 
 bool all_numbers_finite(const nlohmann::json& j) {
   if (j.is_number_float()) return std::isfinite(j.get<double>());
-  for (const auto& v : j) if ((v.is_structured() || v.is_number_float()) && !all_numbers_finite(v)) return false;
+  for (const auto& v : j)
+    if ((v.is_structured() || v.is_number_float()) && !all_numbers_finite(v)) return false;
   return true;
 }
 
@@ -54,7 +55,8 @@ TEST(Robustness, FarFlungBedIsSearchedWithoutOverflow) {
   const Workdir w;
   const Outcome o = w.run("run " + (w / "far_flung.toml").string());
   EXPECT_EQ(o.exit_code, 1) << w.err();  // the far particle is the cold set: not connected
-  EXPECT_NE(w.err().find("far_flung.toml: network: the hot and cold sets are not connected"), std::string::npos) << w.err();
+  EXPECT_NE(w.err().find("far_flung.toml: network: the hot and cold sets are not connected"), std::string::npos)
+      << w.err();
   // The hashed grid finds exactly the brute-force pairs of a dense cluster plus far outliers.
   Packing p;
   p.material_names = {"glass"};
@@ -93,8 +95,10 @@ TEST(Robustness, NoPartialOutputWhenAnyOutputCannotBeWritten) {
   EXPECT_NE(w.err().find("--out writes transient outputs"), std::string::npos) << w.err();
   EXPECT_TRUE(w.extra_files().empty());
   // A transient run writes all of --out together with the CSVs.
-  const auto transient = w.hex_with("transient.toml", "mode = \"transient\"\nt_end_s = 100.0\noutput_times_s = [0, 50]\n");
-  o = w.run("run " + transient.string() + " -q --temperatures " + (w / "t.csv").string() + " --out " + (w / "od").string());
+  const auto transient =
+      w.hex_with("transient.toml", "mode = \"transient\"\nt_end_s = 100.0\noutput_times_s = [0, 50]\n");
+  o = w.run("run " + transient.string() + " -q --temperatures " + (w / "t.csv").string() + " --out " +
+            (w / "od").string());
   EXPECT_EQ(o.exit_code, 0) << w.err();
   EXPECT_TRUE(fs::exists(w / "t.csv"));
   EXPECT_TRUE(fs::exists(w / "od" / "temperature_0001.vtu"));
@@ -137,14 +141,16 @@ TEST(Robustness, FailedCommandsDeleteNothingTheyDidNotMake) {
   fs::create_directory(w / "bed.csv");
   w.dir.write("bed.contacts.csv", "keep me\n");
   w.dir.write("bed.dem.json", "keep me too\n");
-  const auto dem = w.dir.write("small_dem.toml", slurp(w / "dem_overload.toml").replace(
-                                                     slurp(w / "dem_overload.toml").find("load_kg = 1e6"), 13, "load_kg = 1.0"));
+  const auto dem = w.dir.write("small_dem.toml",
+                               slurp(w / "dem_overload.toml")
+                                   .replace(slurp(w / "dem_overload.toml").find("load_kg = 1e6"), 13, "load_kg = 1.0"));
   EXPECT_EQ(w.run("pack " + dem.string() + " -o " + (w / "bed.csv").string()).exit_code, 1);
   EXPECT_NE(w.err().find("is a folder"), std::string::npos) << w.err();
   EXPECT_EQ(slurp(w / "bed.contacts.csv"), "keep me\n");
   EXPECT_EQ(slurp(w / "bed.dem.json"), "keep me too\n");
   const std::string scene_text = slurp(w / "hex_vacuum.toml");
-  EXPECT_EQ(w.run("run " + (w / "hex_vacuum.toml").string() + " --json " + (w / "hex_vacuum.toml").string()).exit_code, 1);
+  EXPECT_EQ(w.run("run " + (w / "hex_vacuum.toml").string() + " --json " + (w / "hex_vacuum.toml").string()).exit_code,
+            1);
   EXPECT_NE(w.err().find("is an input of this command"), std::string::npos) << w.err();
   EXPECT_EQ(w.run("pack " + dem.string() + " -o " + dem.string()).exit_code, 1);
   EXPECT_EQ(slurp(w / "hex_vacuum.toml"), scene_text);
@@ -153,7 +159,9 @@ TEST(Robustness, FailedCommandsDeleteNothingTheyDidNotMake) {
   const auto gas = w.dir.write("air.toml", scene_text + "[fluid]\ngas = \"air\"\npressure_Pa = 100.0\n");
   w.dir.write("p.csv", "old sweep\n");
   fs::create_directory(w / "p.png");
-  EXPECT_EQ(w.run("sweep " + gas.string() + " --param fluid.pressure_Pa --log 1:1e5:3 --out " + (w / "p").string()).exit_code, 1);
+  EXPECT_EQ(
+      w.run("sweep " + gas.string() + " --param fluid.pressure_Pa --log 1:1e5:3 --out " + (w / "p").string()).exit_code,
+      1);
   EXPECT_EQ(slurp(w / "p.csv"), "old sweep\n");
 }
 
@@ -185,10 +193,11 @@ TEST(Robustness, ImpossibleResultsAreErrorsOrFailures) {
   EXPECT_EQ(run(w.hex_with("amg.toml", "solver = \"amg\"\namg_tolerance = 0.0099\n")).exit_code, 1);
   EXPECT_NE(w.err().find("amg_tolerance: must not exceed 1e-8"), std::string::npos) << w.err();
   // Explicit mode with every particle hot or cold: an input error, not an infinite bound.
-  const auto two = w.dir.write("two_layers.toml", "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [2, 2, 2]\n"
-                                                  "radius_m = 1e-3\ncontact_force_N = 1.0\n[boundary]\nkind = \"slab\"\n"
-                                                  "axis = \"z\"\nhot_K = 310\ncold_K = 300\n[solve]\nmode = \"explicit\"\n"
-                                                  "t_end_s = 10.0\n");
+  const auto two = w.dir.write("two_layers.toml",
+                               "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [2, 2, 2]\n"
+                               "radius_m = 1e-3\ncontact_force_N = 1.0\n[boundary]\nkind = \"slab\"\n"
+                               "axis = \"z\"\nhot_K = 310\ncold_K = 300\n[solve]\nmode = \"explicit\"\n"
+                               "t_end_s = 10.0\n");
   EXPECT_EQ(run(two).exit_code, 1);
   EXPECT_NE(w.err().find("nothing to integrate"), std::string::npos) << w.err();
   EXPECT_EQ(run(w.hex_with("forever.toml", "mode = \"explicit\"\nt_end_s = 1.8e308\n")).exit_code, 1);
@@ -199,7 +208,9 @@ TEST(Robustness, IntegersAreIntegersWithinTheirRange) {
   // Item 6: max_steps = 1e19 became -9223372036854775808, 0.5 became 0.
   const Workdir w;
   auto exit_of = [&](const std::string& value) {
-    return w.run("run -q " + w.hex_with("ms.toml", "mode = \"transient\"\nt_end_s = 10.0\nmax_steps = " + value + "\n").string())
+    return w
+        .run("run -q " +
+             w.hex_with("ms.toml", "mode = \"transient\"\nt_end_s = 10.0\nmax_steps = " + value + "\n").string())
         .exit_code;
   };
   EXPECT_EQ(exit_of("1e19"), 1);
@@ -212,7 +223,8 @@ TEST(Robustness, IntegersAreIntegersWithinTheirRange) {
 TEST(Robustness, UntilSteadyWithoutEndTimeReachesSteadyState) {
   // Item 7: CVODE failed at t = 0 with h = 2.5e135 when given an output time of 1e300.
   const Workdir w;
-  const Outcome o = w.run("run --json - " + w.hex_with("us.toml", "mode = \"transient\"\nuntil_steady = true\n").string());
+  const Outcome o =
+      w.run("run --json - " + w.hex_with("us.toml", "mode = \"transient\"\nuntil_steady = true\n").string());
   ASSERT_EQ(o.exit_code, 0) << w.err();
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_TRUE(j["transient"]["reached_steady"].get<bool>());
@@ -223,15 +235,17 @@ TEST(Robustness, SweepsSpaceInLogSpaceAndWriteNothingWhenEveryPointFails) {
   // Item 8.
   const auto v = parse_sweep_range("1e-300:1e300:5", SweepSpacing::log);
   ASSERT_EQ(v.size(), 5u);
-  for (std::size_t k = 0; k < v.size(); ++k) EXPECT_NEAR(std::log10(v[k]), -300.0 + 150.0 * static_cast<double>(k), 1e-9);
+  for (std::size_t k = 0; k < v.size(); ++k)
+    EXPECT_NEAR(std::log10(v[k]), -300.0 + 150.0 * static_cast<double>(k), 1e-9);
   const auto lin = parse_sweep_range("-1e308:1e308:3", SweepSpacing::lin);
   EXPECT_EQ(lin[1], 0.0);
   const Workdir w;
   // AMG limited to one iteration: every point fails.
-  const auto scene = w.dir.write("fail.toml", "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [12, 12, 12]\n"
-                                              "radius_m = 1e-3\ncontact_force_N = 1.0\n[fluid]\ngas = \"air\"\n"
-                                              "pressure_Pa = 100.0\n[boundary]\nkind = \"slab\"\naxis = \"z\"\nhot_K = 310\n"
-                                              "cold_K = 300\n[solve]\nsolver = \"amg\"\namg_max_iterations = 1\n");
+  const auto scene = w.dir.write("fail.toml",
+                                 "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [12, 12, 12]\n"
+                                 "radius_m = 1e-3\ncontact_force_N = 1.0\n[fluid]\ngas = \"air\"\n"
+                                 "pressure_Pa = 100.0\n[boundary]\nkind = \"slab\"\naxis = \"z\"\nhot_K = 310\n"
+                                 "cold_K = 300\n[solve]\nsolver = \"amg\"\namg_max_iterations = 1\n");
   const Outcome o = w.run("sweep " + scene.string() + " --param fluid.pressure_Pa --log 1:1e5:3 --no-plot --out " +
                           (w / "s").string());
   EXPECT_EQ(o.exit_code, 3);
@@ -249,14 +263,17 @@ TEST(Robustness, MessagesNameTheFile) {
   EXPECT_NE(w.err().find("is a folder, not a scene file"), std::string::npos) << w.err();
   // A contact listed twice names the contact file; the bed-too-thin error names the scene.
   w.dir.write("twice.contacts.csv", "i,j,force_N\n0,1,1.0\n1,0,1.0\n1,2,1.0\n2,3,1.0\n3,4,1.0\n4,5,1.0\n");
-  const auto twice = w.dir.write("twice.toml", slurp(w / "weak_chain.toml").replace(
-                                                  slurp(w / "weak_chain.toml").find("weak_chain.contacts.csv"), 23,
-                                                  "twice.contacts.csv"));
+  const auto twice =
+      w.dir.write("twice.toml",
+                  slurp(w / "weak_chain.toml")
+                      .replace(slurp(w / "weak_chain.toml").find("weak_chain.contacts.csv"), 23, "twice.contacts.csv"));
   EXPECT_EQ(w.run("run " + twice.string()).exit_code, 1);
-  EXPECT_NE(w.err().find("twice.contacts.csv: the pair of particles 0 and 1 is listed twice"), std::string::npos) << w.err();
-  const auto thin = w.dir.write("thin.toml", "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 1]\n"
-                                             "radius_m = 1e-3\ncontact_force_N = 1.0\n[boundary]\nkind = \"slab\"\n"
-                                             "axis = \"z\"\nhot_K = 310\ncold_K = 300\n");
+  EXPECT_NE(w.err().find("twice.contacts.csv: the pair of particles 0 and 1 is listed twice"), std::string::npos)
+      << w.err();
+  const auto thin = w.dir.write("thin.toml",
+                                "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 1]\n"
+                                "radius_m = 1e-3\ncontact_force_N = 1.0\n[boundary]\nkind = \"slab\"\n"
+                                "axis = \"z\"\nhot_K = 310\ncold_K = 300\n");
   EXPECT_EQ(w.run("run " + thin.string()).exit_code, 1);
   EXPECT_NE(w.err().find("thin.toml: boundary: the bed is too thin"), std::string::npos) << w.err();
   EXPECT_EQ(w.err().find("0.000000"), std::string::npos) << w.err();  // numbers print with %g

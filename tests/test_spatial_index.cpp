@@ -117,7 +117,8 @@ TEST(SpatialIndex, InsertedPointsAreFoundByNeighbourhoodQueries) {
 
 TEST(SpatialIndex, SortByPairOrdersByFirstThenSecond) {
   std::vector<std::pair<int, int>> v{{3, 1}, {0, 9}, {3, 0}, {1, 2}, {0, 4}};
-  sort_by_pair(v, 4, [](const auto& x) { return x.first; }, [](const auto& x) { return x.second; });
+  sort_by_pair(
+      v, 4, [](const auto& x) { return x.first; }, [](const auto& x) { return x.second; });
   const std::vector<std::pair<int, int>> expected{{0, 4}, {0, 9}, {1, 2}, {3, 0}, {3, 1}};
   EXPECT_EQ(v, expected);
 }

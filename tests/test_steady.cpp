@@ -75,7 +75,7 @@ TEST_P(SolverConformance, RefactorizesNewValuesWithTheSameAnalysis) {
 
 TEST_P(SolverConformance, SingularOrIndefiniteIsAStatusNotAnAnswer) {
   Eigen::MatrixXd dense;
-  SymmetricCsc m = random_grounded_laplacian(50, 3, dense, 0.0);  // a pure Laplacian: singular
+  SymmetricCsc m = random_grounded_laplacian(50, 3, dense, 0.0);          // a pure Laplacian: singular
   for (std::size_t k = 0; k < m.values.size(); ++k) m.values[k] *= -1.0;  // negative definite
   auto solver = make_sparse_spd_solver(GetParam(), tight);
   ASSERT_TRUE(solver->analyze(m).ok());

@@ -20,8 +20,8 @@ class TempDir {
  public:
   TempDir() {
     std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() /
-            ("tpdnet-test-" + std::to_string(rd()) + "-" + std::to_string(rd()));
+    path_ =
+        std::filesystem::temp_directory_path() / ("tpdnet-test-" + std::to_string(rd()) + "-" + std::to_string(rd()));
     std::filesystem::create_directories(path_);
   }
   ~TempDir() {
@@ -74,12 +74,11 @@ inline std::string num(double x) {
   return s;
 }
 
-inline std::string lattice_scene(const std::string& lattice, const std::string& cells, double radius_m,
-                                 double force_N, const std::string& axis, const std::string& material = "ss304") {
+inline std::string lattice_scene(const std::string& lattice, const std::string& cells, double radius_m, double force_N,
+                                 const std::string& axis, const std::string& material = "ss304") {
   return "[packing]\nsource = \"lattice\"\nlattice = \"" + lattice + "\"\ncells = " + cells +
-         "\nradius_m = " + num(radius_m) + "\ncontact_force_N = " + num(force_N) +
-         "\n[solid]\nmaterial = \"" + material + "\"\n[boundary]\nkind = \"slab\"\naxis = \"" + axis +
-         "\"\nhot_K = 310\ncold_K = 300\n";
+         "\nradius_m = " + num(radius_m) + "\ncontact_force_N = " + num(force_N) + "\n[solid]\nmaterial = \"" +
+         material + "\"\n[boundary]\nkind = \"slab\"\naxis = \"" + axis + "\"\nhot_K = 310\ncold_K = 300\n";
 }
 
 }  // namespace tpdnet::test

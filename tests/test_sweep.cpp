@@ -11,10 +11,11 @@
 namespace tpdnet::test {
 namespace {
 
-const std::string base_text = lattice_scene("hex2d", "[12, 14]", 3e-3, 3.0, "y") +
-                              "[fluid]\ngas = \"co2\"\npressure_Pa = 100\n";
+const std::string base_text =
+    lattice_scene("hex2d", "[12, 14]", 3e-3, 3.0, "y") + "[fluid]\ngas = \"co2\"\npressure_Pa = 100\n";
 
-void expect_sweep_matches_single_runs(const std::string& text, const std::string& key, const std::vector<double>& values) {
+void expect_sweep_matches_single_runs(const std::string& text, const std::string& key,
+                                      const std::vector<double>& values) {
   const Scene base = parse_scene(text, "t.toml", ".");
   const MaterialLibrary lib = MaterialLibrary::builtin();
   SweepSpec spec{key, SweepSpacing::values, values};
@@ -26,7 +27,8 @@ void expect_sweep_matches_single_runs(const std::string& text, const std::string
     set_scene_number(s, key, values[k]);
     const RunResult single = run_scene(s, lib);
     ASSERT_TRUE(single.ok() && sweep.rows[k].ok);
-    EXPECT_NEAR(sweep.rows[k].keff.k_eff_W_per_mK / single.keff.k_eff_W_per_mK, 1.0, 1e-12) << key << " = " << values[k];
+    EXPECT_NEAR(sweep.rows[k].keff.k_eff_W_per_mK / single.keff.k_eff_W_per_mK, 1.0, 1e-12)
+        << key << " = " << values[k];
     EXPECT_NEAR(sweep.rows[k].keff.breakdown.gas, single.keff.breakdown.gas, 1e-12);
   }
 }
@@ -40,7 +42,8 @@ TEST(Sweep, ContactForcePointsEqualSingleRuns) {
 }
 
 TEST(Sweep, SaturationPointsEqualSingleRuns) {
-  const std::string wet = lattice_scene("sc", "[5, 5, 5]", 3e-3, 3.0, "z") + "[fluid]\nliquid = \"water\"\nsaturation = 0.01\n";
+  const std::string wet =
+      lattice_scene("sc", "[5, 5, 5]", 3e-3, 3.0, "z") + "[fluid]\nliquid = \"water\"\nsaturation = 0.01\n";
   expect_sweep_matches_single_runs(wet, "fluid.saturation", {0.005, 0.02, 0.05});
 }
 
@@ -64,8 +67,8 @@ TEST(Sweep, RangesAndBadKeys) {
 TEST(Sweep, CsvHasOneRowPerPoint) {
   TempDir dir;
   const Scene base = parse_scene(base_text, "t.toml", ".");
-  const SweepResult sweep =
-      run_sweep(base, MaterialLibrary::builtin(), SweepSpec{"fluid.pressure_Pa", SweepSpacing::log, {1.0, 10.0, 100.0}});
+  const SweepResult sweep = run_sweep(base, MaterialLibrary::builtin(),
+                                      SweepSpec{"fluid.pressure_Pa", SweepSpacing::log, {1.0, 10.0, 100.0}});
   write_sweep_csv(sweep, dir.path() / "s.csv");
   std::ifstream in(dir.path() / "s.csv");
   std::string header, line;

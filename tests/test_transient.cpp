@@ -17,7 +17,8 @@ namespace {
 
 // A network built directly: roles, capacities, edges (i, j, H).
 Network make_network(const std::vector<NodeRole>& roles, const std::vector<double>& C,
-                     const std::vector<std::tuple<int, int, double>>& edges, double hot_K = 310.0, double cold_K = 300.0) {
+                     const std::vector<std::tuple<int, int, double>>& edges, double hot_K = 310.0,
+                     double cold_K = 300.0) {
   Network net;
   net.role = roles;
   net.capacity_J_per_K = C;
@@ -202,7 +203,8 @@ TEST(Transient, ExponentialFormBiasShrinksWithDt) {
     const TransientResult x = integrate_explicit(net, span, e, rep);
     EXPECT_TRUE(x.ok()) << x.message;
     double worst = 0.0;
-    for (std::size_t v = 0; v < net.node_count(); ++v) worst = std::max(worst, std::abs(x.final_rise_K[v] - steady.rise_K[v]));
+    for (std::size_t v = 0; v < net.node_count(); ++v)
+      worst = std::max(worst, std::abs(x.final_rise_K[v] - steady.rise_K[v]));
     return worst / 10.0;
   };
   const double b1 = bias(0.8), b2 = bias(0.4), b3 = bias(0.2);

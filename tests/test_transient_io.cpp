@@ -47,8 +47,8 @@ bool well_formed(const std::string& xml, std::string& why) {
   return true;
 }
 
-const std::string transient_scene = lattice_scene("hex2d", "[8, 10]", 3e-3, 3.0, "y") +
-                                    "[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n";
+const std::string transient_scene =
+    lattice_scene("hex2d", "[8, 10]", 3e-3, 3.0, "y") + "[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n";
 
 TEST(TransientScene, UntilSteadyEndsAtTheSteadyKeff) {
   for (const char* mode : {"transient", "explicit"}) {
@@ -69,7 +69,8 @@ TEST(TransientScene, UntilSteadyEndsAtTheSteadyKeff) {
 TEST(TransientScene, OutputsCsvAndWellFormedVtk) {
   TempDir dir;
   const std::string text =
-      transient_scene + "[solve]\nmode = \"transient\"\nt_end_s = 5000\noutput_times_s = [0, 10, 100, 5000]\nprobes = [0, 40, 79]\n";
+      transient_scene +
+      "[solve]\nmode = \"transient\"\nt_end_s = 5000\noutput_times_s = [0, 10, 100, 5000]\nprobes = [0, 40, 79]\n";
   const Scene scene = parse_scene(text, "t.toml", ".");
   const RunResult r = run_scene(scene, MaterialLibrary::builtin());
   ASSERT_TRUE(r.ok()) << r.failure();
@@ -83,7 +84,7 @@ TEST(TransientScene, OutputsCsvAndWellFormedVtk) {
     EXPECT_TRUE(well_formed(vtu, why)) << name << ": " << why;
     EXPECT_NE(vtu.find("NumberOfPoints=\"80\""), std::string::npos);
     // 80 temperatures, each inside [T_cold, T_hot].
-    const auto first = vtu.find("Name=\"temperature_K\" format=\"ascii\">") ;
+    const auto first = vtu.find("Name=\"temperature_K\" format=\"ascii\">");
     std::istringstream values(vtu.substr(vtu.find('>', first) + 1));
     for (int v = 0; v < 80; ++v) {
       double T = 0.0;
@@ -148,13 +149,16 @@ TEST(TransientScene, PolydisperseWetChainKeepsTheMaximumPrinciple) {
   }
   dir.write("chain.csv", csv);
   dir.write("chain_contacts.csv", contacts);
-  const std::string base = "[packing]\nsource = \"file\"\npath = \"chain.csv\"\ncontacts = \"chain_contacts.csv\"\n"
-                           "[solid]\nmaterial = \"glass\"\n[fluid]\nliquid = \"water\"\nfilling_angle_deg = 20\n"
-                           "[boundary]\nkind = \"slab\"\naxis = \"x\"\nlayer_tolerance_m = 1e-4\n";
+  const std::string base =
+      "[packing]\nsource = \"file\"\npath = \"chain.csv\"\ncontacts = \"chain_contacts.csv\"\n"
+      "[solid]\nmaterial = \"glass\"\n[fluid]\nliquid = \"water\"\nfilling_angle_deg = 20\n"
+      "[boundary]\nkind = \"slab\"\naxis = \"x\"\nlayer_tolerance_m = 1e-4\n";
   for (const char* solver : {"klu", "gmres-cholmod"}) {
-    const std::string text = base + "[solve]\nmode = \"transient\"\nuntil_steady = true\nt_end_s = 1e8\nsteady_tol = 1e-7\n"
-                                    "rtol = 1e-9\natol = 1e-9\noutput_times_s = [1, 10, 100, 1000, 10000]\nlinear_solver = \"" +
-                             std::string(solver) + "\"\n";
+    const std::string text =
+        base +
+        "[solve]\nmode = \"transient\"\nuntil_steady = true\nt_end_s = 1e8\nsteady_tol = 1e-7\n"
+        "rtol = 1e-9\natol = 1e-9\noutput_times_s = [1, 10, 100, 1000, 10000]\nlinear_solver = \"" +
+        std::string(solver) + "\"\n";
     const RunResult r = run_text(text, dir.path());
     ASSERT_TRUE(r.ok()) << solver << ": " << r.failure();
     for (const auto& snap : r.transient->series.snapshots)
@@ -187,11 +191,13 @@ TEST(TransientScene, BadSolveKeys) {
   };
   EXPECT_NE(error("mode = \"transient\"\n").find("needs t_end_s or until_steady"), std::string::npos);
   EXPECT_NE(error("mode = \"explicit\"\nt_end_s = 10\ndt_s = 1e6\n").find("stability bound"), std::string::npos);
-  EXPECT_NE(error("mode = \"explicit\"\nt_end_s = 10\nexplicit_form = \"rk4\"\n").find("explicit_form"), std::string::npos);
+  EXPECT_NE(error("mode = \"explicit\"\nt_end_s = 10\nexplicit_form = \"rk4\"\n").find("explicit_form"),
+            std::string::npos);
   EXPECT_NE(error("mode = \"explicit\"\nt_end_s = 1e9\nmax_steps = 1000\n").find("max_steps"), std::string::npos);
   EXPECT_NE(error("t_end_s = 10\n").find("only for mode"), std::string::npos);
   EXPECT_NE(error("mode = \"transient\"\nt_end_s = 10\nprobes = [5000]\n").find("does not exist"), std::string::npos);
-  EXPECT_NE(error("mode = \"transient\"\nt_end_s = 10\nlinear_solver = \"lu\"\n").find("linear_solver"), std::string::npos);
+  EXPECT_NE(error("mode = \"transient\"\nt_end_s = 10\nlinear_solver = \"lu\"\n").find("linear_solver"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -5,13 +5,13 @@
 
 #include <fstream>
 
+#include "apps/validate.hpp"
 #include "csv.hpp"
 #include "test_support.hpp"
 #include "tpdnet/contacts.hpp"
 #include "tpdnet/correlations.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/porosity.hpp"
-#include "apps/validate.hpp"
 
 namespace tpdnet::test {
 namespace {

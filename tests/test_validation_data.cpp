@@ -2,9 +2,9 @@
 // and bad rows are errors naming the file, the line and the column.
 #include <gtest/gtest.h>
 
+#include "apps/measurements.hpp"
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
-#include "apps/measurements.hpp"
 #include "tpdnet/materials.hpp"
 
 namespace tpdnet::test {
@@ -52,13 +52,15 @@ TEST(ValidationData, BadRowsNameFileLineAndColumn) {
   struct Case {
     std::string row, expect;
   };
-  for (const Case& c : {Case{"b,paper,table value,glass,1.0,air,300,101325,0,0.003,1.2,sphere,0,,5.0,0.131\n", "m.csv:3: porosity"},
-                        Case{"b,paper,guessed,glass,1.0,air,300,101325,0,0.003,0.4,sphere,0,,5.0,0.131\n", "m.csv:3: how"},
-                        Case{"a,paper,table value,glass,1.0,air,300,101325,0,0.003,0.4,sphere,0,,5.0,0.131\n", "m.csv:3: id \"a\" appears twice"},
-                        Case{"b,paper,table value,glass,hot,air,300,101325,0,0.003,0.4,sphere,0,,5.0,0.131\n", "m.csv:3: k_s_W_per_mK"},
-                        Case{"b,paper,table value,glass,1.0,air,300,101325,0,0.003,0.4,sphere,2,,5.0,0.131\n", "m.csv:3: extrapolated"},
-                        Case{"b,paper,table value,glass,1.0,air,300\n", "m.csv:3: expected 16 fields"},
-                        Case{"b,,table value,glass,1.0,air,300,101325,0,0.003,0.4,sphere,0,,5.0,0.131\n", "m.csv:3: source is empty"}})
+  for (const Case& c :
+       {Case{"b,paper,table value,glass,1.0,air,300,101325,0,0.003,1.2,sphere,0,,5.0,0.131\n", "m.csv:3: porosity"},
+        Case{"b,paper,guessed,glass,1.0,air,300,101325,0,0.003,0.4,sphere,0,,5.0,0.131\n", "m.csv:3: how"},
+        Case{"a,paper,table value,glass,1.0,air,300,101325,0,0.003,0.4,sphere,0,,5.0,0.131\n",
+             "m.csv:3: id \"a\" appears twice"},
+        Case{"b,paper,table value,glass,hot,air,300,101325,0,0.003,0.4,sphere,0,,5.0,0.131\n", "m.csv:3: k_s_W_per_mK"},
+        Case{"b,paper,table value,glass,1.0,air,300,101325,0,0.003,0.4,sphere,2,,5.0,0.131\n", "m.csv:3: extrapolated"},
+        Case{"b,paper,table value,glass,1.0,air,300\n", "m.csv:3: expected 16 fields"},
+        Case{"b,,table value,glass,1.0,air,300,101325,0,0.003,0.4,sphere,0,,5.0,0.131\n", "m.csv:3: source is empty"}})
     EXPECT_NE(message(good + c.row).find(c.expect), std::string::npos) << message(good + c.row);
   const auto no_rows = dir.write("empty.csv", header);
   EXPECT_THROW(read_measurements(no_rows), Error);

@@ -33,8 +33,8 @@ struct BoundarySpec {
 };
 
 struct BoundaryAssignment {
-  std::vector<NodeRole> role;  // per particle
-  double layer_tolerance_m = 0.0;  // the tolerance used (slab)
+  std::vector<NodeRole> role;        // per particle
+  double layer_tolerance_m = 0.0;    // the tolerance used (slab)
   Vec3 axis_point_m{0.0, 0.0, 0.0};  // a point on the axis (coaxial)
   std::size_t hot_count = 0;
   std::size_t cold_count = 0;

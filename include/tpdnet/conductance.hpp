@@ -16,20 +16,20 @@
 namespace tpdnet {
 
 struct ConductanceOptions {
-  const ConductionModel* model = nullptr;                 // the scene's [conduction] model (required)
-  InteriorModel interior = InteriorModel::none;           // particle interior in series on the gas/liquid path
-  HertzRadius hertz_radius = HertzRadius::textbook;       // radius in a = (3 F R / 4 E*)^(1/3)
-  std::optional<GasPath> gas;                             // none: vacuum
-  std::optional<LiquidPath> liquid;                       // none: dry
-  BedContext bed;                                         // porosity of the bed's region
+  const ConductionModel* model = nullptr;            // the scene's [conduction] model (required)
+  InteriorModel interior = InteriorModel::none;      // particle interior in series on the gas/liquid path
+  HertzRadius hertz_radius = HertzRadius::textbook;  // radius in a = (3 F R / 4 E*)^(1/3)
+  std::optional<GasPath> gas;                        // none: vacuum
+  std::optional<LiquidPath> liquid;                  // none: dry
+  BedContext bed;                                    // porosity of the bed's region
   // Pairs from this index on are near neighbours apart (gas only, no bridge); before it, contacts.
   std::size_t touching_pairs = static_cast<std::size_t>(-1);
-  const std::vector<int>* input_row = nullptr;            // names particles in messages by input row
+  const std::vector<int>* input_row = nullptr;  // names particles in messages by input row
 };
 
 struct ContactConductances {
-  std::vector<EdgeConductance> per_contact;   // same order as the contacts
-  std::vector<double> contact_radius_m;       // Hertz contact radius a of each contact
+  std::vector<EdgeConductance> per_contact;  // same order as the contacts
+  std::vector<double> contact_radius_m;      // Hertz contact radius a of each contact
   // Max over contacts of H_t / (pi k_s r_min); equals the seed's Bi = 2a / (pi r) in vacuum.
   double max_biot = 0.0;
 };

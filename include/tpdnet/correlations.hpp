@@ -21,12 +21,12 @@ double hashin_shtrikman_upper_W_per_mK(double k_s, double k_f, double porosity);
 //   N = (1/k_G)(1 - B k_G / k_p) - B (1/k_G - 1),  B = C_f ((1 - e)/e)^(10/9),  k_p = k_s / k_f.
 struct ZbsInputs {
   double solid_W_per_mK = 0.0;
-  double fluid_W_per_mK = 0.0;        // continuum gas conductivity; 0 with vacuum
+  double fluid_W_per_mK = 0.0;  // continuum gas conductivity; 0 with vacuum
   double porosity = 0.4;
   double particle_diameter_m = 0.0;
-  double smoluchowski_length_m = 0.0; // l; 0 for a continuum gas (k_G = 1); ignored in vacuum
-  double shape_factor = 1.25;         // C_f, spheres (Zehner & Schluender 1970)
-  double flattening = 0.0077;         // phi, the contact-flattening area fraction quoted for spheres
+  double smoluchowski_length_m = 0.0;  // l; 0 for a continuum gas (k_G = 1); ignored in vacuum
+  double shape_factor = 1.25;          // C_f, spheres (Zehner & Schluender 1970)
+  double flattening = 0.0077;          // phi, the contact-flattening area fraction quoted for spheres
 };
 double zbs_W_per_mK(const ZbsInputs& in);
 
@@ -55,9 +55,9 @@ struct MasamuneSmithInputs {
   double film_ratio = 0.0;  // f: gas-film share of the series path length
   double porosity = 0.4;
   double solid_W_per_mK = 0.0;
-  double gas_W_per_mK = 0.0;          // k_g, continuum
-  double rarefied_gas_W_per_mK = 0.0; // k_g*, at the scene's pressure
-  double vacuum_keff_W_per_mK = 0.0;  // fixes delta
+  double gas_W_per_mK = 0.0;           // k_g, continuum
+  double rarefied_gas_W_per_mK = 0.0;  // k_g*, at the scene's pressure
+  double vacuum_keff_W_per_mK = 0.0;   // fixes delta
 };
 double masamune_smith_delta(const MasamuneSmithInputs& in);
 double masamune_smith_W_per_mK(const MasamuneSmithInputs& in);

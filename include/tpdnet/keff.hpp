@@ -22,7 +22,7 @@ struct KeffResult {
   double heat_flow_cold_W = 0.0;  // Q leaving the cold set (negative at steady state)
   double energy_balance = 0.0;    // |Q_hot + Q_cold| / |Q_hot|
   Breakdown breakdown;
-  int dimension = 3;              // 2 for a bed one particle deep
+  int dimension = 3;  // 2 for a bed one particle deep
   // slab: L between the mean centres of the hot and cold layers, cross-section A = W * depth from the
   //       bounding box of the spheres (centre extent + one diameter for equal spheres).
   double length_m = 0.0;

@@ -33,9 +33,9 @@ struct Gas {
   double molar_mass_kg_per_mol = 0.0;
   double molecular_diameter_m = 0.0;  // hard-sphere diameter for the mean free path
   double prandtl = 0.0;
-  double heat_capacity_ratio = 0.0;   // gamma = c_p / c_v
+  double heat_capacity_ratio = 0.0;  // gamma = c_p / c_v
   double heat_capacity_J_per_kgK = 0.0;
-  double accommodation = 0.0;         // thermal accommodation coefficient; 0 when none is on record
+  double accommodation = 0.0;  // thermal accommodation coefficient; 0 when none is on record
   TemperatureTable conductivity_W_per_mK;
   std::map<std::string, std::string> sources;
 };

@@ -27,16 +27,16 @@ struct NetworkEdge {
 };
 
 struct PruneReport {
-  std::size_t rattlers = 0;          // free particles with no conducting contact
-  std::size_t clusters = 0;          // connected groups of 2+ free particles that touch no hot or cold node
-  std::size_t particles = 0;         // all pruned particles (rattlers + cluster members)
-  std::size_t zero_contacts = 0;     // contacts dropped because their conductance is zero
+  std::size_t rattlers = 0;       // free particles with no conducting contact
+  std::size_t clusters = 0;       // connected groups of 2+ free particles that touch no hot or cold node
+  std::size_t particles = 0;      // all pruned particles (rattlers + cluster members)
+  std::size_t zero_contacts = 0;  // contacts dropped because their conductance is zero
 };
 
 struct Network {
-  std::vector<int> particle;                // node -> particle index in the packing
-  std::vector<NodeRole> role;               // node -> free, hot or cold
-  std::vector<double> capacity_J_per_K;     // node -> rho c V
+  std::vector<int> particle;             // node -> particle index in the packing
+  std::vector<NodeRole> role;            // node -> free, hot or cold
+  std::vector<double> capacity_J_per_K;  // node -> rho c V
   std::vector<NetworkEdge> edges;
   double hot_K = 0.0;
   double cold_K = 0.0;

@@ -5,10 +5,11 @@
 
 #include <memory>
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "solvers/solver_rule.hpp"
 #include "tpdnet/boundary.hpp"
 #include "tpdnet/conductance.hpp"
 #include "tpdnet/keff.hpp"
@@ -18,21 +19,20 @@
 #include "tpdnet/porosity.hpp"
 #include "tpdnet/scene.hpp"
 #include "tpdnet/solvers/explicit.hpp"
-#include "solvers/solver_rule.hpp"
 #include "tpdnet/solvers/steady.hpp"
 #include "tpdnet/solvers/transient.hpp"
 
 namespace tpdnet {
 
 struct StageTimes {
-  double packing_s = 0.0;      // build or read the packing
-  double contacts_s = 0.0;     // neighbour search and forces
-  double near_pairs_s = 0.0;   // the conduction model's near pairs apart (0 when it has none)
-  double network_s = 0.0;      // fluid state, conductances, network, pruning
-  double analyze_s = 0.0;      // pattern and symbolic factorization (0 when re-used)
+  double packing_s = 0.0;     // build or read the packing
+  double contacts_s = 0.0;    // neighbour search and forces
+  double near_pairs_s = 0.0;  // the conduction model's near pairs apart (0 when it has none)
+  double network_s = 0.0;     // fluid state, conductances, network, pruning
+  double analyze_s = 0.0;     // pattern and symbolic factorization (0 when re-used)
   double factorize_s = 0.0;
   double solve_s = 0.0;
-  double keff_s = 0.0;         // k_eff and correlations
+  double keff_s = 0.0;  // k_eff and correlations
   double total_s = 0.0;
 };
 
@@ -49,19 +49,19 @@ struct FluidReport {
   double liquid_conductivity_W_per_mK = 0.0;
   double filling_angle_deg = 0.0;
   double saturation = 0.0;
-  double merged_bridge_fraction = 0.0;     // pairs of bridges on one particle that overlap (2 phi > angle)
+  double merged_bridge_fraction = 0.0;  // pairs of bridges on one particle that overlap (2 phi > angle)
 };
 
 struct CorrelationReport {
   bool applicable = false;
-  std::string note;                   // why not, when not
+  std::string note;  // why not, when not
   double solid_W_per_mK = 0.0;
   double fluid_W_per_mK = 0.0;
   double hashin_shtrikman_lower_W_per_mK = 0.0;
   double hashin_shtrikman_upper_W_per_mK = 0.0;
   double zbs_W_per_mK = 0.0;
-  double porosity = 0.0;                       // the bed region's, at which the correlations are evaluated
-  std::optional<double> hadley_W_per_mK;       // none outside its fit (note says why)
+  double porosity = 0.0;                  // the bed region's, at which the correlations are evaluated
+  std::optional<double> hadley_W_per_mK;  // none outside its fit (note says why)
   std::string hadley_note;
   std::optional<double> masamune_smith_W_per_mK;
   std::optional<double> vacuum_keff_W_per_mK;  // the network's, which fixes Masamune-Smith's delta
@@ -69,12 +69,12 @@ struct CorrelationReport {
 
 // What a transient or explicit run adds to the result.
 struct TransientReport {
-  TransientResult series;             // heat-flow history, snapshots, final state, diagnostics
-  ExplicitReport explicit_report;     // dt, its bound, energy error (explicit mode)
-  double steady_k_eff_W_per_mK = 0.0; // of the steady solve of the same network
+  TransientResult series;              // heat-flow history, snapshots, final state, diagnostics
+  ExplicitReport explicit_report;      // dt, its bound, energy error (explicit mode)
+  double steady_k_eff_W_per_mK = 0.0;  // of the steady solve of the same network
   double steady_heat_flow_W = 0.0;
-  std::optional<double> t99_s;        // first time the cold set takes in 99% of the steady heat flow
-  double steady_deviation = 0.0;      // max |T_final - T_steady| / Delta T (the explicit form's bias at steady state)
+  std::optional<double> t99_s;    // first time the cold set takes in 99% of the steady heat flow
+  double steady_deviation = 0.0;  // max |T_final - T_steady| / Delta T (the explicit form's bias at steady state)
   // k_eff is a steady-state quantity: the result's k_eff is the final state's only when that state is
   // steady (reached_steady, or within steady_tol of the steady solution); otherwise it is not reported.
   bool final_state_steady = false;
@@ -82,17 +82,17 @@ struct TransientReport {
 };
 
 struct RunResult {
-  std::shared_ptr<const Packing> packing;            // renumbered (Morton) unless [packing] renumber = false
+  std::shared_ptr<const Packing> packing;               // renumbered (Morton) unless [packing] renumber = false
   std::shared_ptr<const std::vector<int>> input_index;  // particle -> its row in the input; null: the same
   std::shared_ptr<const std::vector<Contact>> contacts;
   std::shared_ptr<const std::vector<Contact>> near_pairs;  // neighbours apart carrying gas (never null)
-  ContactConductances conductances;  // per pair: *contacts, then *near_pairs
-  std::string conduction_model;      // [conduction] model
+  ContactConductances conductances;                        // per pair: *contacts, then *near_pairs
+  std::string conduction_model;                            // [conduction] model
   InteriorModel interior = InteriorModel::none;
-  BedPorosity porosity;              // of the bed's region (fed to the correlations)
+  BedPorosity porosity;  // of the bed's region (fed to the correlations)
   Network network;
-  SteadySolution steady;             // status, residual, rise_K per node
-  KeffResult keff;                   // valid when steady.ok()
+  SteadySolution steady;  // status, residual, rise_K per node
+  KeffResult keff;        // valid when steady.ok()
   FluidReport fluid;
   CorrelationReport correlations;
   double max_biot = 0.0;

@@ -10,14 +10,14 @@
 #include <vector>
 
 #include "tpdnet/boundary.hpp"
-#include "tpdnet/error.hpp"
 #include "tpdnet/dem/generators.hpp"
+#include "tpdnet/error.hpp"
 #include "tpdnet/input/lammps_dump.hpp"
+#include "tpdnet/materials.hpp"
+#include "tpdnet/packing.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/physics/gas_models.hpp"
 #include "tpdnet/physics/hertz.hpp"
-#include "tpdnet/materials.hpp"
-#include "tpdnet/packing.hpp"
 
 namespace tpdnet {
 
@@ -46,30 +46,30 @@ struct PackingOptions {
 };
 
 struct FluidOptions {
-  std::string gas = "vacuum";                 // vacuum | a [gas.NAME] of data/fluids.toml
-  double pressure_Pa = 0.0;                   // 0 means vacuum: no gas term is computed
-  std::optional<double> temperature_K;        // fluid properties at this T; default (hot_K + cold_K) / 2
-  std::optional<double> accommodation;        // overrides the gas's coefficient (both surfaces)
-  std::optional<std::string> liquid;          // a [liquid.NAME]; none: a dry bed
-  std::optional<double> saturation;           // liquid volume / pore volume, in (0, 1]
-  std::optional<double> filling_angle_deg;    // or the bridge's half-angle directly
-  double max_filling_angle_deg = 45.0;        // refuse bridges past this (pendular limit)
+  std::string gas = "vacuum";               // vacuum | a [gas.NAME] of data/fluids.toml
+  double pressure_Pa = 0.0;                 // 0 means vacuum: no gas term is computed
+  std::optional<double> temperature_K;      // fluid properties at this T; default (hot_K + cold_K) / 2
+  std::optional<double> accommodation;      // overrides the gas's coefficient (both surfaces)
+  std::optional<std::string> liquid;        // a [liquid.NAME]; none: a dry bed
+  std::optional<double> saturation;         // liquid volume / pore volume, in (0, 1]
+  std::optional<double> filling_angle_deg;  // or the bridge's half-angle directly
+  double max_filling_angle_deg = 45.0;      // refuse bridges past this (pendular limit)
   bool has_gas() const { return gas != "vacuum" && pressure_Pa > 0.0; }
 };
 
 // The named physics models (every default is the seed's).
 struct ModelChoice {
-  std::string conduction = "vargas2002";              // [conduction] model, a name of conduction_model_names()
-  InteriorModel interior = InteriorModel::none;       // [conduction] interior; default: the model's own
-  HertzRadius hertz_radius = HertzRadius::textbook;   // [solid] hertz_radius
-  KennardForm kennard = KennardForm::kennard;         // [fluid] kennard
+  std::string conduction = "vargas2002";             // [conduction] model, a name of conduction_model_names()
+  InteriorModel interior = InteriorModel::none;      // [conduction] interior; default: the model's own
+  HertzRadius hertz_radius = HertzRadius::textbook;  // [solid] hertz_radius
+  KennardForm kennard = KennardForm::kennard;        // [fluid] kennard
 };
 
 // Correlations reported beside k_eff for a dry bed ([correlations] in the scene).
 struct CorrelationOptions {
-  double zbs_shape_factor = 1.25;              // C_f for spheres
-  double zbs_flattening = 0.0077;              // flattening coefficient phi
-  std::optional<double> masamune_alpha;        // Masamune-Smith needs both; no published default here
+  double zbs_shape_factor = 1.25;        // C_f for spheres
+  double zbs_flattening = 0.0077;        // flattening coefficient phi
+  std::optional<double> masamune_alpha;  // Masamune-Smith needs both; no published default here
   std::optional<double> masamune_film_ratio;
 };
 
@@ -77,31 +77,31 @@ enum class SolveMode { steady, transient, explicit_tpd };
 
 struct SolveOptions {
   SolveMode mode = SolveMode::steady;
-  std::string solver = "auto";             // steady back end: auto (by rule) | cholmod | amg
-  double amg_tolerance = 1e-12;            // AMG-PCG relative residual (set-up dominates; PCG iterations are cheap)
+  std::string solver = "auto";   // steady back end: auto (by rule) | cholmod | amg
+  double amg_tolerance = 1e-12;  // AMG-PCG relative residual (set-up dominates; PCG iterations are cheap)
   int amg_max_iterations = 1000;
-  std::string ordering = "rcm";            // free-node numbering: rcm | natural
+  std::string ordering = "rcm";  // free-node numbering: rcm | natural
   // transient and explicit modes
-  double rtol = 1e-6;                      // CVODE relative tolerance
-  double atol_K = 1e-6;                    // CVODE absolute tolerance ([solve] atol, in K)
-  double t_end_s = 0.0;                    // stop time (with until_steady: the limit)
+  double rtol = 1e-6;    // CVODE relative tolerance
+  double atol_K = 1e-6;  // CVODE absolute tolerance ([solve] atol, in K)
+  double t_end_s = 0.0;  // stop time (with until_steady: the limit)
   bool until_steady = false;
   double steady_tol = 1e-4;
-  std::vector<double> output_times_s;      // temperature snapshots (CSV layers, VTK)
-  std::optional<double> initial_K;         // uniform start; default cold_K
-  std::optional<double> dt_s;              // explicit step; absent: 0.9 of the stability bound
+  std::vector<double> output_times_s;         // temperature snapshots (CSV layers, VTK)
+  std::optional<double> initial_K;            // uniform start; default cold_K
+  std::optional<double> dt_s;                 // explicit step; absent: 0.9 of the stability bound
   std::string explicit_form = "exponential";  // exponential (the seed's eq. 5) | linear
-  std::string linear_solver = "auto";      // CVODE: auto | klu | gmres-cholmod
+  std::string linear_solver = "auto";         // CVODE: auto | klu | gmres-cholmod
   long max_steps = 20000000;
-  std::vector<int> probes;                 // particle indices whose temperature is recorded in time
+  std::vector<int> probes;  // particle indices whose temperature is recorded in time
 };
 
 struct Scene {
   std::string name = "unnamed";
   std::string source = "<embedded default>";  // where the scene came from, for messages
   PackingOptions packing;
-  std::string material = "ss304";             // [solid] material: default for particles without one
-  MaterialTables materials;                   // [solid.NAME], [gas.NAME], [liquid.NAME] the scene defines
+  std::string material = "ss304";  // [solid] material: default for particles without one
+  MaterialTables materials;        // [solid.NAME], [gas.NAME], [liquid.NAME] the scene defines
   std::vector<std::pair<std::string, double>> solid_overrides;  // [solid] PROPERTY = value, on `material`
   FluidOptions fluid;
   BoundarySpec boundary;

@@ -79,8 +79,10 @@ class CellGrid {
 
   template <class F>
   static void emit(int i, int j, F& f) {
-    if (i < j) f(i, j);
-    else f(j, i);
+    if (i < j)
+      f(i, j);
+    else
+      f(j, i);
   }
   Key key_of(const Point3& p) const;
   Key shifted(const Key& k, const Key& offset) const;  // wraps along periodic axes
@@ -89,18 +91,18 @@ class CellGrid {
   void build_hash_table();
   std::int64_t flat(const Key& k) const { return (k[2] * dims_[1] + k[1]) * dims_[0] + k[0]; }
 
-  Point3 width_m_{};                     // cell edge per axis (a periodic axis: its length / dims_)
+  Point3 width_m_{};  // cell edge per axis (a periodic axis: its length / dims_)
   Point3 origin_m_{};
   std::array<bool, 3> periodic_{false, false, false};
   std::array<bool, 3> wrap_{false, false, false};  // periodic axis of at least 3 cells: keys wrap around
-  std::vector<Key> forward_offsets_;     // one of each pair {d, -d} of adjacent-cell offsets
-  std::vector<Key> all_offsets_;         // every adjacent-cell offset, 0 included
-  std::vector<int> order_;               // point indices sorted by cell (built from points)
-  std::vector<int> next_;                // per inserted point: the next point of its cell, or -1
-  std::vector<Cell> cells_;              // occupied cells
-  std::vector<std::int64_t> table_;      // cell index or -1: direct (dense) or open-addressing hash table
+  std::vector<Key> forward_offsets_;               // one of each pair {d, -d} of adjacent-cell offsets
+  std::vector<Key> all_offsets_;                   // every adjacent-cell offset, 0 included
+  std::vector<int> order_;                         // point indices sorted by cell (built from points)
+  std::vector<int> next_;                          // per inserted point: the next point of its cell, or -1
+  std::vector<Cell> cells_;                        // occupied cells
+  std::vector<std::int64_t> table_;                // cell index or -1: direct (dense) or open-addressing hash table
   std::uint64_t mask_ = 0;
-  bool dense_ = false;                   // the occupied cells' bounding grid is small: index it directly
+  bool dense_ = false;  // the occupied cells' bounding grid is small: index it directly
   Key dims_{};
 };
 

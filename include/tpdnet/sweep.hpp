@@ -16,7 +16,7 @@ namespace tpdnet {
 enum class SweepSpacing { log, lin, values };
 
 struct SweepSpec {
-  std::string key;              // one of sweepable_scene_keys()
+  std::string key;  // one of sweepable_scene_keys()
   SweepSpacing spacing = SweepSpacing::values;
   std::vector<double> values;
 };
@@ -28,14 +28,14 @@ std::vector<double> parse_sweep_range(std::string_view text, SweepSpacing spacin
 struct SweepRow {
   double value = 0.0;
   bool ok = false;
-  std::string message;            // when !ok
+  std::string message;  // when !ok
   KeffResult keff;
   FluidReport fluid;
   CorrelationReport correlations;
   double relative_residual = 0.0;
   double max_biot = 0.0;
-  double seconds = 0.0;           // this point's wall time
-  bool refactorized = true;       // false: the previous factorization preconditioned CG
+  double seconds = 0.0;      // this point's wall time
+  bool refactorized = true;  // false: the previous factorization preconditioned CG
   int cg_iterations = 0;
 };
 
@@ -43,8 +43,8 @@ struct SweepResult {
   std::string key;
   SweepSpacing spacing = SweepSpacing::values;
   std::vector<SweepRow> rows;
-  int analyses = 0;               // symbolic analyses done (1 when the topology never changed)
-  int factorizations = 0;         // numeric factorizations (the other points re-used one through CG)
+  int analyses = 0;        // symbolic analyses done (1 when the topology never changed)
+  int factorizations = 0;  // numeric factorizations (the other points re-used one through CG)
   std::size_t particles = 0;
   std::size_t contacts = 0;
   std::vector<std::string> warnings;  // distinct warnings of all points

@@ -4,24 +4,24 @@
 
 #include <array>
 #include <chrono>
-#include <map>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 
-#include "format.hpp"
+#include "apps/validate.hpp"
 #include "atomic_file.hpp"
+#include "format.hpp"
+#include "output/plot.hpp"
 #include "tpdnet/dem/generators.hpp"
 #include "tpdnet/error.hpp"
-#include "output/plot.hpp"
 #include "tpdnet/output/results.hpp"
 #include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
 #include "tpdnet/sweep.hpp"
-#include "apps/validate.hpp"
 
 namespace tpdnet {
 
@@ -41,7 +41,9 @@ namespace {
 std::string num(double x) { return detail::format_number(x, "%.17g"); }
 std::string load_name(double kg) { return detail::format_number(kg, "%g") + "kg"; }
 
-std::string bed2d_stem(double kg, dem::LoadDirection d) { return "bed2d_ss304_" + load_name(kg) + "_" + dem::to_string(d); }
+std::string bed2d_stem(double kg, dem::LoadDirection d) {
+  return "bed2d_ss304_" + load_name(kg) + "_" + dem::to_string(d);
+}
 std::string bed3d_stem(double kg) { return "coaxial3d_ss304_" + load_name(kg); }
 
 // The fluid part of a scene.
@@ -51,7 +53,8 @@ struct Fluid {
 };
 const Fluid vacuum{"vacuum", "gas = \"vacuum\"\n"};
 const Fluid air{"air 1 atm", "gas = \"air\"\npressure_Pa = 101325.0\n"};
-const Fluid wet{"water bridges (20 deg) + air", "gas = \"air\"\npressure_Pa = 101325.0\nliquid = \"water\"\nfilling_angle_deg = 20.0\n"};
+const Fluid wet{"water bridges (20 deg) + air",
+                "gas = \"air\"\npressure_Pa = 101325.0\nliquid = \"water\"\nfilling_angle_deg = 20.0\n"};
 
 class Figures {
  public:
@@ -92,7 +95,8 @@ class Figures {
     if (!fs::exists(bed)) throw Error(bed.string(), "missing packing: run scripts/make-packings.sh");
     const std::string text = "name = \"" + name + "\"\n[packing]\nsource = \"file\"\npath = \"" + bed.generic_string() +
                              "\"\ncontacts = \"" + forces.generic_string() + "\"\n[fluid]\n" + fluid.toml +
-                             "[conduction]\nmodel = \"vargas2002\"\n" + boundary;  // the seed's figures: the seed's model
+                             "[conduction]\nmodel = \"vargas2002\"\n" +
+                             boundary;  // the seed's figures: the seed's model
     return parse_scene(text, name + " (figures)", work_);
   }
   static std::string slab_y() { return "[boundary]\nkind = \"slab\"\naxis = \"y\"\nhot_K = 310.0\ncold_K = 300.0\n"; }
@@ -162,7 +166,8 @@ class Figures {
     const std::string s3 = bed3d_stem(10.0);
     const RunResult r3 = solve(scene(packing(s3), contacts(s3), air, coaxial(), "fig4-3d"));
     double z_lo = 1e300, z_hi = -1e300;
-    for (const auto& q : r3.packing->particles) z_lo = std::min(z_lo, q.position_m[2]), z_hi = std::max(z_hi, q.position_m[2]);
+    for (const auto& q : r3.packing->particles)
+      z_lo = std::min(z_lo, q.position_m[2]), z_hi = std::max(z_hi, q.position_m[2]);
     const double z_mid = 0.5 * (z_lo + z_hi);
     DiscPlot p3;
     p3.title = "Steady temperature, 3-D SS-304 bed, 10 kg, air 1 atm: spheres within one radius of mid-height";
@@ -203,8 +208,9 @@ class Figures {
     std::ostringstream csv;
     csv << "gas,pressure_Pa,k_eff_W_per_mK,contact,gas_fraction,zbs_W_per_mK\n";
     for (const char* gas : {"air", "co2", "helium"}) {
-      Scene s = scene(packing(stem), contacts(stem), Fluid{gas, std::string("gas = \"") + gas + "\"\npressure_Pa = 101325.0\n"},
-                      slab_y(), std::string("fig5-") + gas);
+      Scene s = scene(packing(stem), contacts(stem),
+                      Fluid{gas, std::string("gas = \"") + gas + "\"\npressure_Pa = 101325.0\n"}, slab_y(),
+                      std::string("fig5-") + gas);
       const SweepResult sw = sweep(s, "fluid.pressure_Pa", SweepSpacing::log, "1:101325:13");
       PlotSeries net{std::string("tpdnet, ") + gas, {}, "linespoints lw 2 pt 7"};
       PlotSeries zbs{std::string("ZBS, ") + gas, {}, "lines lw 1 dt 2"};
@@ -236,14 +242,13 @@ class Figures {
     csv << "load_kg,pressure_Pa,k_eff_W_per_mK,contact,gas_fraction,zbs_W_per_mK\n";
     for (double kg : figure_loads_3d_kg()) {
       const std::string stem = bed3d_stem(kg);
-      const SweepResult sw =
-          sweep(scene(packing(stem), contacts(stem), air, coaxial(), "fig6-" + load_name(kg)), "fluid.pressure_Pa",
-                SweepSpacing::log, "1:101325:11");
+      const SweepResult sw = sweep(scene(packing(stem), contacts(stem), air, coaxial(), "fig6-" + load_name(kg)),
+                                   "fluid.pressure_Pa", SweepSpacing::log, "1:101325:11");
       PlotSeries net{"tpdnet, " + load_name(kg), {}, "linespoints lw 2 pt 7"};
       for (const auto& r : sw.rows) {
         net.points.emplace_back(r.value, r.keff.k_eff_W_per_mK);
-        csv << kg << "," << num(r.value) << "," << num(r.keff.k_eff_W_per_mK) << "," << num(r.keff.breakdown.contact) << ","
-            << num(r.keff.breakdown.gas) << "," << num(r.correlations.zbs_W_per_mK) << "\n";
+        csv << kg << "," << num(r.value) << "," << num(r.keff.k_eff_W_per_mK) << "," << num(r.keff.breakdown.contact)
+            << "," << num(r.keff.breakdown.gas) << "," << num(r.correlations.zbs_W_per_mK) << "\n";
       }
       plot.series.push_back(net);
       if (kg == 10.0) {
@@ -278,7 +283,8 @@ class Figures {
                                   "\"\nfilling_angle_deg = 10.0\n"};
         const SweepResult sw = sweep(scene(bed, contacts(stem), f, coaxial(), "fig7-" + solid + "-" + liquid),
                                      "fluid.filling_angle_deg", SweepSpacing::lin, "6:40:12");
-        PlotSeries net{solid + ", " + liquid, {}, solid == "glass" ? "linespoints lw 2 pt 6 dt 2" : "linespoints lw 2 pt 7"};
+        PlotSeries net{
+            solid + ", " + liquid, {}, solid == "glass" ? "linespoints lw 2 pt 6 dt 2" : "linespoints lw 2 pt 7"};
         for (const auto& r : sw.rows) {
           net.points.emplace_back(r.fluid.saturation, r.keff.k_eff_W_per_mK);
           csv << solid << "," << liquid << "," << num(r.value) << "," << num(r.fluid.saturation) << ","
@@ -308,7 +314,8 @@ class Figures {
     csv << "direction,load_kg,fluid,k_eff_W_per_mK,contact,gas_fraction,liquid_fraction\n";
     for (auto d : {dem::LoadDirection::parallel, dem::LoadDirection::perpendicular})
       for (const Fluid* f : {&vacuum, &air, &wet}) {
-        PlotSeries k{dem::to_string(d) + ", " + f->label, {},
+        PlotSeries k{dem::to_string(d) + ", " + f->label,
+                     {},
                      d == dem::LoadDirection::parallel ? "linespoints lw 2 pt 7" : "linespoints lw 2 pt 6 dt 2"};
         PlotSeries contact{"contact (" + f->label + ")", {}, "linespoints lw 2 pt 7"};
         PlotSeries gas{"gas (" + f->label + ")", {}, "linespoints lw 2 pt 5"};
@@ -357,17 +364,19 @@ class Figures {
     std::ostringstream csv;
     csv << "model,k_s_over_k_f,k_eff_over_k_f,k_eff_W_per_mK,porosity,near_pairs\n";
     PlotSeries zbs{"ZBS", {}, "lines lw 1 dt 2 lc rgb 'black'"}, hadley{"Hadley", {}, "lines lw 1 dt 4 lc rgb 'black'"};
-    PlotSeries lo{"Hashin-Shtrikman lower", {}, "lines lw 1 lc rgb 'gray'"}, hi{"Hashin-Shtrikman upper", {}, "lines lw 1 lc rgb 'gray'"};
+    PlotSeries lo{"Hashin-Shtrikman lower", {}, "lines lw 1 lc rgb 'gray'"},
+        hi{"Hashin-Shtrikman upper", {}, "lines lw 1 lc rgb 'gray'"};
     for (const auto& model : conduction_model_names()) {
       if (!make_conduction_model(model)->info().has_gas_path) continue;
       PlotSeries net{model, {}, "linespoints lw 2 pt 7"};
       for (double ratio : ratios) {
         const double k_f = 0.0262;  // air, 300 K (data/fluids.toml); the run's own value is used below
-        const std::string text = "name = \"models-" + model + "\"\n[packing]\nsource = \"file\"\npath = \"" +
-                                 glass_bed.generic_string() + "\"\ncontacts = \"" + contacts(stem).generic_string() +
-                                 "\"\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = " + num(ratio * k_f) +
-                                 "\n[fluid]\ngas = \"air\"\npressure_Pa = 101325.0\ntemperature_K = 300.0\n[conduction]\nmodel = \"" +
-                                 model + "\"\n" + coaxial();
+        const std::string text =
+            "name = \"models-" + model + "\"\n[packing]\nsource = \"file\"\npath = \"" + glass_bed.generic_string() +
+            "\"\ncontacts = \"" + contacts(stem).generic_string() +
+            "\"\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = " + num(ratio * k_f) +
+            "\n[fluid]\ngas = \"air\"\npressure_Pa = 101325.0\ntemperature_K = 300.0\n[conduction]\nmodel = \"" +
+            model + "\"\n" + coaxial();
         const RunResult r = solve(parse_scene(text, "models-" + model + " (figures)", work_));
         const double kf = r.fluid.gas_conductivity_W_per_mK;
         net.points.emplace_back(ratio, r.keff.k_eff_W_per_mK / kf);
@@ -380,11 +389,12 @@ class Figures {
           if (c.hadley_W_per_mK) hadley.points.emplace_back(ratio, *c.hadley_W_per_mK / kf);
           lo.points.emplace_back(ratio, c.hashin_shtrikman_lower_W_per_mK / kf);
           hi.points.emplace_back(ratio, c.hashin_shtrikman_upper_W_per_mK / kf);
-          for (const auto& [name, value] :
-               {std::pair<std::string, double>{"zbs", c.zbs_W_per_mK}, {"hadley", c.hadley_W_per_mK.value_or(NAN)},
-                {"hashin_shtrikman_lower", c.hashin_shtrikman_lower_W_per_mK},
-                {"hashin_shtrikman_upper", c.hashin_shtrikman_upper_W_per_mK}}) {
-            csv << name << "," << num(ratio) << "," << num(value / kf) << "," << num(value) << "," << num(c.porosity) << ",\n";
+          for (const auto& [name, value] : {std::pair<std::string, double>{"zbs", c.zbs_W_per_mK},
+                                            {"hadley", c.hadley_W_per_mK.value_or(NAN)},
+                                            {"hashin_shtrikman_lower", c.hashin_shtrikman_lower_W_per_mK},
+                                            {"hashin_shtrikman_upper", c.hashin_shtrikman_upper_W_per_mK}}) {
+            csv << name << "," << num(ratio) << "," << num(value / kf) << "," << num(value) << "," << num(c.porosity)
+                << ",\n";
             models_[name].push_back(value / kf);
           }
           models_porosity_ = c.porosity;
@@ -418,7 +428,8 @@ class Figures {
        << "data/packings/ (SS-304 spheres of radius 3 mm; the 2-D bed of 1095 spheres one particle deep, the 3-D "
        << "co-axial bed of 10 000). Seed: W. L. Vargas and J. J. McCarthy, Int. J. Heat Mass Transfer 45 (2002).\n"
        << "Every figure has its data beside it as CSV.\n\n";
-    md << "## Temperature fields (seed fig. 4)\n\n![2-D](fig4_temperature_2d.png)\n\n![3-D slice](fig4_temperature_3d_slice.png)\n\n"
+    md << "## Temperature fields (seed fig. 4)\n\n![2-D](fig4_temperature_2d.png)\n\n![3-D "
+          "slice](fig4_temperature_3d_slice.png)\n\n"
        << "k_eff in air at 1 atm: 2-D bed " << detail::format_number(keff_2d_air_, "%.4g") << " W/(m K), 3-D bed "
        << detail::format_number(keff_3d_air_, "%.4g") << " W/(m K).\n\n";
     md << "## Gas pressure, 2-D bed (seed fig. 5)\n\n![fig5](fig5_pressure_2d.png)\n\n"
@@ -431,7 +442,8 @@ class Figures {
        << "Zehner-Bauer-Schluender (VDI Heat Atlas form with the Smoluchowski correction) is drawn instead.\n\n";
     md << "## Gas pressure at three loads, 3-D bed (seed fig. 6)\n\n![fig6](fig6_pressure_3d.png)\n\n";
     md << "## Liquid saturation, 3-D bed (seed fig. 7)\n\n![fig7](fig7_saturation_3d.png)\n\n"
-       << "Filling angles 6 to 40 degrees (the printed liquid-area formula, seed eq. 14, turns negative below about 5 degrees at these contact radii), converted to saturation through the toroidal bridge volume. The glass "
+       << "Filling angles 6 to 40 degrees (the printed liquid-area formula, seed eq. 14, turns negative below about 5 "
+          "degrees at these contact radii), converted to saturation through the toroidal bridge volume. The glass "
        << "bed re-uses the steel bed's settled geometry and contact forces (quasi-static forces depend on the load "
        << "and the geometry, not on the modulus); its conduction uses glass's own modulus and conductivity. "
        << "Bridges on steel push the contact Biot number past the network model's small-Biot assumption, so the "

@@ -12,8 +12,8 @@
 namespace tpdnet {
 
 struct FigureOptions {
-  std::filesystem::path out_dir;             // figures, CSVs and report.md go here
-  std::filesystem::path data_dir = "data";   // holds packings/ (the repository's data folder)
+  std::filesystem::path out_dir;            // figures, CSVs and report.md go here
+  std::filesystem::path data_dir = "data";  // holds packings/ (the repository's data folder)
   // A 2-D bed of the load series that is missing from data_dir/packings is settled by DEM and saved there
   // (so the command also regenerates the shipped set) unless settle_missing is false (then it is an
   // error: nothing is written into data_dir); 3-D beds must be present.

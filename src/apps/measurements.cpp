@@ -12,11 +12,23 @@ namespace tpdnet {
 
 std::vector<Measurement> read_measurements(const std::filesystem::path& path) {
   detail::CsvReader csv(path);
-  const std::vector<std::string> columns{"id",       "source",     "how",          "solid",
-                                         "k_s_W_per_mK", "fluid",  "temperature_K", "pressure_Pa",
-                                         "saturation", "diameter_m", "porosity",     "shape",
-                                         "extrapolated", "estimated", "k_e_over_k_g_measured",
-                                         "k_eff_measured_W_per_mK", "yagi_kunii_model_k_e_over_k_g"};
+  const std::vector<std::string> columns{"id",
+                                         "source",
+                                         "how",
+                                         "solid",
+                                         "k_s_W_per_mK",
+                                         "fluid",
+                                         "temperature_K",
+                                         "pressure_Pa",
+                                         "saturation",
+                                         "diameter_m",
+                                         "porosity",
+                                         "shape",
+                                         "extrapolated",
+                                         "estimated",
+                                         "k_e_over_k_g_measured",
+                                         "k_eff_measured_W_per_mK",
+                                         "yagi_kunii_model_k_e_over_k_g"};
   csv.reject_unknown_columns(columns);
   std::vector<int> col;
   for (std::size_t k = 0; k + 1 < columns.size(); ++k) col.push_back(csv.required_column(columns[k]));

@@ -8,19 +8,19 @@
 #include <optional>
 #include <sstream>
 
+#include "apps/measurements.hpp"
+#include "atomic_file.hpp"
 #include "csv.hpp"
 #include "format.hpp"
-#include "atomic_file.hpp"
+#include "output/plot.hpp"
+#include "scene_bed.hpp"
 #include "tpdnet/correlations.hpp"
 #include "tpdnet/error.hpp"
-#include "apps/measurements.hpp"
-#include "output/plot.hpp"
 #include "tpdnet/packing.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/porosity.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
-#include "scene_bed.hpp"
 
 namespace tpdnet {
 
@@ -111,9 +111,11 @@ class Validation {
       b.packing = read_packing_csv(csv, "ss304");
       b.contacts = read_contact_forces_csv(contacts, b.packing.size());
       const double core = core_porosity_of(b.packing);
-      if (std::abs(core - porosity) <= porosity_tolerance) bed = std::move(b);
-      else say("cached " + csv.string() + " has core porosity " + short_num(core) + ", not " +
-               short_num(porosity) + ": settling it again");
+      if (std::abs(core - porosity) <= porosity_tolerance)
+        bed = std::move(b);
+      else
+        say("cached " + csv.string() + " has core porosity " + short_num(core) + ", not " + short_num(porosity) +
+            ": settling it again");
     }
     // The porosities friction 0 and 1 reach, from an earlier search: targets beyond them need no settle.
     if (!bed) {
@@ -126,7 +128,8 @@ class Validation {
         reach_ = {reach.count(0.0) ? reach[0.0] : -INFINITY, reach.count(1.0) ? reach[1.0] : INFINITY};
       }
       if (reach_ && (porosity < reach_->first - porosity_tolerance || porosity > reach_->second + porosity_tolerance)) {
-        failures_[key] = short_num(porosity) + " is out of reach: friction 0..1 settles this packer's beds to core porosities " +
+        failures_[key] = short_num(porosity) +
+                         " is out of reach: friction 0..1 settles this packer's beds to core porosities " +
                          (std::isfinite(reach_->first) ? short_num(reach_->first) : std::string("?")) + ".." +
                          (std::isfinite(reach_->second) ? short_num(reach_->second) : std::string("?")) + " (" +
                          range.string() + ")";
@@ -144,13 +147,19 @@ class Validation {
     if (!bed) {
       say("settling a bed of " + std::to_string(o_.bed_particles) + " spheres to core porosity " + short_num(porosity) +
           " (DEM, several settles; cached in " + stem.parent_path().string() + ")");
-      const std::string text = "name = \"validation-bed\"\n[packing]\nsource = \"dem\"\ngenerator = \"coaxial3d\"\n"
-                               "particles = " + std::to_string(o_.bed_particles) + "\nradius_m = " + num(bed_radius_m) +
-                               "\ncylinder_radius_m = " + num(bed_cylinder_radius_m) + "\nload_kg = 10.0\nseed = 1\n"
-                               "[dem]\ntarget_porosity = " + num(porosity) + "\n[solid]\nmaterial = \"ss304\"\n"
-                               "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.009\nR2_m = 0.021\n";
+      const std::string text =
+          "name = \"validation-bed\"\n[packing]\nsource = \"dem\"\ngenerator = \"coaxial3d\"\n"
+          "particles = " +
+          std::to_string(o_.bed_particles) + "\nradius_m = " + num(bed_radius_m) +
+          "\ncylinder_radius_m = " + num(bed_cylinder_radius_m) +
+          "\nload_kg = 10.0\nseed = 1\n"
+          "[dem]\ntarget_porosity = " +
+          num(porosity) +
+          "\n[solid]\nmaterial = \"ss304\"\n"
+          "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.009\nR2_m = 0.021\n";
       try {
-        const dem::GeneratedBed g = settle_scene_bed(parse_scene(text, "validation bed", work_), materials_, {}, &trials_);
+        const dem::GeneratedBed g =
+            settle_scene_bed(parse_scene(text, "validation bed", work_), materials_, {}, &trials_);
         Bed b;
         b.packing = g.packing;
         b.contacts = g.contacts;
@@ -208,17 +217,18 @@ class Validation {
     // The row gives k_s only: the other solid properties (the modulus matters, through the Hertz contact
     // radius) are soda-lime glass's (data/materials.toml).
     const Solid& glass = materials_.solid("glass");
-    const std::string solid = "[solid]\nmaterial = \"bed\"\n[solid.bed]\ndensity_kg_per_m3 = " + num(glass.density_kg_per_m3) +
-                              "\npoisson_ratio = " + num(glass.poisson_ratio) + "\nyoungs_modulus_Pa = " +
-                              num(glass.youngs_modulus_Pa) + "\nconductivity_W_per_mK = " + num(row.solid_W_per_mK) +
-                              "\nheat_capacity_J_per_kgK = " + num(glass.heat_capacity_J_per_kgK) +
-                              "\n[solid.bed.source]\ndensity_kg_per_m3 = \"glass\"\npoisson_ratio = \"glass\"\n"
-                              "youngs_modulus_Pa = \"glass\"\nconductivity_W_per_mK = \"" + row.id +
-                              "\"\nheat_capacity_J_per_kgK = \"glass\"\n";
+    const std::string solid =
+        "[solid]\nmaterial = \"bed\"\n[solid.bed]\ndensity_kg_per_m3 = " + num(glass.density_kg_per_m3) +
+        "\npoisson_ratio = " + num(glass.poisson_ratio) + "\nyoungs_modulus_Pa = " + num(glass.youngs_modulus_Pa) +
+        "\nconductivity_W_per_mK = " + num(row.solid_W_per_mK) +
+        "\nheat_capacity_J_per_kgK = " + num(glass.heat_capacity_J_per_kgK) +
+        "\n[solid.bed.source]\ndensity_kg_per_m3 = \"glass\"\npoisson_ratio = \"glass\"\n"
+        "youngs_modulus_Pa = \"glass\"\nconductivity_W_per_mK = \"" +
+        row.id + "\"\nheat_capacity_J_per_kgK = \"glass\"\n";
     const std::string fluid = "[fluid]\ngas = \"" + row.fluid + "\"\npressure_Pa = " + num(row.pressure_Pa) +
                               "\ntemperature_K = " + num(row.temperature_K) + "\n";
-    const std::string boundary = "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = " + num(1.5 * d) +
-                                 "\nR2_m = " + num(3.5 * d) + "\n";
+    const std::string boundary =
+        "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = " + num(1.5 * d) + "\nR2_m = " + num(3.5 * d) + "\n";
     const double k_g = gas.conductivity_W_per_mK.at(row.temperature_K, row.fluid + " conductivity");
     Prediction base;
     base.id = row.id;
@@ -249,8 +259,9 @@ class Validation {
     z.fluid_W_per_mK = k_g;
     z.porosity = row.porosity;
     z.particle_diameter_m = d;
-    z.smoluchowski_length_m = correlations::smoluchowski_length_m(gas.accommodation, row.temperature_K, row.pressure_Pa,
-                                                                  gas.molar_mass_kg_per_mol, k_g, gas.heat_capacity_J_per_kgK);
+    z.smoluchowski_length_m =
+        correlations::smoluchowski_length_m(gas.accommodation, row.temperature_K, row.pressure_Pa,
+                                            gas.molar_mass_kg_per_mol, k_g, gas.heat_capacity_J_per_kgK);
     Prediction zbs = base;
     zbs.model = "zbs";
     zbs.predicted_W_per_mK = correlations::zbs_W_per_mK(z);
@@ -293,15 +304,16 @@ class Validation {
       PlotSeries hollow{name + " (hollow)", {}, "points pt " + std::to_string(point_type) + " ps 1.5"};
       for (const auto& p : predictions_)
         if (p.model == name)
-          ((p.extrapolated || !p.sphere) ? hollow : filled).points.emplace_back(p.measured_W_per_mK, p.predicted_W_per_mK);
+          ((p.extrapolated || !p.sphere) ? hollow : filled)
+              .points.emplace_back(p.measured_W_per_mK, p.predicted_W_per_mK);
       if (!filled.points.empty()) plot.series.push_back(filled);
       if (!hollow.points.empty()) plot.series.push_back(hollow);
       point_type += 2;
     }
     if (hi > 0.0) {
       for (const auto& [label, f, style] : {std::tuple{"y = x", 1.0, "lines lw 1 lc rgb 'black'"},
-                                           std::tuple{"+25%", 1.25, "lines lw 1 dt 2 lc rgb 'gray'"},
-                                           std::tuple{"-25%", 0.75, "lines lw 1 dt 2 lc rgb 'gray'"}})
+                                            std::tuple{"+25%", 1.25, "lines lw 1 dt 2 lc rgb 'gray'"},
+                                            std::tuple{"-25%", 0.75, "lines lw 1 dt 2 lc rgb 'gray'"}})
         plot.series.push_back(PlotSeries{label, {{0.8 * lo, f * 0.8 * lo}, {1.25 * hi, f * 1.25 * hi}}, style});
       write_line_plot_png(plot, o_.out_dir / "fig10_validation.png");
       summary_.files.push_back(o_.out_dir / "fig10_validation.png");
@@ -352,15 +364,16 @@ class Validation {
         const Stats s = stats(name, keep);
         if (s.n == 0) continue;
         md << "| " << name << " | " << s.n << " | " << detail::format_number(s.mean_abs, "%.3f") << " | "
-           << detail::format_number(s.rms, "%.3f") << " | " << s.worst_id << ", " << detail::format_number(s.worst, "%+.3f")
-           << " |\n";
+           << detail::format_number(s.rms, "%.3f") << " | " << s.worst_id << ", "
+           << detail::format_number(s.worst, "%+.3f") << " |\n";
       }
       md << "\n";
     };
     md << "## Stagnant rows\n\n";
     table("all stagnant rows", [](const Prediction& p) { return !p.extrapolated; });
     table("k_s/k_f < 10", [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f < 10.0; });
-    table("k_s/k_f 10-100", [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f >= 10.0 && p.ratio_s_f <= 100.0; });
+    table("k_s/k_f 10-100",
+          [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f >= 10.0 && p.ratio_s_f <= 100.0; });
     table("k_s/k_f > 100", [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f > 100.0; });
     // The best network model on the stagnant rows against the two correlations.
     {
@@ -375,10 +388,10 @@ class Validation {
       if (!best.empty()) {
         std::ostringstream line;
         line << "Best network model on the stagnant rows: **" << best << "**, mean abs log10 error "
-             << detail::format_number(best_error, "%.3f") << " against ZBS " << detail::format_number(z.mean_abs, "%.3f")
-             << " and Hadley " << detail::format_number(h.mean_abs, "%.3f") << " ("
-             << (best_error < z.mean_abs && best_error < h.mean_abs ? "below both" : "not below both") << ", over "
-             << stats(best, stagnant).n << " rows).";
+             << detail::format_number(best_error, "%.3f") << " against ZBS "
+             << detail::format_number(z.mean_abs, "%.3f") << " and Hadley " << detail::format_number(h.mean_abs, "%.3f")
+             << " (" << (best_error < z.mean_abs && best_error < h.mean_abs ? "below both" : "not below both")
+             << ", over " << stats(best, stagnant).n << " rows).";
         stagnant_summary_ = line.str();
         md << stagnant_summary_ << "\n\n";
       }
@@ -414,7 +427,7 @@ class Validation {
   std::vector<std::string> models_;
   std::map<long, std::optional<Bed>> beds_;
   std::map<long, std::string> failures_;
-  FrictionTrials trials_;  // settles by friction, shared by the porosity searches
+  FrictionTrials trials_;                           // settles by friction, shared by the porosity searches
   std::optional<std::pair<double, double>> reach_;  // core porosity at friction 0 and 1
   std::vector<Prediction> predictions_;
   ValidationSummary summary_;

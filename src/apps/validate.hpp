@@ -15,8 +15,8 @@ namespace tpdnet {
 struct ValidateOptions {
   std::filesystem::path data_dir = "data";  // holds validation/measurements.csv and packings/validation/
   std::filesystem::path out_dir;
-  int bed_particles = 2000;                 // spheres of a validation bed (coaxial3d, 10 kg load)
-  bool settle_missing = true;               // false: rows without a cached bed are listed as not built
+  int bed_particles = 2000;                          // spheres of a validation bed (coaxial3d, 10 kg load)
+  bool settle_missing = true;                        // false: rows without a cached bed are listed as not built
   std::function<void(const std::string&)> progress;  // one line per step; empty: silent
 };
 
@@ -25,7 +25,7 @@ struct ValidationSummary {
   std::size_t rows_built = 0;
   std::vector<std::string> skipped;  // "id: reason" for every row that could not be built
   std::vector<std::filesystem::path> files;
-  std::string stagnant_summary;      // the best network model on the stagnant rows against ZBS and Hadley
+  std::string stagnant_summary;  // the best network model on the stagnant rows against ZBS and Hadley
   double seconds = 0.0;
 };
 

@@ -1,32 +1,33 @@
 // Implementation of the tpdnet commands: parse the scene, run it, write the outputs.
 #include "cli/commands.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
-#include <optional>
-#include <stdexcept>
 #include <cstdio>
-#include <memory>
 #include <filesystem>
 #include <functional>
 #include <iostream>
-#include <unistd.h>
+#include <memory>
+#include <optional>
+#include <stdexcept>
 
-#include "format.hpp"
+#include "apps/figures.hpp"
+#include "apps/validate.hpp"
 #include "atomic_file.hpp"
+#include "format.hpp"
+#include "parallel.hpp"
+#include "scene_bed.hpp"
 #include "tpdnet/contacts.hpp"
 #include "tpdnet/error.hpp"
-#include "apps/figures.hpp"
+#include "tpdnet/materials.hpp"
 #include "tpdnet/output/results.hpp"
 #include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/output/transient_output.hpp"
-#include "tpdnet/materials.hpp"
-#include "parallel.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
-#include "apps/validate.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
-#include "scene_bed.hpp"
 #include "tpdnet/sweep.hpp"
 
 namespace tpdnet::cli {
@@ -74,7 +75,8 @@ void require_finite(const nlohmann::json& j, const std::string& source, const st
   if (j.is_number_float() && !std::isfinite(j.get<double>()))
     throw std::logic_error(source + ": the result's " + key + " is not finite (please report this)");
   if (j.is_object())
-    for (auto it = j.begin(); it != j.end(); ++it) require_finite(*it, source, key.empty() ? it.key() : key + "." + it.key());
+    for (auto it = j.begin(); it != j.end(); ++it)
+      require_finite(*it, source, key.empty() ? it.key() : key + "." + it.key());
   if (j.is_array())
     for (std::size_t k = 0; k < j.size(); ++k) require_finite(j[k], source, key + "[" + std::to_string(k) + "]");
 }
@@ -84,8 +86,9 @@ void require_finite(const nlohmann::json& j, const std::string& source, const st
 int run_command(const RunArgs& args) {
   const Scene scene = args.scene_path ? load_scene(*args.scene_path) : default_scene();
   if (args.out_dir && scene.solve.mode == SolveMode::steady)
-    throw Error(scene.source + ": [solve] mode", "--out writes transient outputs: it needs mode = \"transient\" or "
-                                                 "\"explicit\" (use --temperatures for a steady field)");
+    throw Error(scene.source + ": [solve] mode",
+                "--out writes transient outputs: it needs mode = \"transient\" or "
+                "\"explicit\" (use --temperatures for a steady field)");
   const MaterialLibrary materials = MaterialLibrary::builtin();
   const bool root = parallel::is_root();  // under mpirun, only rank 0 reports and writes
   const bool json_to_stdout = args.json_path && *args.json_path == "-";
@@ -128,7 +131,8 @@ int sweep_command(const SweepArgs& args) {
   if (given != 1) throw Error("tpdnet sweep", "give exactly one of --log, --lin, --values");
   if (args.log) spec.spacing = SweepSpacing::log, spec.values = parse_sweep_range(*args.log, SweepSpacing::log);
   if (args.lin) spec.spacing = SweepSpacing::lin, spec.values = parse_sweep_range(*args.lin, SweepSpacing::lin);
-  if (args.values) spec.spacing = SweepSpacing::values, spec.values = parse_sweep_range(*args.values, SweepSpacing::values);
+  if (args.values)
+    spec.spacing = SweepSpacing::values, spec.values = parse_sweep_range(*args.values, SweepSpacing::values);
 
   const bool terminal = ::isatty(STDERR_FILENO) != 0;
   auto progress = [&](std::size_t done, std::size_t total) {
@@ -165,9 +169,10 @@ int sweep_command(const SweepArgs& args) {
   std::printf("sweep        %s over %zu points (%zu particles, %zu contacts)\n", spec.key.c_str(), sweep.rows.size(),
               sweep.particles, sweep.contacts);
   std::printf("k_eff        %.6g .. %.6g W/(m K)%s\n", k_min, k_max, failed ? " (over the points that solved)" : "");
-  std::printf("solver       %d symbolic analysis(es) and %d numeric factorization(s) for %zu points (the rest by CG "
-              "preconditioned with the previous factor); %.3g s in all\n",
-              sweep.analyses, sweep.factorizations, sweep.rows.size(), sweep.total_s);
+  std::printf(
+      "solver       %d symbolic analysis(es) and %d numeric factorization(s) for %zu points (the rest by CG "
+      "preconditioned with the previous factor); %.3g s in all\n",
+      sweep.analyses, sweep.factorizations, sweep.rows.size(), sweep.total_s);
   std::printf("wrote        %s%s\n", csv.c_str(), args.no_plot ? "" : (", " + png).c_str());
   for (const auto& w : sweep.warnings) std::printf("warning: %s\n", w.c_str());
   if (failed > 0) {
@@ -194,8 +199,9 @@ int pack_command(const PackArgs& args) {
   end_progress_line();
   if (bed.summary.settle.max_overlap_ratio > max_overlap_ratio)
     throw Error(scene.source + ": [packing] load_kg",
-                "the settled bed's largest overlap is " + detail::format_number(bed.summary.settle.max_overlap_ratio, "%g") +
-                    " of a radius (more than " + detail::format_number(max_overlap_ratio, "%g") +
+                "the settled bed's largest overlap is " +
+                    detail::format_number(bed.summary.settle.max_overlap_ratio, "%g") + " of a radius (more than " +
+                    detail::format_number(max_overlap_ratio, "%g") +
                     "): the load is too large for the softened DEM; lower load_kg or set [dem] modulus_scale higher");
   nlohmann::json report;
   report["scene"] = scene_to_json(scene);
@@ -210,16 +216,19 @@ int pack_command(const PackArgs& args) {
   outputs.commit();
   const dem::SettleReport& r = bed.summary.settle;
   std::printf("packed       %zu particles, %zu contacts (%s, seed %llu)\n", bed.packing.size(), bed.contacts.size(),
-              dem::to_string(scene.packing.bed.generator).c_str(), static_cast<unsigned long long>(scene.packing.bed.seed));
+              dem::to_string(scene.packing.bed.generator).c_str(),
+              static_cast<unsigned long long>(scene.packing.bed.seed));
   std::printf("settled      %ld steps of %.3g s in %.3g s wall (%.3g particle-steps/s)\n", r.steps, r.time_step_s,
               r.wall_s, r.particle_steps_per_s);
-  std::printf("criteria     piston %.6g N for a load of %.6g N; largest unbalanced force %.2e of the mean contact "
-              "force; kinetic energy %.2e of load x radius\n",
-              r.piston_force_N, r.load_N, r.force_ratio, r.kinetic_ratio);
-  std::printf("bed          solid fraction %.4f, coordination %.3f (%.3f without the %zu rattlers), largest overlap "
-              "%.3g of a radius (modulus scaled by %.3g for the dynamics)\n",
-              bed.summary.solid_fraction, bed.summary.mean_coordination, bed.summary.mean_coordination_non_rattlers,
-              r.rattlers, r.max_overlap_ratio, bed.summary.modulus_scale);
+  std::printf(
+      "criteria     piston %.6g N for a load of %.6g N; largest unbalanced force %.2e of the mean contact "
+      "force; kinetic energy %.2e of load x radius\n",
+      r.piston_force_N, r.load_N, r.force_ratio, r.kinetic_ratio);
+  std::printf(
+      "bed          solid fraction %.4f, coordination %.3f (%.3f without the %zu rattlers), largest overlap "
+      "%.3g of a radius (modulus scaled by %.3g for the dynamics)\n",
+      bed.summary.solid_fraction, bed.summary.mean_coordination, bed.summary.mean_coordination_non_rattlers, r.rattlers,
+      r.max_overlap_ratio, bed.summary.modulus_scale);
   std::printf("wrote        %s, %s, %s\n", packing_path.string().c_str(), contacts_path.string().c_str(),
               report_path.string().c_str());
   return exit_ok;
@@ -272,16 +281,18 @@ int models_command() {
     const auto model = make_conduction_model(name);
     const ConductionModelInfo& i = model->info();
     std::string paths;
-    for (const auto& [has, path] : {std::pair{i.has_solid_path, "solid contact"}, std::pair{i.has_gas_path, "gas"},
-                                    std::pair{i.has_liquid_path, "liquid bridge"}, std::pair{i.has_near_pairs, "near pairs apart"}})
+    for (const auto& [has, path] :
+         {std::pair{i.has_solid_path, "solid contact"}, std::pair{i.has_gas_path, "gas"},
+          std::pair{i.has_liquid_path, "liquid bridge"}, std::pair{i.has_near_pairs, "near pairs apart"}})
       if (has) paths += (paths.empty() ? "" : ", ") + std::string(path);
-    std::printf("%s%s\n  formula   %s\n  paths     %s\n  interior  %s\n  validity  %s\n  source    %s\n\n", name.c_str(),
-                name == "vargas2002" ? " (default)" : "", i.summary.c_str(), paths.c_str(), i.interior_note.c_str(),
-                i.validity.c_str(), i.source.c_str());
+    std::printf("%s%s\n  formula   %s\n  paths     %s\n  interior  %s\n  validity  %s\n  source    %s\n\n",
+                name.c_str(), name == "vargas2002" ? " (default)" : "", i.summary.c_str(), paths.c_str(),
+                i.interior_note.c_str(), i.validity.c_str(), i.source.c_str());
   }
-  std::printf("Choose one with [conduction] model = \"NAME\"; [conduction] interior = \"none\" | \"cylinder\" overrides the\n"
-              "model's interior (a solid cylinder of radius 0.71 r_eff and length R per particle in series with the gas\n"
-              "and liquid paths; Peeketi et al. 2018).\n");
+  std::printf(
+      "Choose one with [conduction] model = \"NAME\"; [conduction] interior = \"none\" | \"cylinder\" overrides the\n"
+      "model's interior (a solid cylinder of radius 0.71 r_eff and length R per particle in series with the gas\n"
+      "and liquid paths; Peeketi et al. 2018).\n");
   return exit_ok;
 }
 
@@ -303,11 +314,12 @@ int materials_command() {
   }
   for (const auto& name : lib.gas_names()) {
     const Gas& g = lib.gas(name);
-    std::printf("gas %s: M %.6g kg/mol, d %.3g m, Pr %.3g, gamma %.4g, accommodation %s, k %.4g..%.4g W/(m K) over %g..%g K\n",
-                name.c_str(), g.molar_mass_kg_per_mol, g.molecular_diameter_m, g.prandtl, g.heat_capacity_ratio,
-                g.accommodation > 0 ? std::to_string(g.accommodation).c_str() : "none on record",
-                g.conductivity_W_per_mK.value.front(), g.conductivity_W_per_mK.value.back(),
-                g.conductivity_W_per_mK.T_K.front(), g.conductivity_W_per_mK.T_K.back());
+    std::printf(
+        "gas %s: M %.6g kg/mol, d %.3g m, Pr %.3g, gamma %.4g, accommodation %s, k %.4g..%.4g W/(m K) over %g..%g K\n",
+        name.c_str(), g.molar_mass_kg_per_mol, g.molecular_diameter_m, g.prandtl, g.heat_capacity_ratio,
+        g.accommodation > 0 ? std::to_string(g.accommodation).c_str() : "none on record",
+        g.conductivity_W_per_mK.value.front(), g.conductivity_W_per_mK.value.back(),
+        g.conductivity_W_per_mK.T_K.front(), g.conductivity_W_per_mK.T_K.back());
   }
   for (const auto& name : lib.liquid_names()) {
     const Liquid& l = lib.liquid(name);

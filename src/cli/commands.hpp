@@ -28,11 +28,11 @@ int run_command(const RunArgs& args);
 
 struct SweepArgs {
   std::string scene_path;
-  std::string param;                 // a sweepable scene key
-  std::optional<std::string> log;    // FROM:TO:COUNT
+  std::string param;               // a sweepable scene key
+  std::optional<std::string> log;  // FROM:TO:COUNT
   std::optional<std::string> lin;
-  std::optional<std::string> values; // a,b,c
-  std::string out_prefix;            // writes PREFIX.csv and PREFIX.png
+  std::optional<std::string> values;  // a,b,c
+  std::string out_prefix;             // writes PREFIX.csv and PREFIX.png
   bool no_plot = false;
 };
 

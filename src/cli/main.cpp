@@ -7,13 +7,12 @@
 //   tpdnet figures --out figs       the seed's figures and a report from the shipped packings
 //   tpdnet materials                the material table with sources
 #include <CLI/CLI.hpp>
-
 #include <exception>
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "tpdnet/error.hpp"
 #include "parallel.hpp"
+#include "tpdnet/error.hpp"
 
 int main(int argc, char** argv) {
   using namespace tpdnet::cli;
@@ -24,24 +23,28 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", TPDNET_VERSION);
 
   RunArgs run_args;
-  CLI::App* run = app.add_subcommand("run", "Solve one scene for k_eff (the embedded default scene when none is given)");
+  CLI::App* run =
+      app.add_subcommand("run", "Solve one scene for k_eff (the embedded default scene when none is given)");
   run->add_option("scene", run_args.scene_path, "Scene file (TOML); see data/scenes/ and README.md");
   run->add_option("--json", run_args.json_path, "Write the result as JSON to PATH ('-' for stdout)")->type_name("PATH");
-  run->add_option("--temperatures", run_args.temperatures_path,
-                  "Write particle temperatures as CSV to PATH")->type_name("PATH");
+  run->add_option("--temperatures", run_args.temperatures_path, "Write particle temperatures as CSV to PATH")
+      ->type_name("PATH");
   run->add_option("--contacts", run_args.contacts_path,
-                  "Write per-contact forces, contact radii and conductance parts as CSV to PATH")->type_name("PATH");
+                  "Write per-contact forces, contact radii and conductance parts as CSV to PATH")
+      ->type_name("PATH");
   run->add_option("--out", run_args.out_dir,
                   "Transient and explicit modes: write heat_flow.csv, layers.csv and VTK temperature fields into DIR")
       ->type_name("DIR");
   run->add_flag("-q,--quiet", run_args.quiet, "No human summary");
 
   SweepArgs sweep_args;
-  CLI::App* sweep = app.add_subcommand("sweep", "Solve a scene over values of one numeric key; writes PREFIX.csv and PREFIX.png");
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Solve a scene over values of one numeric key; writes PREFIX.csv and PREFIX.png");
   sweep->add_option("scene", sweep_args.scene_path, "Scene file (TOML)")->required();
-  sweep->add_option("--param", sweep_args.param,
-                    "Scene key to vary: fluid.pressure_Pa, fluid.temperature_K, fluid.accommodation, fluid.saturation, "
-                    "fluid.filling_angle_deg, packing.contact_force_N, boundary.hot_K, boundary.cold_K")
+  sweep
+      ->add_option("--param", sweep_args.param,
+                   "Scene key to vary: fluid.pressure_Pa, fluid.temperature_K, fluid.accommodation, fluid.saturation, "
+                   "fluid.filling_angle_deg, packing.contact_force_N, boundary.hot_K, boundary.cold_K")
       ->required();
   auto* log = sweep->add_option("--log", sweep_args.log, "FROM:TO:COUNT, geometric spacing")->type_name("A:B:N");
   auto* lin = sweep->add_option("--lin", sweep_args.lin, "FROM:TO:COUNT, arithmetic spacing")->type_name("A:B:N");
@@ -52,23 +55,29 @@ int main(int argc, char** argv) {
   sweep->add_flag("--no-plot", sweep_args.no_plot, "Write the CSV only");
 
   PackArgs pack_args;
-  CLI::App* pack = app.add_subcommand("pack", "Settle a DEM scene (source = \"dem\") and write the packing and its contact forces");
+  CLI::App* pack =
+      app.add_subcommand("pack", "Settle a DEM scene (source = \"dem\") and write the packing and its contact forces");
   pack->add_option("scene", pack_args.scene_path, "Scene file (TOML) with [packing] source = \"dem\"")->required();
   pack->add_option("-o,--out", pack_args.out_path,
                    "Packing CSV to write; contacts go to NAME.contacts.csv, the settling report to NAME.dem.json")
       ->required();
 
   FiguresArgs figures_args;
-  CLI::App* figures = app.add_subcommand("figures", "Regenerate the seed's figures (CSV + PNG) and report.md from the shipped packings");
+  CLI::App* figures = app.add_subcommand(
+      "figures", "Regenerate the seed's figures (CSV + PNG) and report.md from the shipped packings");
   figures->add_option("-o,--out", figures_args.out_dir, "Output folder")->required();
   figures->add_option("--data", figures_args.data_dir, "The repository's data folder (default: data)");
 
   CLI::App* materials = app.add_subcommand("materials", "List the built-in solid materials and their sources");
   ValidateArgs validate_args;
-  CLI::App* validate = app.add_subcommand("validate", "Predict the measured beds of data/validation with every gas model, ZBS and Hadley (fig. 10)");
-  validate->add_option("-o,--out", validate_args.out_dir, "Output folder (validation.csv, fig10_validation.png, report.md)")->required();
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Predict the measured beds of data/validation with every gas model, ZBS and Hadley (fig. 10)");
+  validate
+      ->add_option("-o,--out", validate_args.out_dir, "Output folder (validation.csv, fig10_validation.png, report.md)")
+      ->required();
   validate->add_option("--data", validate_args.data_dir, "The repository's data folder (default: data)");
-  CLI::App* models = app.add_subcommand("models", "List the conduction models ([conduction] model) with their paths, source and validity");
+  CLI::App* models = app.add_subcommand(
+      "models", "List the conduction models ([conduction] model) with their paths, source and validity");
   CLI::App* default_scene = app.add_subcommand("default-scene", "Print the embedded default scene (TOML)");
 
   try {

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "dem/vec3_ops.hpp"
-
 #include "format.hpp"
 #include "tpdnet/dem/dem.hpp"
 #include "tpdnet/error.hpp"
@@ -63,7 +62,7 @@ DemContactLaw make_contact_law(const Solid& solid, double restitution, double mo
   DemContactLaw law;
   law.effective_modulus_Pa = hertz::effective_modulus_Pa(E, nu, E, nu);  // like spheres
   law.effective_shear_modulus_Pa = hertz::effective_shear_modulus_Pa(E, nu, E, nu);
-  law.wall_effective_modulus_Pa = law.effective_modulus_Pa;             // a wall of the same solid
+  law.wall_effective_modulus_Pa = law.effective_modulus_Pa;  // a wall of the same solid
   law.friction = solid.friction_coefficient;
   law.damping_coefficient = damping_for_restitution(restitution);
   law.density_kg_per_m3 = solid.density_kg_per_m3;
@@ -81,7 +80,8 @@ PairForce pair_force(const PairKinematics& k, const DemContactLaw& law, double d
   out.elastic_normal_N = hz.force_N;
   const double kn = hz.stiffness_N_per_m;
   const double vn = dot(k.relative_velocity_m_per_s, n);  // > 0: approaching
-  out.normal_N = std::max(0.0, out.elastic_normal_N + law.damping_coefficient * std::sqrt(k.effective_mass_kg * kn) * vn);
+  out.normal_N =
+      std::max(0.0, out.elastic_normal_N + law.damping_coefficient * std::sqrt(k.effective_mass_kg * kn) * vn);
 
   const Vec3 vt = k.relative_velocity_m_per_s - vn * n;
   shear_m = shear_m - dot(shear_m, n) * n + dt_s * vt;  // keep the spring in the current tangent plane

@@ -2,8 +2,6 @@
 // then DEM settling; the settled positions and elastic contact forces become a Packing and its contacts.
 #include "tpdnet/dem/generators.hpp"
 
-#include "format.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -11,6 +9,7 @@
 #include <sstream>
 
 #include "dem/vec3_ops.hpp"
+#include "format.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/physics/hertz.hpp"
 #include "tpdnet/porosity.hpp"
@@ -35,7 +34,8 @@ struct Setup {
 Setup setup_bed2d(const BedSpec& s, std::mt19937_64& rng) {
   if (s.per_row < 2 || s.rows < 2) throw Error("DEM bed", "per_row, rows: bed2d needs at least 2 x 2 spheres");
   if (!(s.removal_fraction >= 0.0 && s.removal_fraction < 0.5))
-    throw Error("DEM bed", "removal_fraction: must lie in [0, 0.5), got " + detail::format_number(s.removal_fraction, "%g"));
+    throw Error("DEM bed",
+                "removal_fraction: must lie in [0, 0.5), got " + detail::format_number(s.removal_fraction, "%g"));
   const double r = s.radius_m, gap = 0.005, spacing = 2.0 * r * (1.0 + gap), jitter = 0.002 * r;
   std::vector<Vec3> sites;
   for (int row = 0; row < s.rows; ++row)
@@ -44,7 +44,8 @@ Setup setup_bed2d(const BedSpec& s, std::mt19937_64& rng) {
   // Remove a fraction at random: a Fisher-Yates shuffle on our own uniform numbers.
   std::vector<std::size_t> idx(sites.size());
   std::iota(idx.begin(), idx.end(), 0);
-  for (std::size_t i = idx.size() - 1; i > 0; --i) std::swap(idx[i], idx[static_cast<std::size_t>(unit(rng) * static_cast<double>(i + 1))]);
+  for (std::size_t i = idx.size() - 1; i > 0; --i)
+    std::swap(idx[i], idx[static_cast<std::size_t>(unit(rng) * static_cast<double>(i + 1))]);
   const auto removed = static_cast<std::size_t>(std::floor(s.removal_fraction * static_cast<double>(sites.size())));
   std::vector<bool> keep(sites.size(), true);
   for (std::size_t k = 0; k < removed; ++k) keep[idx[k]] = false;
@@ -93,7 +94,8 @@ Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
   if (s.particles < 10) throw Error("DEM bed", "particles: coaxial3d needs at least 10 particles");
   if (!(R > 3.0 * r)) throw Error("DEM bed", "cylinder_radius_m: must exceed three particle radii");
   if (!(s.initial_fraction > 0.0 && s.initial_fraction <= 0.33))
-    throw Error("DEM bed", "initial_fraction: random placement works up to 0.33, got " + detail::format_number(s.initial_fraction, "%g"));
+    throw Error("DEM bed", "initial_fraction: random placement works up to 0.33, got " +
+                               detail::format_number(s.initial_fraction, "%g"));
   const double v_sphere = 4.0 / 3.0 * pi * r * r * r;
   const double length = s.particles * v_sphere / (s.initial_fraction * pi * R * R);
   // Random sequential placement without overlaps, checked on the spatial index (cells 2r wide).
@@ -155,13 +157,14 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
   Setup setup = spec.generator == Generator::bed2d ? setup_bed2d(spec, rng) : setup_coaxial3d(spec, rng);
   setup.system.gravity_m_per_s2 = settings.gravity_m_per_s2;
   if (setup.system.planar && settings.gravity_m_per_s2[2] != 0.0)
-    throw Error("DEM settling", "gravity_m_per_s2: the 2-D bed moves in the x-y plane: gravity must have no z component");
+    throw Error("DEM settling",
+                "gravity_m_per_s2: the 2-D bed moves in the x-y plane: gravity must have no z component");
   const double r = spec.radius_m;
   const double mass = solid.density_kg_per_m3 * 4.0 / 3.0 * pi * r * r * r;
 
   // Softening: the modulus for which the reference force gives the target overlap (never stiffer than real).
-  const double real_E_star =
-      hertz::effective_modulus_Pa(solid.youngs_modulus_Pa, solid.poisson_ratio, solid.youngs_modulus_Pa, solid.poisson_ratio);
+  const double real_E_star = hertz::effective_modulus_Pa(solid.youngs_modulus_Pa, solid.poisson_ratio,
+                                                         solid.youngs_modulus_Pa, solid.poisson_ratio);
   const double target = settings.target_overlap_ratio * r;
   double scale = settings.modulus_scale;
   if (scale <= 0.0) {
@@ -178,7 +181,8 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
   // Compaction speed: a particle struck at this speed by the piston overlaps it by at most twenty target overlaps.
   // (the energy a Hertz wall contact stores up to overlap d is 0.4 F(d) d)
   const double d = 20.0 * target;
-  piston.max_speed_m_per_s = std::sqrt(2.0 * 0.4 * hertz::force_from_overlap_N(d, r, law.wall_effective_modulus_Pa) * d / mass);
+  piston.max_speed_m_per_s =
+      std::sqrt(2.0 * 0.4 * hertz::force_from_overlap_N(d, r, law.wall_effective_modulus_Pa) * d / mass);
 
   DemParameters parameters;
   parameters.time_step_s = settings.time_step_s;
@@ -203,7 +207,8 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
   const double n = static_cast<double>(bed.packing.size());
   std::vector<int> degree(state.wall_contact_count);
   std::vector<int> particle_degree(bed.packing.size(), 0);
-  for (const ContactForce& c : bed.contacts) ++degree[c.i], ++degree[c.j], ++particle_degree[c.i], ++particle_degree[c.j];
+  for (const ContactForce& c : bed.contacts)
+    ++degree[c.i], ++degree[c.j], ++particle_degree[c.i], ++particle_degree[c.j];
   sum.mean_coordination = 2.0 * static_cast<double>(bed.contacts.size()) / n;
   double total = 0.0, count = 0.0;
   for (std::size_t i = 0; i < degree.size(); ++i)
@@ -214,19 +219,21 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
   const Vec3& pp = state.piston_point_m;
   if (spec.generator == Generator::bed2d) {
     const bool parallel = spec.direction == LoadDirection::parallel;
-    const double extent = parallel ? pp[1] - setup.system.planes[2].point_m[1] : pp[0] - setup.system.planes[2].point_m[0];
+    const double extent =
+        parallel ? pp[1] - setup.system.planes[2].point_m[1] : pp[0] - setup.system.planes[2].point_m[0];
     sum.solid_fraction = n * pi * r * r / (setup.wall_area_or_length * extent);
   } else {
     sum.solid_fraction = n * 4.0 / 3.0 * pi * r * r * r / (setup.wall_area_or_length * pp[2]);
     const double margin = 4.0 * r;  // two diameters from every wall
     if (spec.cylinder_radius_m > margin + 2.0 * r && pp[2] > 2.0 * margin + 2.0 * r)
-      sum.core_porosity = cylinder_core_porosity(bed.packing, {0.0, 0.0, 0.0}, spec.cylinder_radius_m - margin, margin,
-                                                 pp[2] - margin);
+      sum.core_porosity =
+          cylinder_core_porosity(bed.packing, {0.0, 0.0, 0.0}, spec.cylinder_radius_m - margin, margin, pp[2] - margin);
   }
   sum.friction = solid.friction_coefficient;
   std::ostringstream st;
-  st << "contact forces from DEM (" << to_string(spec.generator) << ", seed " << spec.seed << ") with the modulus scaled by "
-     << scale << " for the dynamics; conduction uses the solid's real E* with these equilibrium forces";
+  st << "contact forces from DEM (" << to_string(spec.generator) << ", seed " << spec.seed
+     << ") with the modulus scaled by " << scale
+     << " for the dynamics; conduction uses the solid's real E* with these equilibrium forces";
   sum.statement = st.str();
   return bed;
 }

@@ -28,14 +28,18 @@ NeighbourList rebuild_neighbour_list(const NeighbourList& previous, const std::v
     for (int d = 0; d < 3; ++d) d2 += (position_m[b][d] - position_m[a][d]) * (position_m[b][d] - position_m[a][d]);
     if (d2 <= reach * reach) out.pairs.emplace_back(i, j);
   });
-  sort_by_pair(out.pairs, n, [](const auto& p) { return p.first; }, [](const auto& p) { return p.second; });
+  sort_by_pair(
+      out.pairs, n, [](const auto& p) { return p.first; }, [](const auto& p) { return p.second; });
 
   // Carry the tangential springs over (both lists are sorted).
   out.shear_m.assign(out.pairs.size(), {0.0, 0.0, 0.0});
   for (std::size_t a = 0, b = 0; a < out.pairs.size() && b < previous.pairs.size();) {
-    if (out.pairs[a] == previous.pairs[b]) out.shear_m[a++] = previous.shear_m[b++];
-    else if (out.pairs[a] < previous.pairs[b]) ++a;
-    else ++b;
+    if (out.pairs[a] == previous.pairs[b])
+      out.shear_m[a++] = previous.shear_m[b++];
+    else if (out.pairs[a] < previous.pairs[b])
+      ++a;
+    else
+      ++b;
   }
 
   out.offsets.assign(n + 1, 0);

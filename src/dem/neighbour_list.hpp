@@ -10,9 +10,9 @@
 namespace tpdnet::dem {
 
 struct NeighbourList {
-  std::vector<std::pair<int, int>> pairs;  // i < j, sorted
-  std::vector<Vec3> shear_m;               // tangential spring of each pair (zero when new)
-  std::vector<int> offsets;                // particle i's incidences: [offsets[i], offsets[i + 1])
+  std::vector<std::pair<int, int>> pairs;       // i < j, sorted
+  std::vector<Vec3> shear_m;                    // tangential spring of each pair (zero when new)
+  std::vector<int> offsets;                     // particle i's incidences: [offsets[i], offsets[i + 1])
   std::vector<std::pair<int, bool>> incidence;  // (pair index, i is the pair's first particle)
 };
 

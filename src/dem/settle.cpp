@@ -1,12 +1,12 @@
 // Quasi-static DEM settling: velocity Verlet over particles (and the piston), a Verlet neighbour list
 // carrying each contact's tangential spring, pair forces in parallel, gathered per particle in a fixed
 // order so that results do not depend on the number of threads.
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-
-#include <omp.h>
 
 #include "dem/neighbour_list.hpp"
 #include "dem/team_size.hpp"
@@ -30,7 +30,8 @@ struct WallHit {
 // Hertz force of a sphere against a flat wall (R* = r, m* = m), with damping, no friction.
 double wall_force_N(const WallHit& h, double radius_m, double mass_kg, const DemContactLaw& law) {
   const hertz::NormalContact hz = hertz::normal_contact(h.overlap_m, radius_m, law.wall_effective_modulus_Pa);
-  return std::max(0.0, hz.force_N + law.damping_coefficient * std::sqrt(mass_kg * hz.stiffness_N_per_m) * h.approach_m_per_s);
+  return std::max(
+      0.0, hz.force_N + law.damping_coefficient * std::sqrt(mass_kg * hz.stiffness_N_per_m) * h.approach_m_per_s);
 }
 
 double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
@@ -43,7 +44,8 @@ class Integrator {
     x_ = system.position_m;
     v_.assign(n_, {0.0, 0.0, 0.0});
     if (!system.velocity_m_per_s.empty()) {
-      if (system.velocity_m_per_s.size() != n_) throw InternalError("DEM", "initial velocities and positions differ in number");
+      if (system.velocity_m_per_s.size() != n_)
+        throw InternalError("DEM", "initial velocities and positions differ in number");
       v_ = system.velocity_m_per_s;
     }
     w_.assign(n_, {0.0, 0.0, 0.0});
@@ -210,8 +212,10 @@ class Integrator {
         const auto [k, is_first] = list_.incidence[e];
         if (!pair_active_[k]) continue;
         ++touching;
-        if (is_first) f += pair_force_[k];
-        else f -= pair_force_[k];
+        if (is_first)
+          f += pair_force_[k];
+        else
+          f -= pair_force_[k];
         t += ri * pair_torque_[k];
       }
       int walls = 0;

@@ -44,8 +44,8 @@ class TeamSize {
   }
 
  private:
-  static constexpr long window = 200;         // steps per timed window
-  static constexpr long retry_windows = 40;   // windows between trials of the other size
+  static constexpr long window = 200;        // steps per timed window
+  static constexpr long retry_windows = 40;  // windows between trials of the other size
   void switch_to(int threads) {
     if (threads != current_) skip_next_ = trial_;
     current_ = threads;

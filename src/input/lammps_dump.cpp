@@ -1,6 +1,5 @@
 // LIGGGHTS/LAMMPS text dump readers (the format of LAMMPS' dump custom and dump local, text mode).
 #include "tpdnet/input/lammps_dump.hpp"
-#include "input_file.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -10,6 +9,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "input_file.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -96,7 +96,8 @@ Snapshot read_last_snapshot(const std::filesystem::path& path, const std::string
   std::string line;
   while (in.next(line)) {
     if (words(line).empty()) continue;
-    if (line.rfind("ITEM: TIMESTEP", 0) != 0) throw Error(in.where(), "expected \"ITEM: TIMESTEP\", found \"" + line + "\"");
+    if (line.rfind("ITEM: TIMESTEP", 0) != 0)
+      throw Error(in.where(), "expected \"ITEM: TIMESTEP\", found \"" + line + "\"");
     Snapshot s;
     s.timestep = to_integer(first_word(in, "the timestep"), in.where(), "timestep");
     long long count = -1;
@@ -216,9 +217,8 @@ std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& pat
     if (!seen.insert({i, j}).second) continue;
     out.push_back({i, j, fn});
   }
-  std::sort(out.begin(), out.end(), [](const ContactForce& x, const ContactForce& y) {
-    return std::pair(x.i, x.j) < std::pair(y.i, y.j);
-  });
+  std::sort(out.begin(), out.end(),
+            [](const ContactForce& x, const ContactForce& y) { return std::pair(x.i, x.j) < std::pair(y.i, y.j); });
   return out;
 }
 

@@ -40,7 +40,8 @@ void render(const std::filesystem::path& dir, const std::string& script, const s
   if (rc != 0 || !std::filesystem::exists(png)) {
     std::ifstream err(dir / "err.txt");
     const std::string msg((std::istreambuf_iterator<char>(err)), {});
-    throw Error(path.string(), "gnuplot failed (is gnuplot-nox installed? scripts/install-deps.sh installs it): " + msg);
+    throw Error(path.string(),
+                "gnuplot failed (is gnuplot-nox installed? scripts/install-deps.sh installs it): " + msg);
   }
   std::ifstream in(png, std::ios::binary);
   write_file_atomically(path, [&](std::ostream& os) { os << in.rdbuf(); });
@@ -61,8 +62,9 @@ struct TempDir {
 };
 
 std::string header(const std::filesystem::path& dir, const std::string& title) {
-  return "set terminal pngcairo size 960,640 enhanced font 'Sans,11'\nset output " + quoted((dir / "plot.png").string()) +
-         "\nset title " + quoted(title) + " noenhanced\nset grid\nset key below\n";
+  return "set terminal pngcairo size 960,640 enhanced font 'Sans,11'\nset output " +
+         quoted((dir / "plot.png").string()) + "\nset title " + quoted(title) +
+         " noenhanced\nset grid\nset key below\n";
 }
 
 }  // namespace
@@ -73,8 +75,10 @@ void write_line_plot_png(const LinePlot& plot, const std::filesystem::path& path
   script += "set xlabel " + quoted(plot.x_label) + "\nset ylabel " + quoted(plot.y_label) + "\n";
   if (plot.x_tight) script += "set autoscale xfix\n";
   if (plot.log_x) script += "set logscale x\nset format x '10^{%L}'\n";
-  if (plot.log_y) script += "set logscale y\n";
-  else if (plot.y_from_zero) script += "set yrange [0:*]\n";
+  if (plot.log_y)
+    script += "set logscale y\n";
+  else if (plot.y_from_zero)
+    script += "set yrange [0:*]\n";
   std::string cmd = "plot ";
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     std::string name = std::to_string(k);
@@ -95,12 +99,15 @@ void write_disc_plot_png(const DiscPlot& plot, const std::filesystem::path& path
   const auto file = tmp.dir / "discs.txt";
   {
     std::ofstream data(file);
-    for (const auto& d : plot.discs) data << num(d[0]) << ' ' << num(d[1]) << ' ' << num(d[2]) << ' ' << num(d[3]) << '\n';
+    for (const auto& d : plot.discs)
+      data << num(d[0]) << ' ' << num(d[1]) << ' ' << num(d[2]) << ' ' << num(d[3]) << '\n';
   }
   std::string script = header(tmp.dir, plot.title);
   script += "set size ratio -1\nset xlabel " + quoted(plot.x_label) + "\nset ylabel " + quoted(plot.y_label) +
-            "\nset cblabel " + quoted(plot.colour_label) + "\nset palette rgb 33,13,10\nset style fill solid 1.0 noborder\n"
-            "unset key\nplot " + quoted(file.string()) + " using 1:2:3:4 with circles lc palette\n";
+            "\nset cblabel " + quoted(plot.colour_label) +
+            "\nset palette rgb 33,13,10\nset style fill solid 1.0 noborder\n"
+            "unset key\nplot " +
+            quoted(file.string()) + " using 1:2:3:4 with circles lc palette\n";
   render(tmp.dir, script, path);
 }
 

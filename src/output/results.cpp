@@ -1,15 +1,14 @@
 // JSON, text and CSV output of a run.
 #include "tpdnet/output/results.hpp"
 
-#include "format.hpp"
-
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <sstream>
 #include <tuple>
 
 #include "atomic_file.hpp"
+#include "format.hpp"
 
 namespace tpdnet {
 
@@ -17,9 +16,12 @@ namespace {
 
 const char* role_name(NodeRole r) {
   switch (r) {
-    case NodeRole::free: return "free";
-    case NodeRole::hot: return "hot";
-    case NodeRole::cold: return "cold";
+    case NodeRole::free:
+      return "free";
+    case NodeRole::hot:
+      return "hot";
+    case NodeRole::cold:
+      return "cold";
   }
   return "?";
 }
@@ -107,7 +109,7 @@ nlohmann::json scene_to_json(const Scene& s) {
   if (s.packing.source == PackingSource::lattice) {
     p["lattice"] = to_string(s.packing.lattice);
     p["cells"] = s.packing.lattice == LatticeKind::hex2d ? nlohmann::json{s.packing.cells[0], s.packing.cells[1]}
-                                                          : nlohmann::json(s.packing.cells);
+                                                         : nlohmann::json(s.packing.cells);
     p["radius_m"] = s.packing.radius_m;
   } else if (s.packing.source == PackingSource::file) {
     p["format"] = to_string(s.packing.format);
@@ -128,14 +130,21 @@ nlohmann::json scene_to_json(const Scene& s) {
       p["initial_fraction"] = b.initial_fraction;
     }
     const dem::DemSettings& d = s.packing.dem;
-    p["dem"] = {{"restitution", d.restitution}, {"modulus_scale", d.modulus_scale == 0.0 ? nlohmann::json("auto") : nlohmann::json(d.modulus_scale)},
-                {"target_overlap_ratio", d.target_overlap_ratio}, {"local_damping", d.local_damping}, {"relax_local_damping", d.relax_local_damping},
-                {"viscous_decay_steps", d.viscous_decay_steps}, {"rattler_decay_steps", d.rattler_decay_steps},
+    p["dem"] = {{"restitution", d.restitution},
+                {"modulus_scale", d.modulus_scale == 0.0 ? nlohmann::json("auto") : nlohmann::json(d.modulus_scale)},
+                {"target_overlap_ratio", d.target_overlap_ratio},
+                {"local_damping", d.local_damping},
+                {"relax_local_damping", d.relax_local_damping},
+                {"viscous_decay_steps", d.viscous_decay_steps},
+                {"rattler_decay_steps", d.rattler_decay_steps},
                 {"kinetic_ratio", d.stop.kinetic_ratio},
-                {"force_ratio", d.stop.force_ratio}, {"load_ratio", d.stop.load_ratio}, {"max_steps", d.stop.max_steps},
+                {"force_ratio", d.stop.force_ratio},
+                {"load_ratio", d.stop.load_ratio},
+                {"max_steps", d.stop.max_steps},
                 {"gravity_m_per_s2", d.gravity_m_per_s2}};
     if (d.target_porosity)
-      p["dem"]["target_porosity"] = *d.target_porosity, p["dem"]["target_porosity_tolerance"] = d.target_porosity_tolerance;
+      p["dem"]["target_porosity"] = *d.target_porosity,
+      p["dem"]["target_porosity_tolerance"] = d.target_porosity_tolerance;
   }
   if (s.packing.contact_force_N) p["contact_force_N"] = *s.packing.contact_force_N;
   p["contact_tolerance"] = s.packing.contact_tolerance;
@@ -147,7 +156,8 @@ nlohmann::json scene_to_json(const Scene& s) {
     return list;
   };
   if (!s.materials.empty())
-    j["materials_defined"] = {{"solids", names(s.materials.solids)}, {"gases", names(s.materials.gases)},
+    j["materials_defined"] = {{"solids", names(s.materials.solids)},
+                              {"gases", names(s.materials.gases)},
                               {"liquids", names(s.materials.liquids)}};
   j["conduction"] = {{"model", s.models.conduction}, {"interior", to_string(s.models.interior)}};
   auto& f = j["fluid"];
@@ -234,14 +244,14 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
                          {"preconditioner_solves", s.preconditioner_solves},
                          {"preconditioner_factorizations", s.preconditioner_factorizations}};
     if (scene.solve.mode == SolveMode::explicit_tpd)
-      tj["explicit"] = {{"form", scene.solve.explicit_form},
-                        {"dt_s", t.explicit_report.dt_s},
-                        // infinite when no free particle has two neighbours: the exponential update is then
-                        // stable at any step (JSON null)
-                        {"dt_bound_s", std::isfinite(t.explicit_report.dt_bound_s)
-                                           ? nlohmann::json(t.explicit_report.dt_bound_s)
-                                           : nlohmann::json(nullptr)},
-                        {"energy_error", t.explicit_report.energy_error}};
+      tj["explicit"] = {
+          {"form", scene.solve.explicit_form},
+          {"dt_s", t.explicit_report.dt_s},
+          // infinite when no free particle has two neighbours: the exponential update is then
+          // stable at any step (JSON null)
+          {"dt_bound_s", std::isfinite(t.explicit_report.dt_bound_s) ? nlohmann::json(t.explicit_report.dt_bound_s)
+                                                                     : nlohmann::json(nullptr)},
+          {"energy_error", t.explicit_report.energy_error}};
     j["transient"] = tj;
   }
   const KeffResult& k = r.keff;
@@ -258,8 +268,10 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
     if (scene.boundary.kind == BoundaryKind::slab) {
       j["geometry"] = {{"kind", "slab"}, {"length_m", k.length_m}, {"cross_section_m2", k.cross_section_m2}};
     } else {
-      j["geometry"] = {{"kind", "coaxial"}, {"inner_radius_m", k.inner_radius_m},
-                       {"outer_radius_m", k.outer_radius_m}, {"height_m", k.height_m}};
+      j["geometry"] = {{"kind", "coaxial"},
+                       {"inner_radius_m", k.inner_radius_m},
+                       {"outer_radius_m", k.outer_radius_m},
+                       {"height_m", k.height_m}};
     }
   } else {
     j["k_eff_W_per_mK"] = nullptr;
@@ -274,11 +286,13 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
   j["near_pairs"] = r.near_pairs ? r.near_pairs->size() : 0;
   j["conduction_model"] = r.conduction_model;
   j["interior"] = to_string(r.interior);
-  j["network"] = {{"nodes", r.network.node_count()}, {"edges", r.network.edges.size()},
-                  {"free_nodes", r.network.free_count()}};
+  j["network"] = {
+      {"nodes", r.network.node_count()}, {"edges", r.network.edges.size()}, {"free_nodes", r.network.free_count()}};
   j["pruned_particles"] = r.network.pruned.particles;
-  j["pruned"] = {{"rattlers", r.network.pruned.rattlers}, {"clusters", r.network.pruned.clusters},
-                 {"particles", r.network.pruned.particles}, {"zero_conductance_contacts", r.network.pruned.zero_contacts}};
+  j["pruned"] = {{"rattlers", r.network.pruned.rattlers},
+                 {"clusters", r.network.pruned.clusters},
+                 {"particles", r.network.pruned.particles},
+                 {"zero_conductance_contacts", r.network.pruned.zero_contacts}};
   j["solver"] = r.steady.solver;
   j["solver_reason"] = r.solver_reason;
   if (r.steady.solver == "amg") j["amg_iterations"] = r.steady.cg_iterations;
@@ -289,10 +303,10 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
   j["fluid"] = fluid_to_json(r.fluid);
   j["correlations"] = correlations_to_json(r.correlations);
   j["warnings"] = r.warnings;
-  j["timings_s"] = {{"packing", r.times.packing_s}, {"contacts", r.times.contacts_s}, {"near_pairs", r.times.near_pairs_s},
-                    {"network", r.times.network_s},
-                    {"analyze", r.times.analyze_s}, {"factorize", r.times.factorize_s}, {"solve", r.times.solve_s},
-                    {"keff", r.times.keff_s}, {"total", r.times.total_s}};
+  j["timings_s"] = {
+      {"packing", r.times.packing_s}, {"contacts", r.times.contacts_s}, {"near_pairs", r.times.near_pairs_s},
+      {"network", r.times.network_s}, {"analyze", r.times.analyze_s},   {"factorize", r.times.factorize_s},
+      {"solve", r.times.solve_s},     {"keff", r.times.keff_s},         {"total", r.times.total_s}};
   j["scene"] = scene_to_json(scene);
   return j;
 }
@@ -307,11 +321,11 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
   os << buf;
   if (r.dem) {
     const dem::SettleReport& d = r.dem->settle;
-    std::snprintf(buf, sizeof buf,
-                  "DEM          settled in %ld steps (%.3g s): piston %.5g N of %.5g N, unbalanced force %.2g of the mean, "
-                  "solid fraction %.4f, coordination %.3f\n",
-                  d.steps, d.wall_s, d.piston_force_N, d.load_N, d.force_ratio, r.dem->solid_fraction,
-                  r.dem->mean_coordination);
+    std::snprintf(
+        buf, sizeof buf,
+        "DEM          settled in %ld steps (%.3g s): piston %.5g N of %.5g N, unbalanced force %.2g of the mean, "
+        "solid fraction %.4f, coordination %.3f\n",
+        d.steps, d.wall_s, d.piston_force_N, d.load_N, d.force_ratio, r.dem->solid_fraction, r.dem->mean_coordination);
     os << buf;
   }
   if (!r.ok()) {
@@ -320,11 +334,14 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
   }
   if (r.transient) {
     const TransientReport& t = *r.transient;
-    std::snprintf(buf, sizeof buf, "transient    %s to t = %.6g s in %ld steps, %.3g s wall%s\n", t.series.method.c_str(),
-                  t.series.t_final_s, t.series.steps, t.series.wall_s, t.series.reached_steady ? " (steady)" : "");
+    std::snprintf(buf, sizeof buf, "transient    %s to t = %.6g s in %ld steps, %.3g s wall%s\n",
+                  t.series.method.c_str(), t.series.t_final_s, t.series.steps, t.series.wall_s,
+                  t.series.reached_steady ? " (steady)" : "");
     os << buf;
-    std::snprintf(buf, sizeof buf, "             steady k_eff %.6g W/(m K); final state within %.3g of dT of it; t99 %s\n",
-                  t.steady_k_eff_W_per_mK, t.steady_deviation, t.t99_s ? (detail::format_number(*t.t99_s, "%g") + " s").c_str() : "not reached");
+    std::snprintf(buf, sizeof buf,
+                  "             steady k_eff %.6g W/(m K); final state within %.3g of dT of it; t99 %s\n",
+                  t.steady_k_eff_W_per_mK, t.steady_deviation,
+                  t.t99_s ? (detail::format_number(*t.t99_s, "%g") + " s").c_str() : "not reached");
     os << buf;
     if (scene.solve.mode == SolveMode::explicit_tpd) {
       const std::string bound = std::isfinite(t.explicit_report.dt_bound_s)
@@ -337,8 +354,10 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
   }
   const KeffResult& k = r.keff;
   if (!r.has_keff()) {
-    std::snprintf(buf, sizeof buf, "k_eff        none: the final state is not steady (heat out of the hot set %.6g W, "
-                  "into the cold set %.6g W)\n", r.transient->final_hot_W, -r.transient->final_cold_W);
+    std::snprintf(buf, sizeof buf,
+                  "k_eff        none: the final state is not steady (heat out of the hot set %.6g W, "
+                  "into the cold set %.6g W)\n",
+                  r.transient->final_hot_W, -r.transient->final_cold_W);
     os << buf;
     return os.str();
   }
@@ -421,7 +440,8 @@ void write_contacts_csv(const RunResult& r, const std::filesystem::path& path) {
     // Pairs named by input rows (i < j), sorted as a contact file is: contacts, then near pairs apart
     // (gap_m > 0, gas only), in the order of the conductances.
     const std::size_t n_contacts = r.contacts->size();
-    const std::size_t n_near = r.near_pairs && r.conductances.per_contact.size() > n_contacts ? r.near_pairs->size() : 0;
+    const std::size_t n_near =
+        r.near_pairs && r.conductances.per_contact.size() > n_contacts ? r.near_pairs->size() : 0;
     auto pair_at = [&](std::size_t k) -> const Contact& {
       return k < n_contacts ? (*r.contacts)[k] : (*r.near_pairs)[k - n_contacts];
     };

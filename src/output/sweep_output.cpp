@@ -3,10 +3,10 @@
 
 #include <cstdio>
 
-#include "format.hpp"
 #include "atomic_file.hpp"
-#include "tpdnet/error.hpp"
+#include "format.hpp"
 #include "output/plot.hpp"
+#include "tpdnet/error.hpp"
 
 namespace tpdnet {
 
@@ -28,7 +28,6 @@ bool any_correlations(const SweepResult& s) {
 
 bool wet(const SweepResult& s) { return !s.rows.empty() && s.rows.front().fluid.liquid.has_value(); }
 
-
 }  // namespace
 
 std::string sweep_axis_label(const std::string& key) {
@@ -46,7 +45,8 @@ std::string sweep_axis_label(const std::string& key) {
 void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
   const bool ms = any_masamune(s), corr = any_correlations(s), liquid = wet(s);
   write_file_atomically(path, [&](std::ostream& os) {
-    os << s.key << ",k_eff_W_per_mK,contact_fraction,gas_fraction,liquid_fraction,energy_balance,relative_residual,"
+    os << s.key
+       << ",k_eff_W_per_mK,contact_fraction,gas_fraction,liquid_fraction,energy_balance,relative_residual,"
           "max_biot";
     if (liquid) os << ",filling_angle_deg,saturation";
     if (corr) os << ",zbs_W_per_mK,hashin_shtrikman_lower_W_per_mK,hashin_shtrikman_upper_W_per_mK";
@@ -67,7 +67,8 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
           else
             os << ",,,";
         }
-        if (ms) os << ',' << (r.correlations.masamune_smith_W_per_mK ? num(*r.correlations.masamune_smith_W_per_mK) : "");
+        if (ms)
+          os << ',' << (r.correlations.masamune_smith_W_per_mK ? num(*r.correlations.masamune_smith_W_per_mK) : "");
         os << ",ok\n";
       } else {
         os << ",,,,,,,";
@@ -98,7 +99,8 @@ void write_sweep_png(const SweepResult& s, const std::string& title, const std::
       zbs.points.emplace_back(r.value, r.correlations.zbs_W_per_mK);
       hs.points.emplace_back(r.value, r.correlations.hashin_shtrikman_lower_W_per_mK);
     }
-    if (r.correlations.masamune_smith_W_per_mK) ms.points.emplace_back(r.value, *r.correlations.masamune_smith_W_per_mK);
+    if (r.correlations.masamune_smith_W_per_mK)
+      ms.points.emplace_back(r.value, *r.correlations.masamune_smith_W_per_mK);
   }
   plot.series.push_back(std::move(net));
   if (any_correlations(s)) {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "format.hpp"
 #include "atomic_file.hpp"
+#include "format.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -45,8 +45,10 @@ std::vector<int> layer_of(const Scene& scene, const RunResult& r, int& count) {
   std::vector<int> layer(x.size());
   count = 0;
   for (std::size_t v = 0; v < layer.size(); ++v) {
-    layer[v] = lattice ? static_cast<int>(std::upper_bound(starts.begin(), starts.end(), x[v] + 1e-12 * d) - starts.begin()) - 1
-                       : static_cast<int>(std::floor((x[v] - lo) / d));
+    layer[v] =
+        lattice
+            ? static_cast<int>(std::upper_bound(starts.begin(), starts.end(), x[v] + 1e-12 * d) - starts.begin()) - 1
+            : static_cast<int>(std::floor((x[v] - lo) / d));
     count = std::max(count, layer[v] + 1);
   }
   return layer;
@@ -66,7 +68,8 @@ void write_vtu(const RunResult& r, const std::vector<double>& rise_K, const std:
     for (std::size_t v = 0; v < n; ++v) os << num(r.network.cold_K + rise_K[v]) << '\n';
     os << "        </DataArray>\n"
        << "        <DataArray type=\"Float64\" Name=\"radius_m\" format=\"ascii\">\n";
-    for (std::size_t v = 0; v < n; ++v) os << num(r.packing->particles[static_cast<std::size_t>(r.network.particle[v])].radius_m) << '\n';
+    for (std::size_t v = 0; v < n; ++v)
+      os << num(r.packing->particles[static_cast<std::size_t>(r.network.particle[v])].radius_m) << '\n';
     os << "        </DataArray>\n"
        << "      </PointData>\n"
        << "      <Points>\n"
@@ -122,7 +125,8 @@ void write_transient_outputs(const Scene& scene, const RunResult& r, const std::
   const std::vector<int> layer = layer_of(scene, r, layers);
   write_file_atomically(dir / "layers.csv", [&](std::ostream& os) {
     os << "t_s";
-    for (int k = 0; k < layers; ++k) os << ',' << (scene.boundary.kind == BoundaryKind::slab ? "layer_" : "shell_") << k << "_K";
+    for (int k = 0; k < layers; ++k)
+      os << ',' << (scene.boundary.kind == BoundaryKind::slab ? "layer_" : "shell_") << k << "_K";
     os << '\n';
     for (std::size_t k = 0; k < s.snapshots.size(); ++k) {
       std::vector<double> sum(static_cast<std::size_t>(layers), 0.0), count(static_cast<std::size_t>(layers), 0.0);
@@ -133,7 +137,8 @@ void write_transient_outputs(const Scene& scene, const RunResult& r, const std::
       os << num(s.snapshot_times_s[k]);
       for (int l = 0; l < layers; ++l) {
         os << ',';
-        if (count[static_cast<std::size_t>(l)] > 0) os << num(r.network.cold_K + sum[static_cast<std::size_t>(l)] / count[static_cast<std::size_t>(l)]);
+        if (count[static_cast<std::size_t>(l)] > 0)
+          os << num(r.network.cold_K + sum[static_cast<std::size_t>(l)] / count[static_cast<std::size_t>(l)]);
       }
       os << '\n';
     }

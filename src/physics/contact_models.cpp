@@ -3,7 +3,6 @@
 
 #include <numbers>
 
-
 namespace tpdnet {
 
 namespace contact {

@@ -13,9 +13,7 @@ HertzRadius hertz_radius_from_string(std::string_view name) {
   throw Error("hertz_radius \"" + std::string(name) + "\"", "unknown choice (known: textbook, geometric-mean)");
 }
 
-std::string to_string(HertzRadius choice) {
-  return choice == HertzRadius::textbook ? "textbook" : "geometric-mean";
-}
+std::string to_string(HertzRadius choice) { return choice == HertzRadius::textbook ? "textbook" : "geometric-mean"; }
 
 namespace hertz {
 

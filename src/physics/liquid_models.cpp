@@ -35,8 +35,8 @@ BridgeGeometry bridge_geometry(double r, double a, double phi) {
   const double c = std::cos(phi), t = std::tan(phi);
   g.liquid_area_m2 = 4.0 * pi * r * r * ((pi / 2.0 - phi) * t - (1.0 - c)) * ((1.0 - c) / c) - pi * a * a;
   if (!(g.liquid_area_m2 > 0.0))
-    throw Error("liquid bridge", "eq. 14 gives a liquid area A_l = " + fmt(g.liquid_area_m2) + " m2 <= 0 at phi = " +
-                                     fmt(phi * kDegPerRad) + " deg and a = " + fmt(a) +
+    throw Error("liquid bridge", "eq. 14 gives a liquid area A_l = " + fmt(g.liquid_area_m2) +
+                                     " m2 <= 0 at phi = " + fmt(phi * kDegPerRad) + " deg and a = " + fmt(a) +
                                      " m (the printed formula turns negative for small filling angles)");
   const double G = gap_area_m2(r, phi);
   g.liquid_length_m = G / (g.cap_radius_m - a);

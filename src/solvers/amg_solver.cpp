@@ -60,7 +60,7 @@ LinearSolveSummary AmgSolver::analyze(const SymmetricCsc& m) {
   for (int c = 0; c < m.n; ++c)
     for (int k = m.col_ptr[c]; k < m.col_ptr[c + 1]; ++k) {
       const int r = m.row_index[k];
-      if (r >= lo_ && r < hi_) col_[slot_a_[k] = fill[r - lo_]++] = c;  // A(r, c)
+      if (r >= lo_ && r < hi_) col_[slot_a_[k] = fill[r - lo_]++] = c;            // A(r, c)
       if (r != c && c >= lo_ && c < hi_) col_[slot_b_[k] = fill[c - lo_]++] = r;  // A(c, r)
     }
   return {};
@@ -98,9 +98,9 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
   for (int c = 0; c < m.n; ++c) {
     const double d = m.values[static_cast<std::size_t>(m.col_ptr[c])];
     if (!(d > 0.0 && std::isfinite(d)))
-      return {SolveStatus::not_positive_definite,
-              "amg: diagonal entry " + std::to_string(c) + " is " + detail::format_number(d, "%.3g") +
-                  " (the matrix is not positive definite)"};
+      return {SolveStatus::not_positive_definite, "amg: diagonal entry " + std::to_string(c) + " is " +
+                                                      detail::format_number(d, "%.3g") +
+                                                      " (the matrix is not positive definite)"};
   }
   for (std::size_t k = 0; k < m.values.size(); ++k) {
     if (slot_a_[k] >= 0) values_[slot_a_[k]] = m.values[k];
@@ -109,7 +109,8 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
   const MPI_Comm comm = MPI_COMM_WORLD;
   const int rows = hi_ - lo_;
   HypreCalls hypre;
-  if (!hypre(HYPRE_IJMatrixCreate(comm, lo_, hi_ - 1, lo_, hi_ - 1, &h_->A), "HYPRE_IJMatrixCreate")) return hypre.failure();
+  if (!hypre(HYPRE_IJMatrixCreate(comm, lo_, hi_ - 1, lo_, hi_ - 1, &h_->A), "HYPRE_IJMatrixCreate"))
+    return hypre.failure();
   if (!hypre(HYPRE_IJMatrixSetObjectType(h_->A, HYPRE_PARCSR), "HYPRE_IJMatrixSetObjectType")) return hypre.failure();
   std::vector<HYPRE_Int> diag(static_cast<std::size_t>(rows), 0), offd(static_cast<std::size_t>(rows), 0);
   std::vector<HYPRE_Int> ncols(static_cast<std::size_t>(rows));
@@ -119,22 +120,32 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
     row_ids[i] = lo_ + i;
     for (int k = row_ptr_[i]; k < row_ptr_[i + 1]; ++k) ++(col_[k] >= lo_ && col_[k] < hi_ ? diag[i] : offd[i]);
   }
-  if (!hypre(HYPRE_IJMatrixSetDiagOffdSizes(h_->A, diag.data(), offd.data()), "HYPRE_IJMatrixSetDiagOffdSizes")) return hypre.failure();
+  if (!hypre(HYPRE_IJMatrixSetDiagOffdSizes(h_->A, diag.data(), offd.data()), "HYPRE_IJMatrixSetDiagOffdSizes"))
+    return hypre.failure();
   if (!hypre(HYPRE_IJMatrixInitialize(h_->A), "HYPRE_IJMatrixInitialize")) return hypre.failure();
-  if (rows > 0 && !hypre(HYPRE_IJMatrixSetValues(h_->A, rows, ncols.data(), row_ids.data(), cols.data(), values_.data()), "HYPRE_IJMatrixSetValues")) return hypre.failure();
+  if (rows > 0 &&
+      !hypre(HYPRE_IJMatrixSetValues(h_->A, rows, ncols.data(), row_ids.data(), cols.data(), values_.data()),
+             "HYPRE_IJMatrixSetValues"))
+    return hypre.failure();
   if (!hypre(HYPRE_IJMatrixAssemble(h_->A), "HYPRE_IJMatrixAssemble")) return hypre.failure();
-  if (!hypre(HYPRE_IJMatrixGetObject(h_->A, reinterpret_cast<void**>(&h_->A_par)), "HYPRE_IJMatrixGetObject")) return hypre.failure();
+  if (!hypre(HYPRE_IJMatrixGetObject(h_->A, reinterpret_cast<void**>(&h_->A_par)), "HYPRE_IJMatrixGetObject"))
+    return hypre.failure();
 
   if (!hypre(HYPRE_BoomerAMGCreate(&h_->amg), "HYPRE_BoomerAMGCreate")) return hypre.failure();
   if (!hypre(HYPRE_BoomerAMGSetPrintLevel(h_->amg, 0), "HYPRE_BoomerAMGSetPrintLevel")) return hypre.failure();
-  if (!hypre(HYPRE_BoomerAMGSetCoarsenType(h_->amg, 10), "HYPRE_BoomerAMGSetCoarsenType")) return hypre.failure();  // HMIS
-  if (!hypre(HYPRE_BoomerAMGSetInterpType(h_->amg, 6), "HYPRE_BoomerAMGSetInterpType")) return hypre.failure();  // extended+i, the usual partner of HMIS
+  if (!hypre(HYPRE_BoomerAMGSetCoarsenType(h_->amg, 10), "HYPRE_BoomerAMGSetCoarsenType"))
+    return hypre.failure();  // HMIS
+  if (!hypre(HYPRE_BoomerAMGSetInterpType(h_->amg, 6), "HYPRE_BoomerAMGSetInterpType"))
+    return hypre.failure();  // extended+i, the usual partner of HMIS
   if (!hypre(HYPRE_BoomerAMGSetPMaxElmts(h_->amg, 4), "HYPRE_BoomerAMGSetPMaxElmts")) return hypre.failure();
   // Aggressive coarsening on the finest level: measured on a 1e5 3-D lattice, the setup (which dominates)
   // fell from 0.65 s to 0.19 s for 14 PCG iterations instead of 10.
   if (!hypre(HYPRE_BoomerAMGSetAggNumLevels(h_->amg, 1), "HYPRE_BoomerAMGSetAggNumLevels")) return hypre.failure();
-  if (!hypre(HYPRE_BoomerAMGSetStrongThreshold(h_->amg, options_.strong_threshold), "HYPRE_BoomerAMGSetStrongThreshold")) return hypre.failure();
-  if (!hypre(HYPRE_BoomerAMGSetRelaxType(h_->amg, 8), "HYPRE_BoomerAMGSetRelaxType")) return hypre.failure();  // symmetric l1-Gauss-Seidel: keeps the preconditioner SPD
+  if (!hypre(HYPRE_BoomerAMGSetStrongThreshold(h_->amg, options_.strong_threshold),
+             "HYPRE_BoomerAMGSetStrongThreshold"))
+    return hypre.failure();
+  if (!hypre(HYPRE_BoomerAMGSetRelaxType(h_->amg, 8), "HYPRE_BoomerAMGSetRelaxType"))
+    return hypre.failure();  // symmetric l1-Gauss-Seidel: keeps the preconditioner SPD
   if (!hypre(HYPRE_BoomerAMGSetNumSweeps(h_->amg, 1), "HYPRE_BoomerAMGSetNumSweeps")) return hypre.failure();
   if (!hypre(HYPRE_BoomerAMGSetMaxIter(h_->amg, 1), "HYPRE_BoomerAMGSetMaxIter")) return hypre.failure();
   if (!hypre(HYPRE_BoomerAMGSetTol(h_->amg, 0.0), "HYPRE_BoomerAMGSetTol")) return hypre.failure();
@@ -177,25 +188,32 @@ LinearSolveSummary AmgSolver::solve(const std::vector<double>& rhs, std::vector<
   }
   std::vector<double> zero(static_cast<std::size_t>(rows), 0.0);
   if (rows > 0) {
-    if (!hypre(HYPRE_IJVectorSetValues(b, rows, ids.data(), rhs.data() + lo_), "HYPRE_IJVectorSetValues")) return hypre.failure();
-    if (!hypre(HYPRE_IJVectorSetValues(xv, rows, ids.data(), zero.data()), "HYPRE_IJVectorSetValues")) return hypre.failure();
+    if (!hypre(HYPRE_IJVectorSetValues(b, rows, ids.data(), rhs.data() + lo_), "HYPRE_IJVectorSetValues"))
+      return hypre.failure();
+    if (!hypre(HYPRE_IJVectorSetValues(xv, rows, ids.data(), zero.data()), "HYPRE_IJVectorSetValues"))
+      return hypre.failure();
   }
   if (!hypre(HYPRE_IJVectorAssemble(b), "HYPRE_IJVectorAssemble")) return hypre.failure();
   if (!hypre(HYPRE_IJVectorAssemble(xv), "HYPRE_IJVectorAssemble")) return hypre.failure();
-  if (!hypre(HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&b_par)), "HYPRE_IJVectorGetObject")) return hypre.failure();
-  if (!hypre(HYPRE_IJVectorGetObject(xv, reinterpret_cast<void**>(&x_par)), "HYPRE_IJVectorGetObject")) return hypre.failure();
+  if (!hypre(HYPRE_IJVectorGetObject(b, reinterpret_cast<void**>(&b_par)), "HYPRE_IJVectorGetObject"))
+    return hypre.failure();
+  if (!hypre(HYPRE_IJVectorGetObject(xv, reinterpret_cast<void**>(&x_par)), "HYPRE_IJVectorGetObject"))
+    return hypre.failure();
 
   if (!hypre(HYPRE_ParCSRPCGSetup(h_->pcg, h_->A_par, b_par, x_par), "HYPRE_ParCSRPCGSetup")) return hypre.failure();
-  if (!hypre(HYPRE_ParCSRPCGSolve(h_->pcg, h_->A_par, b_par, x_par), "HYPRE_ParCSRPCGSolve", HYPRE_ERROR_CONV)) return hypre.failure();
+  if (!hypre(HYPRE_ParCSRPCGSolve(h_->pcg, h_->A_par, b_par, x_par), "HYPRE_ParCSRPCGSolve", HYPRE_ERROR_CONV))
+    return hypre.failure();
   HYPRE_Int iterations = 0, converged = 0;
   HYPRE_Real residual = 0.0;
   if (!hypre(HYPRE_PCGGetNumIterations(h_->pcg, &iterations), "HYPRE_PCGGetNumIterations")) return hypre.failure();
-  if (!hypre(HYPRE_PCGGetFinalRelativeResidualNorm(h_->pcg, &residual), "HYPRE_PCGGetFinalRelativeResidualNorm")) return hypre.failure();
+  if (!hypre(HYPRE_PCGGetFinalRelativeResidualNorm(h_->pcg, &residual), "HYPRE_PCGGetFinalRelativeResidualNorm"))
+    return hypre.failure();
   if (!hypre(HYPRE_PCGGetConverged(h_->pcg, &converged), "HYPRE_PCGGetConverged")) return hypre.failure();
   iterations_ = static_cast<int>(iterations);
 
   std::vector<double> mine(static_cast<std::size_t>(rows));
-  if (rows > 0 && !hypre(HYPRE_IJVectorGetValues(xv, rows, ids.data(), mine.data()), "HYPRE_IJVectorGetValues")) return hypre.failure();
+  if (rows > 0 && !hypre(HYPRE_IJVectorGetValues(xv, rows, ids.data(), mine.data()), "HYPRE_IJVectorGetValues"))
+    return hypre.failure();
 
   // Every rank receives the whole solution.
   const int ranks = parallel::size();

@@ -8,7 +8,7 @@ namespace tpdnet {
 CholmodSolver::CholmodSolver() {
   cholmod_start(&common_);
   common_.supernodal = CHOLMOD_SUPERNODAL;
-  common_.print = 0;       // errors come back through status codes, not stderr
+  common_.print = 0;  // errors come back through status codes, not stderr
   common_.error_handler = nullptr;
 }
 
@@ -38,10 +38,11 @@ cholmod_sparse CholmodSolver::view(const SymmetricCsc& m) const {
 LinearSolveSummary CholmodSolver::status_summary(const char* call) const {
   if (common_.status == CHOLMOD_OK) return {};
   if (common_.status == CHOLMOD_NOT_POSDEF)
-    return {SolveStatus::not_positive_definite,
-            std::string(call) + ": matrix is not positive definite (column " + std::to_string(factor_ ? factor_->minor : 0) + ")"};
+    return {SolveStatus::not_positive_definite, std::string(call) + ": matrix is not positive definite (column " +
+                                                    std::to_string(factor_ ? factor_->minor : 0) + ")"};
   if (common_.status == CHOLMOD_OUT_OF_MEMORY) return {SolveStatus::failed, std::string(call) + ": out of memory"};
-  if (common_.status < 0) return {SolveStatus::failed, std::string(call) + ": CHOLMOD error status " + std::to_string(common_.status)};
+  if (common_.status < 0)
+    return {SolveStatus::failed, std::string(call) + ": CHOLMOD error status " + std::to_string(common_.status)};
   return {};  // positive status codes are warnings that leave a usable result
 }
 

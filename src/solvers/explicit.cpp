@@ -1,17 +1,16 @@
 // The explicit TPD update with its stability bound.
 #include "tpdnet/solvers/explicit.hpp"
 
-#include "format.hpp"
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
-#include "tpdnet/error.hpp"
-#include "solvers/time_series.hpp"
+#include "format.hpp"
 #include "solvers/free_system.hpp"
 #include "solvers/stable_step.hpp"
+#include "solvers/time_series.hpp"
+#include "tpdnet/error.hpp"
 
 namespace tpdnet {
 
@@ -33,7 +32,8 @@ double weight(ExplicitForm form, double rate, double dt) {
 template <class F>
 void for_each_free_pair(const SymmetricCsc& L, F&& f) {
   for (int c = 0; c < L.n; ++c)
-    for (int k = L.col_ptr[c] + 1; k < L.col_ptr[c + 1]; ++k) f(static_cast<std::size_t>(k), L.row_index[k], c, -L.values[k]);
+    for (int k = L.col_ptr[c] + 1; k < L.col_ptr[c + 1]; ++k)
+      f(static_cast<std::size_t>(k), L.row_index[k], c, -L.values[k]);
 }
 
 // The rates H_ij / C_i of every free node towards its neighbours (free or Dirichlet), as rows.
@@ -71,8 +71,10 @@ double explicit_stable_dt_s(const FreeSystem& sys, ExplicitForm form) {
     double sum = 0.0, largest = 0.0, second = 0.0;
     for (std::size_t k = a.start[v]; k < a.start[v + 1]; ++k) {
       sum += a.rate[k];
-      if (a.rate[k] > largest) second = largest, largest = a.rate[k];
-      else if (a.rate[k] > second) second = a.rate[k];
+      if (a.rate[k] > largest)
+        second = largest, largest = a.rate[k];
+      else if (a.rate[k] > second)
+        second = a.rate[k];
     }
     if (form == ExplicitForm::linear) {
       bound = std::min(bound, 1.0 / sum);
@@ -80,8 +82,8 @@ double explicit_stable_dt_s(const FreeSystem& sys, ExplicitForm form) {
     }
     // g(dt) = sum (1 - exp(-x dt)) rises from 0 towards the degree; with one neighbour it stays below 1.
     if (a.start[v + 1] - a.start[v] < 2) continue;
-    double lo = 1.0 / sum;                   // g(lo) <= 1 since 1 - e^-y <= y
-    double hi = std::log(2.0) / second;      // the two fastest terms alone reach 1 there
+    double lo = 1.0 / sum;               // g(lo) <= 1 since 1 - e^-y <= y
+    double hi = std::log(2.0) / second;  // the two fastest terms alone reach 1 there
     for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
       const double mid = 0.5 * (lo + hi);
       double g = 0.0;
@@ -107,9 +109,10 @@ TransientResult integrate_explicit(const Network& net, const TimeSpan& span, con
   if (options.dt_s) {
     if (!(*options.dt_s > 0.0)) throw Error("explicit update", "dt_s must be positive");
     if (*options.dt_s > report.dt_bound_s)
-      throw Error("explicit update", "dt_s = " + detail::format_number(*options.dt_s, "%g") + " s exceeds the stability bound " +
-                                         detail::format_number(report.dt_bound_s, "%g") + " s of the " + to_string(options.form) +
-                                         " update (sum of weights <= 1 at every particle); use at most that, or omit dt_s");
+      throw Error("explicit update",
+                  "dt_s = " + detail::format_number(*options.dt_s, "%g") + " s exceeds the stability bound " +
+                      detail::format_number(report.dt_bound_s, "%g") + " s of the " + to_string(options.form) +
+                      " update (sum of weights <= 1 at every particle); use at most that, or omit dt_s");
     report.dt_s = *options.dt_s;
   } else {
     report.dt_s = std::isfinite(report.dt_bound_s) ? options.safety * report.dt_bound_s : span.t_end_s / 1000.0;
@@ -118,14 +121,15 @@ TransientResult integrate_explicit(const Network& net, const TimeSpan& span, con
   if (!(span.t_end_s > 0.0)) throw Error("explicit update", "needs t_end_s > 0 (also as the limit of until_steady)");
   const double steps_needed = std::ceil(span.t_end_s / dt);
   if (!span.until_steady && steps_needed > static_cast<double>(options.max_steps))
-    throw Error("explicit update", "the run would need " + std::to_string(static_cast<long long>(steps_needed)) +
-                                       " steps of dt = " + detail::format_number(dt, "%g") + " s, more than max_steps = " +
-                                       std::to_string(options.max_steps) +
-                                       " (the bed is too stiff for explicit stepping: integrate it implicitly, mode = \"transient\")");
+    throw Error("explicit update",
+                "the run would need " + std::to_string(static_cast<long long>(steps_needed)) + " steps of dt = " +
+                    detail::format_number(dt, "%g") + " s, more than max_steps = " + std::to_string(options.max_steps) +
+                    " (the bed is too stiff for explicit stepping: integrate it implicitly, mode = \"transient\")");
   const long total_steps = static_cast<long>(std::min(steps_needed, static_cast<double>(options.max_steps)));
   // About 2000 samples over a fixed-length run; until steady, a check at least every 1000 steps.
-  const long every = options.record_every > 0 ? options.record_every
-                                              : std::clamp(total_steps / 2000, 1L, span.until_steady ? 1000L : total_steps);
+  const long every = options.record_every > 0
+                         ? options.record_every
+                         : std::clamp(total_steps / 2000, 1L, span.until_steady ? 1000L : total_steps);
 
   // The update's weights on the operator's couplings: w_rc moves node r towards c, w_cr c towards r.
   const SymmetricCsc& L = sys.matrix();
@@ -213,13 +217,17 @@ TransientResult integrate_explicit(const Network& net, const TimeSpan& span, con
   recorder.finish(t_final, theta);
   double stored = 0.0;
   for (std::size_t v = 0; v < n; ++v) stored += C[v] * theta[v];
-  report.energy_error = std::abs(stored - stored0) > 0.0 ? std::abs(created_J) / std::abs(stored - stored0) : std::abs(created_J);
+  report.energy_error =
+      std::abs(stored - stored0) > 0.0 ? std::abs(created_J) / std::abs(stored - stored0) : std::abs(created_J);
   if (span.until_steady && !out.reached_steady) {
     out.status = SolveStatus::failed;
-    out.message = step >= options.max_steps
-                      ? "no steady state within max_steps = " + std::to_string(options.max_steps) + " steps of dt = " +
-                            detail::format_number(dt, "%g") + " s (the bed is too stiff for explicit stepping: use mode = \"transient\")"
-                      : "did not reach steady state (to steady_tol) by t_end_s = " + detail::format_number(span.t_end_s, "%g") + " s";
+    out.message =
+        step >= options.max_steps
+            ? "no steady state within max_steps = " + std::to_string(options.max_steps) +
+                  " steps of dt = " + detail::format_number(dt, "%g") +
+                  " s (the bed is too stiff for explicit stepping: use mode = \"transient\")"
+            : "did not reach steady state (to steady_tol) by t_end_s = " + detail::format_number(span.t_end_s, "%g") +
+                  " s";
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -51,7 +51,8 @@ std::vector<int> rcm_order(const Network& network, const std::vector<int>& natur
         if (level[adj[k]] < 0) level[adj[k]] = level[v] + 1, queue.push_back(adj[k]), visited.push_back(adj[k]);
     }
     for (int v : visited) level[v] = -1;
-    if (record) for (int v : visited) seen[v] = 1;
+    if (record)
+      for (int v : visited) seen[v] = 1;
     return last;
   };
   for (int v = 0; v < nf; ++v) {
@@ -96,7 +97,8 @@ FreeSystem::FreeSystem(const Network& network, FreeOrdering ordering) {
     auto& col = rows[static_cast<std::size_t>(c)];
     std::sort(col.begin() + 1, col.end());
     col.erase(std::unique(col.begin() + 1, col.end()), col.end());
-    matrix_.col_ptr[static_cast<std::size_t>(c) + 1] = matrix_.col_ptr[static_cast<std::size_t>(c)] + static_cast<int>(col.size());
+    matrix_.col_ptr[static_cast<std::size_t>(c) + 1] =
+        matrix_.col_ptr[static_cast<std::size_t>(c)] + static_cast<int>(col.size());
   }
   matrix_.row_index.reserve(static_cast<std::size_t>(matrix_.col_ptr.back()));
   for (const auto& col : rows) matrix_.row_index.insert(matrix_.row_index.end(), col.begin(), col.end());

@@ -16,7 +16,7 @@ namespace tpdnet {
 
 // One edge from a free node to a hot or cold node.
 struct BoundaryCoupling {
-  int free = 0;                // free index
+  int free = 0;  // free index
   NodeRole set = NodeRole::hot;
   double H_W_per_K = 0.0;
 };
@@ -34,7 +34,7 @@ class FreeSystem {
   double hot_rise_K() const { return hot_rise_K_; }  // theta of the hot set, T_hot - T_cold
   // The net heat flowing into each free node, b - L_ff theta (W), for theta on the free nodes.
   void heat_inflow_W(const double* theta, double* inflow_W) const;
-  const std::vector<int>& free_nodes() const { return free_nodes_; }  // free index -> node
+  const std::vector<int>& free_nodes() const { return free_nodes_; }    // free index -> node
   int free_index(std::size_t node) const { return free_index_[node]; }  // -1 for Dirichlet nodes
   std::size_t size() const { return free_nodes_.size(); }
   // theta per network node from theta on the free nodes (Dirichlet nodes at Delta T or 0).
@@ -43,7 +43,7 @@ class FreeSystem {
  private:
   std::vector<int> free_index_;
   std::vector<int> free_nodes_;
-  std::vector<int> edge_slot_;  // edge -> position of its off-diagonal entry, or -1
+  std::vector<int> edge_slot_;      // edge -> position of its off-diagonal entry, or -1
   std::vector<int> edge_coupling_;  // edge -> index into couplings_, or -1
   std::vector<BoundaryCoupling> couplings_;
   double hot_rise_K_ = 0.0;

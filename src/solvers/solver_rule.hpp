@@ -18,7 +18,7 @@ struct SolverRule {
 };
 
 // `requested` is "auto", "cholmod" or "amg"; `dimension` 2 or 3; `solves` the number of sweep points.
-SolverChoice choose_steady_solver(std::string_view requested, int dimension, std::size_t free_nodes,
-                                  std::size_t solves, const SolverRule& rule = {});
+SolverChoice choose_steady_solver(std::string_view requested, int dimension, std::size_t free_nodes, std::size_t solves,
+                                  const SolverRule& rule = {});
 
 }  // namespace tpdnet

@@ -28,9 +28,12 @@ void SymmetricCsc::multiply(const double* x, double* y) const {
 
 std::string to_string(SolveStatus status) {
   switch (status) {
-    case SolveStatus::ok: return "ok";
-    case SolveStatus::not_positive_definite: return "not_positive_definite";
-    case SolveStatus::failed: return "failed";
+    case SolveStatus::ok:
+      return "ok";
+    case SolveStatus::not_positive_definite:
+      return "not_positive_definite";
+    case SolveStatus::failed:
+      return "failed";
   }
   return "?";
 }

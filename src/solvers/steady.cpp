@@ -24,7 +24,9 @@ double norm2(const std::vector<double>& v) {
 
 SteadyProblem::SteadyProblem(const Network& network, std::string_view solver_name, FactorReuse reuse,
                              const IterativeOptions& iterative, FreeOrdering ordering)
-    : system_(std::make_unique<FreeSystem>(network, ordering)), solver_(make_sparse_spd_solver(solver_name, iterative)), reuse_(reuse) {
+    : system_(std::make_unique<FreeSystem>(network, ordering)),
+      solver_(make_sparse_spd_solver(solver_name, iterative)),
+      reuse_(reuse) {
   // Re-using a factorization as a CG preconditioner is for direct solvers; AMG rebuilds its hierarchy.
   if (solver_name != "cholmod") reuse_.enabled = false;
   const auto t0 = std::chrono::steady_clock::now();
@@ -135,7 +137,6 @@ SteadySolution SteadyProblem::solve(const Network& network) {
   out.rise_K = system_->expand(network, theta_free);
   return out;
 }
-
 
 SteadySolution solve_steady(const Network& network, std::string_view solver_name) {
   SteadyProblem problem(network, solver_name);

@@ -47,7 +47,8 @@ void TimeSeriesRecorder::snapshot(double t_s, const std::vector<double>& theta_f
 }
 
 bool TimeSeriesRecorder::steady() const {
-  return span_.until_steady && heat_flows_steady(steady_series_.empty() ? out_.history : steady_series_, span_.steady_tol);
+  return span_.until_steady &&
+         heat_flows_steady(steady_series_.empty() ? out_.history : steady_series_, span_.steady_tol);
 }
 
 void TimeSeriesRecorder::finish(double t_s, const std::vector<double>& theta_free) {

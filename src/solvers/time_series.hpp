@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
-#include "tpdnet/network.hpp"
 #include "solvers/free_system.hpp"
+#include "tpdnet/network.hpp"
 #include "tpdnet/solvers/transient.hpp"
 
 namespace tpdnet {

@@ -1,8 +1,6 @@
 // CVODE BDF integration of the network. Unknowns theta_f = T_f - T_cold; f(theta) = C^-1 (b - L_ff theta).
 #include "tpdnet/solvers/transient.hpp"
 
-#include "format.hpp"
-
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -15,10 +13,11 @@
 #include <cmath>
 #include <memory>
 
-#include "tpdnet/error.hpp"
-#include "solvers/time_series.hpp"
-#include "solvers/stable_step.hpp"
+#include "format.hpp"
 #include "solvers/free_system.hpp"
+#include "solvers/stable_step.hpp"
+#include "solvers/time_series.hpp"
+#include "tpdnet/error.hpp"
 
 namespace tpdnet {
 
@@ -32,10 +31,14 @@ TransientLinearSolver transient_linear_solver_from_string(std::string_view name)
 
 std::string to_string(TransientLinearSolver s) {
   switch (s) {
-    case TransientLinearSolver::automatic: return "auto";
-    case TransientLinearSolver::klu: return "klu";
-    case TransientLinearSolver::gmres_cholmod: return "gmres-cholmod";
-    case TransientLinearSolver::gmres_amg: return "gmres-amg";
+    case TransientLinearSolver::automatic:
+      return "auto";
+    case TransientLinearSolver::klu:
+      return "klu";
+    case TransientLinearSolver::gmres_cholmod:
+      return "gmres-cholmod";
+    case TransientLinearSolver::gmres_amg:
+      return "gmres-amg";
   }
   return "?";
 }
@@ -119,7 +122,8 @@ int cv_prec_setup(realtype, N_Vector, N_Vector, booleantype, booleantype* jcur, 
   const SymmetricCsc& L = p->system.matrix();
   for (std::size_t k = 0; k < L.values.size(); ++k) p->shifted.values[k] = gamma * L.values[k];
   for (int c = 0; c < L.n; ++c)
-    p->shifted.values[static_cast<std::size_t>(L.col_ptr[c])] += p->system.capacity_J_per_K()[static_cast<std::size_t>(c)];
+    p->shifted.values[static_cast<std::size_t>(L.col_ptr[c])] +=
+        p->system.capacity_J_per_K()[static_cast<std::size_t>(c)];
   const LinearSolveSummary s = p->preconditioner->factorize(p->shifted);
   if (!s.ok()) {
     p->callback_error = s.message;
@@ -169,10 +173,9 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   TransientResult out;
   CvodeProblem problem(network);
   const std::size_t n = problem.system.size();
-  const TransientLinearSolver linear =
-      options.linear_solver != TransientLinearSolver::automatic ? options.linear_solver
-      : options.two_dimensional                               ? TransientLinearSolver::klu
-                                                              : TransientLinearSolver::gmres_cholmod;
+  const TransientLinearSolver linear = options.linear_solver != TransientLinearSolver::automatic ? options.linear_solver
+                                       : options.two_dimensional ? TransientLinearSolver::klu
+                                                                 : TransientLinearSolver::gmres_cholmod;
   const bool use_klu = linear == TransientLinearSolver::klu;
   out.method = "cvode-bdf/" + to_string(linear);
   auto fail = [&](const std::string& what, int flag) {
@@ -182,8 +185,7 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
     return out;
   };
   const double t_stop = span.t_end_s > 0.0 ? span.t_end_s : 0.0;
-  if (!(t_stop > 0.0) && !span.until_steady)
-    throw Error("implicit integration", "needs t_end_s > 0 or until_steady");
+  if (!(t_stop > 0.0) && !span.until_steady) throw Error("implicit integration", "needs t_end_s > 0 or until_steady");
 
   std::vector<double> theta(n, span.initial_rise_K);
   TimeSeriesRecorder recorder(network, problem.system, span, out);
@@ -234,7 +236,8 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
     s.LS = SUNLinSol_SPGMR(s.y, SUN_PREC_LEFT, 5, s.ctx);
     if (!s.LS) return fail("SUNLinSol_SPGMR", -1);
     if ((flag = CVodeSetLinearSolver(s.cvode, s.LS, nullptr))) return fail("CVodeSetLinearSolver", flag);
-    if ((flag = CVodeSetPreconditioner(s.cvode, cv_prec_setup, cv_prec_solve))) return fail("CVodeSetPreconditioner", flag);
+    if ((flag = CVodeSetPreconditioner(s.cvode, cv_prec_setup, cv_prec_solve)))
+      return fail("CVodeSetPreconditioner", flag);
   }
 
   realtype t = 0.0;
@@ -280,7 +283,8 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
   out.preconditioner_factorizations = problem.factorizations;
   if (span.until_steady && !out.reached_steady) {
     out.status = SolveStatus::failed;
-    out.message = "did not reach steady state (to steady_tol) by t_end_s = " + detail::format_number(t_stop, "%g") + " s";
+    out.message =
+        "did not reach steady state (to steady_tol) by t_end_s = " + detail::format_number(t_stop, "%g") + " s";
   }
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

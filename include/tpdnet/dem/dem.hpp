@@ -26,7 +26,7 @@ struct CylinderWall {
 
 // A plane that moves along its normal, pushed into the bed by `load_N` and held back by the particles.
 struct PistonWall {
-  PlaneWall plane;               // current position; `normal` points into the bed
+  PlaneWall plane;  // current position; `normal` points into the bed
   double load_N = 0.0;
   double mass_kg = 0.0;
   double max_speed_m_per_s = 0.0;  // speed limit while compacting (0: none)
@@ -40,7 +40,7 @@ struct DemSystem {
   std::vector<PlaneWall> planes;
   std::vector<CylinderWall> cylinders;
   std::optional<PistonWall> piston;
-  bool planar = false;  // motion restricted to the x-y plane (the seed's 2-D bed, one particle deep)
+  bool planar = false;                   // motion restricted to the x-y plane (the seed's 2-D bed, one particle deep)
   Vec3 gravity_m_per_s2{0.0, 0.0, 0.0};  // off by default: the seed's beds are horizontal
 };
 
@@ -65,11 +65,11 @@ double damping_for_restitution(double restitution);
 double restitution_for_damping(double damping_coefficient);
 
 struct SettleCriteria {
-  double kinetic_ratio = 1e-7;     // kinetic energy / (load * mean radius)
-  double force_ratio = 1e-3;       // largest unbalanced particle force / mean contact force
-  double load_ratio = 0.01;        // |piston force - load| / load
+  double kinetic_ratio = 1e-7;  // kinetic energy / (load * mean radius)
+  double force_ratio = 1e-3;    // largest unbalanced particle force / mean contact force
+  double load_ratio = 0.01;     // |piston force - load| / load
   long max_steps = 5'000'000;
-  int check_interval = 100;        // steps between checks (and progress lines)
+  int check_interval = 100;  // steps between checks (and progress lines)
 };
 
 struct DemParameters {
@@ -84,7 +84,7 @@ struct DemParameters {
   // that touch nothing stops rattlers flying or spinning freely in their cages. No effect at rest.
   double viscous_decay_steps = 10000.0;
   double rattler_decay_steps = 2000.0;
-  double skin_fraction = 0.15;     // neighbour-list skin as a fraction of the smallest radius
+  double skin_fraction = 0.15;  // neighbour-list skin as a fraction of the smallest radius
   SettleCriteria stop;
 };
 
@@ -103,22 +103,22 @@ struct SettleReport {
   long steps = 0;
   double time_step_s = 0.0;
   double simulated_time_s = 0.0;
-  double kinetic_ratio = 0.0;     // at the end
-  double force_ratio = 0.0;       // at the end
+  double kinetic_ratio = 0.0;  // at the end
+  double force_ratio = 0.0;    // at the end
   double piston_force_N = 0.0;
   double load_N = 0.0;
-  double max_overlap_ratio = 0.0; // largest overlap / smaller radius (softened contacts)
+  double max_overlap_ratio = 0.0;  // largest overlap / smaller radius (softened contacts)
   std::size_t contacts = 0;
-  std::size_t rattlers = 0;       // particles with fewer than two contacts (walls included)
+  std::size_t rattlers = 0;  // particles with fewer than two contacts (walls included)
   double wall_s = 0.0;
   double particle_steps_per_s = 0.0;
 };
 
 struct SettledState {
   std::vector<Vec3> position_m;
-  std::vector<ContactForce> contacts;  // particle pairs with their elastic normal force (softened law)
-  std::vector<Vec3> tangential_N;      // per contact: the tangential force on contacts[k].i
-  std::vector<int> wall_contact_count; // per particle
+  std::vector<ContactForce> contacts;   // particle pairs with their elastic normal force (softened law)
+  std::vector<Vec3> tangential_N;       // per contact: the tangential force on contacts[k].i
+  std::vector<int> wall_contact_count;  // per particle
   Vec3 piston_point_m{0.0, 0.0, 0.0};
   SettleReport report;
 };
@@ -130,8 +130,8 @@ SettledState settle(const DemSystem& system, const DemContactLaw& law, const Dem
 // --- the contact law as pure functions (tested on their own) ---
 
 struct PairKinematics {
-  Vec3 normal{0.0, 0.0, 0.0};   // unit, from i towards j
-  double overlap_m = 0.0;       // > 0 in contact
+  Vec3 normal{0.0, 0.0, 0.0};  // unit, from i towards j
+  double overlap_m = 0.0;      // > 0 in contact
   double effective_radius_m = 0.0;
   double effective_mass_kg = 0.0;
   Vec3 relative_velocity_m_per_s{0.0, 0.0, 0.0};  // of i's contact point relative to j's

@@ -31,7 +31,7 @@ struct DemSettings {
   double relax_local_damping = 0.7;
   double viscous_decay_steps = 10000.0;
   double rattler_decay_steps = 2000.0;
-  double time_step_s = 0.0;            // 0: automatic
+  double time_step_s = 0.0;              // 0: automatic
   Vec3 gravity_m_per_s2{0.0, 0.0, 0.0};  // off by default (the seed's beds are horizontal)
   SettleCriteria stop;
   // coaxial3d: reach this porosity in the bed's core (core_porosity) by choosing the friction coefficient
@@ -44,25 +44,25 @@ struct BedSpec {
   Generator generator = Generator::bed2d;
   std::uint64_t seed = 1;
   double radius_m = 3.0e-3;
-  double load_N = 98.0665;             // 10 kg
+  double load_N = 98.0665;  // 10 kg
   // bed2d
-  int per_row = 32;                    // spheres per row of the starting hexagonal lattice
+  int per_row = 32;  // spheres per row of the starting hexagonal lattice
   int rows = 36;
-  double removal_fraction = 0.05;      // removed at random before settling
+  double removal_fraction = 0.05;  // removed at random before settling
   LoadDirection direction = LoadDirection::parallel;
   // coaxial3d
   int particles = 10000;
-  double cylinder_radius_m = 0.066;    // 11 diameters of 6 mm
-  double initial_fraction = 0.32;      // solid fraction of the random starting placement
+  double cylinder_radius_m = 0.066;  // 11 diameters of 6 mm
+  double initial_fraction = 0.32;    // solid fraction of the random starting placement
 };
 
 // What a settling run did and what it made, for the result file and the note.
 struct DemSummary {
   SettleReport settle;
-  double modulus_scale = 1.0;          // E used by the dynamics / E of the solid
+  double modulus_scale = 1.0;  // E used by the dynamics / E of the solid
   double reference_force_N = 0.0;
-  double solid_fraction = 0.0;         // 3-D: volume fraction in the walls; 2-D: area fraction of the discs
-  double mean_coordination = 0.0;      // particle-particle contacts per particle (2 C / N)
+  double solid_fraction = 0.0;                  // 3-D: volume fraction in the walls; 2-D: area fraction of the discs
+  double mean_coordination = 0.0;               // particle-particle contacts per particle (2 C / N)
   double mean_coordination_non_rattlers = 0.0;  // the same over particles with at least two contacts
   // coaxial3d: porosity inside the core, two diameters away from the cylinder, the floor and the piston
   // (none for bed2d or a bed too small to have a core); the friction coefficient the dynamics used, and
@@ -70,7 +70,7 @@ struct DemSummary {
   std::optional<double> core_porosity;
   double friction = 0.0;
   int target_settles = 0;
-  std::string statement;               // how the forces were obtained
+  std::string statement;  // how the forces were obtained
 };
 
 struct GeneratedBed {

@@ -1,6 +1,7 @@
 // Output of a transient or explicit run into a folder: heat_flow.csv (heat through the hot and cold sets
 // against time), layers.csv (mean temperature of each slab layer or coaxial shell at the snapshot times),
-// probes.csv (temperature of the scene's probe particles at every sample), and the temperature field as VTK (temperature_NNNN.vtu per snapshot and temperature.pvd, for ParaView).
+// probes.csv (temperature of the scene's probe particles at every sample), and the temperature field as VTK
+// (temperature_NNNN.vtu per snapshot and temperature.pvd, for ParaView).
 #pragma once
 
 #include <filesystem>

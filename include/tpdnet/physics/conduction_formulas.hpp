@@ -38,9 +38,8 @@ double gas_gap_W_per_K(double radius_i_m, double radius_j_m, double distance_m, 
                        double fluid_W_per_mK, double jump_distance_m);
 // The same integral by adaptive Simpson quadrature to a relative tolerance, for any radii (tests
 // compare it with the closed form).
-double gas_gap_quadrature_W_per_K(double radius_i_m, double radius_j_m, double distance_m, double r_lo_m,
-                                  double r_up_m, double fluid_W_per_mK, double jump_distance_m,
-                                  double relative_tolerance = 1e-10);
+double gas_gap_quadrature_W_per_K(double radius_i_m, double radius_j_m, double distance_m, double r_lo_m, double r_up_m,
+                                  double fluid_W_per_mK, double jump_distance_m, double relative_tolerance = 1e-10);
 
 // Batchelor & O'Brien, Proc. R. Soc. A 355 (1977) 313, as in Kratos `batchelor_obrien_complete` and
 // the Peeketi code (alpha = k_s/k_f, r_eff = 2 R_i R_j / (R_i + R_j)):
@@ -49,8 +48,8 @@ double gas_gap_quadrature_W_per_K(double radius_i_m, double radius_j_m, double d
 //   apart, lambda = alpha^2 h / r_eff:  lambda <= 0.01: pi k_f r_eff ln alpha^2;
 //     lambda >= 100: pi k_f r_eff ln(1 + xi^2 r_eff / h) (xi = 0.71, Peeketi);  linear in ln lambda between.
 // The total conductance of the pair (solid and gas together).
-double batchelor_obrien_W_per_K(double effective_radius_m, double gap_m, double contact_radius_m,
-                                double solid_W_per_mK, double fluid_W_per_mK);
+double batchelor_obrien_W_per_K(double effective_radius_m, double gap_m, double contact_radius_m, double solid_W_per_mK,
+                                double fluid_W_per_mK);
 
 // Radius of the circle where two spheres at centre distance d intersect (0 when they do not).
 double overlap_circle_radius_m(double radius_i_m, double radius_j_m, double distance_m);

@@ -16,8 +16,8 @@ namespace tpdnet {
 struct PairGeometry {
   double radius_i_m = 0.0;
   double radius_j_m = 0.0;
-  double distance_m = 0.0;         // centre distance d
-  double contact_radius_m = 0.0;   // Hertz contact radius a from the normal force (0 when apart)
+  double distance_m = 0.0;        // centre distance d
+  double contact_radius_m = 0.0;  // Hertz contact radius a from the normal force (0 when apart)
   double gap_m() const { return distance_m - radius_i_m - radius_j_m; }  // h (negative: overlap)
 };
 
@@ -58,16 +58,16 @@ std::string to_string(InteriorModel model);
 // Which heat paths a model has, and where it holds.
 struct ConductionModelInfo {
   std::string name;
-  std::string summary;    // the formula in one line
-  std::string source;     // the publication (and the code it was read from)
-  std::string validity;   // the range of k_s/k_f, gap and load where it holds
+  std::string summary;   // the formula in one line
+  std::string source;    // the publication (and the code it was read from)
+  std::string validity;  // the range of k_s/k_f, gap and load where it holds
   bool has_solid_path = true;
   bool has_gas_path = false;
   bool has_liquid_path = false;
-  bool has_near_pairs = false;  // apart pairs carry gas (near_cutoff_gap_m > 0)
+  bool has_near_pairs = false;     // apart pairs carry gas (near_cutoff_gap_m > 0)
   bool resolves_interior = false;  // the formula itself holds the conduction inside the spheres
   InteriorModel default_interior = InteriorModel::none;
-  std::string interior_note;   // why this default
+  std::string interior_note;  // why this default
 };
 
 class ConductionModel {

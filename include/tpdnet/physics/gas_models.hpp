@@ -7,7 +7,8 @@
 
 namespace tpdnet {
 
-// Temperature-jump distance M. Kennard's form (E. H. Kennard, Kinetic Theory of Gases, McGraw-Hill 1938; the seed's ref. [18]):
+// Temperature-jump distance M. Kennard's form (E. H. Kennard, Kinetic Theory of Gases, McGraw-Hill 1938; the seed's
+// ref. [18]):
 //   M = [(2 - a1)/a1 + (2 - a2)/a2] (2 gamma / (gamma + 1)) Lambda / Pr;
 // the seed's eq. 12 prints gamma / (gamma + 1) ("as-printed"), half of Kennard's value.
 enum class KennardForm { kennard, as_printed };

@@ -1,6 +1,7 @@
 // Hertz contact of two elastic spheres (Johnson, Contact Mechanics, 1985/1987, section 4.2; the seed's
 // ref. [13]) and Mindlin's tangential stiffness (section 7.2): the one Hertz of the project, used by the
-// conductance network and the DEM alike. SI units. Valid for small overlaps delta << R* and frictionless normal loading.
+// conductance network and the DEM alike. SI units. Valid for small overlaps delta << R* and frictionless normal
+// loading.
 #pragma once
 
 #include <string>

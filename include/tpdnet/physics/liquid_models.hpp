@@ -14,11 +14,11 @@ namespace tpdnet {
 namespace liquid {
 
 struct BridgeGeometry {
-  double liquid_area_m2 = 0.0;    // A_l (eq. 14)
-  double liquid_length_m = 0.0;   // l_l (eq. 15)
-  double gas_area_m2 = 0.0;       // A_g (eq. 17)
-  double gas_length_m = 0.0;      // l_g (eq. 18)
-  double cap_radius_m = 0.0;      // r_cap = r sin(phi) (eq. 16)
+  double liquid_area_m2 = 0.0;   // A_l (eq. 14)
+  double liquid_length_m = 0.0;  // l_l (eq. 15)
+  double gas_area_m2 = 0.0;      // A_g (eq. 17)
+  double gas_length_m = 0.0;     // l_g (eq. 18)
+  double cap_radius_m = 0.0;     // r_cap = r sin(phi) (eq. 16)
 };
 
 // G(phi) = r_cap r - [r^2 phi / 2 + r_cap sqrt(r^2 - r_cap^2) / 2]: the gap area between the sphere and

@@ -23,10 +23,10 @@ double explicit_stable_dt_s(const Network& network, ExplicitForm form);
 
 struct ExplicitOptions {
   ExplicitForm form = ExplicitForm::exponential;
-  std::optional<double> dt_s;    // absent: safety * bound
+  std::optional<double> dt_s;  // absent: safety * bound
   double safety = 0.9;
-  long max_steps = 20000000;     // refuse up front when the run would need more
-  long record_every = 0;         // 0: about 2000 samples over the run
+  long max_steps = 20000000;  // refuse up front when the run would need more
+  long record_every = 0;      // 0: about 2000 samples over the run
 };
 
 struct ExplicitReport {

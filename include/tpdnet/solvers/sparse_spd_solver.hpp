@@ -33,7 +33,7 @@ struct LinearSolveSummary {
 
 // Settings of an iterative back end.
 struct IterativeOptions {
-  double tolerance = 1e-12;       // relative residual ||b - A x|| / ||b|| to reach
+  double tolerance = 1e-12;  // relative residual ||b - A x|| / ||b|| to reach
   int max_iterations = 1000;
   double strong_threshold = 0.5;  // BoomerAMG strength threshold (0.25 suits 2-D, 0.5 3-D)
 };

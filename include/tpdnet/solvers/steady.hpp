@@ -33,11 +33,11 @@ struct SteadySolution {
   // Per network node: T - T_cold (Dirichlet nodes at Delta T or 0). Heat flows are computed from these,
   // free of cancellation against the absolute temperature.
   std::vector<double> rise_K;
-  double relative_residual = 0.0;     // ||b - L_ff x||_2 / ||b||_2
+  double relative_residual = 0.0;  // ||b - L_ff x||_2 / ||b||_2
   double factorize_s = 0.0;
   double solve_s = 0.0;
-  bool refactorized = true;           // false when the previous factorization preconditioned CG
-  int cg_iterations = 0;              // CG iterations in that case, or of the AMG-preconditioned CG
+  bool refactorized = true;  // false when the previous factorization preconditioned CG
+  int cg_iterations = 0;     // CG iterations in that case, or of the AMG-preconditioned CG
   bool ok() const { return status == SolveStatus::ok; }
 };
 

@@ -25,12 +25,12 @@ std::string to_string(TransientLinearSolver solver);
 
 // When and how long to integrate, and what to record (shared by the implicit and explicit modes).
 struct TimeSpan {
-  double t_end_s = 0.0;            // stop time; with until_steady, an upper limit (0: none)
-  bool until_steady = false;       // stop when the hot and cold heat flows agree and stop changing
-  double steady_tol = 1e-4;        // ... to this relative tolerance
+  double t_end_s = 0.0;                // stop time; with until_steady, an upper limit (0: none)
+  bool until_steady = false;           // stop when the hot and cold heat flows agree and stop changing
+  double steady_tol = 1e-4;            // ... to this relative tolerance
   std::vector<double> output_times_s;  // temperature snapshots (sorted, within the run)
-  double initial_rise_K = 0.0;     // uniform start, as T - T_cold
-  std::vector<int> probe_nodes;    // network nodes whose temperature is recorded with every sample
+  double initial_rise_K = 0.0;         // uniform start, as T - T_cold
+  std::vector<int> probe_nodes;        // network nodes whose temperature is recorded with every sample
 };
 
 struct TimeSample {
@@ -42,8 +42,8 @@ struct TimeSample {
 struct TransientResult {
   SolveStatus status = SolveStatus::ok;
   std::string message;
-  std::string method;                          // "cvode-bdf/klu", "explicit-exponential", ...
-  std::vector<TimeSample> history;             // every accepted step (explicit: every recorded step)
+  std::string method;                             // "cvode-bdf/klu", "explicit-exponential", ...
+  std::vector<TimeSample> history;                // every accepted step (explicit: every recorded step)
   std::vector<std::vector<double>> probe_rise_K;  // per history sample: rise_K of each probe node
   std::vector<double> snapshot_times_s;
   std::vector<std::vector<double>> snapshots;  // rise_K per network node at snapshot_times_s
@@ -52,18 +52,18 @@ struct TransientResult {
   bool reached_steady = false;
   double wall_s = 0.0;
   // CVODE diagnostics (zero for the explicit mode, except steps)
-  long steps = 0, rhs_evals = 0, jac_evals = 0, linear_setups = 0, error_test_fails = 0,
-       nonlinear_conv_fails = 0, linear_iterations = 0, preconditioner_solves = 0,
+  long steps = 0, rhs_evals = 0, jac_evals = 0, linear_setups = 0, error_test_fails = 0, nonlinear_conv_fails = 0,
+       linear_iterations = 0, preconditioner_solves = 0,
        preconditioner_factorizations = 0;  // factorizations (set-ups) of C + gamma L (gmres-*)
   bool ok() const { return status == SolveStatus::ok; }
 };
 
 struct CvodeOptions {
   double rtol = 1e-6;
-  double atol_K = 1e-6;            // absolute tolerance on temperature
+  double atol_K = 1e-6;  // absolute tolerance on temperature
   long max_steps = 1000000;
   TransientLinearSolver linear_solver = TransientLinearSolver::automatic;
-  bool two_dimensional = false;    // picks klu under automatic
+  bool two_dimensional = false;  // picks klu under automatic
   // gmres-*: keep the factorization of C + gamma_f L while gamma / gamma_f stays within this ratio
   // (1 refactorizes at every gamma change).
   double refactor_gamma_ratio = 2.0;

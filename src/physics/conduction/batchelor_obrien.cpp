@@ -17,11 +17,15 @@ class BatchelorObrien final : public ConductionModel {
   const ConductionModelInfo& info() const override {
     static const ConductionModelInfo i{
         .name = "batchelor_obrien",
-        .summary = "touching: pi k_f r_eff (0.17 beta^2 + ln alpha^2) .. (2 beta/pi - 2 ln beta + ln alpha^2); apart: "
+        .summary =
+            "touching: pi k_f r_eff (0.17 beta^2 + ln alpha^2) .. (2 beta/pi - 2 ln beta + ln alpha^2); apart: "
             "pi k_f r_eff ln alpha^2 .. ln(1 + xi^2 r_eff/h)",
-        .source = "Batchelor & O'Brien, Proc. R. Soc. A 355 (1977) 313 (as in Kratos batchelor_obrien_complete and "
+        .source =
+            "Batchelor & O'Brien, Proc. R. Soc. A 355 (1977) 313 (as in Kratos batchelor_obrien_complete and "
             "Peeketi's RN model code)",
-        .validity = "asymptotes for k_s/k_f >> 1: k_s/k_f >= 100 (measured within the Hashin-Shtrikman bounds on sc, fcc and the "
+        .validity =
+            "asymptotes for k_s/k_f >> 1: k_s/k_f >= 100 (measured within the Hashin-Shtrikman bounds on sc, fcc and "
+            "the "
             "shipped DEM bed from there on; fcc leaves them at 50); at k_s/k_f ~ 7 ln alpha^2 is not large",
         .has_gas_path = true,
         .has_near_pairs = true,
@@ -35,8 +39,8 @@ class BatchelorObrien final : public ConductionModel {
     if (!gas) return out;
     const double r_eff = 2.0 * p.radius_i_m * p.radius_j_m / (p.radius_i_m + p.radius_j_m);
     const double k_s = s.pair_conductivity_W_per_mK();
-    const double total = conduction::batchelor_obrien_W_per_K(r_eff, p.gap_m(), p.contact_radius_m, k_s,
-                                                              gas->conductivity_W_per_mK);
+    const double total =
+        conduction::batchelor_obrien_W_per_K(r_eff, p.gap_m(), p.contact_radius_m, k_s, gas->conductivity_W_per_mK);
     out.gas_W_per_K = std::max(0.0, total - ConductionModel::solid_W_per_K(p, s));
     return out;
   }

@@ -1,11 +1,10 @@
 // The conduction models' formulas (MODELS.md sections 2-4); sources in conduction_formulas.hpp.
-#include "tpdnet/physics/conduction_formulas.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "tpdnet/error.hpp"
+#include "tpdnet/physics/conduction_formulas.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 
 namespace tpdnet::conduction {

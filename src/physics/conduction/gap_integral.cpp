@@ -27,9 +27,11 @@ class GapIntegral final : public ConductionModel {
     static const ConductionModelInfo i{
         .name = "gap_integral",
         .summary = "H = 2 k_s a + [integral_a^r_up 2 pi r k_f/(gap(r) + M) dr in series with the interior cylinders]",
-        .source = "gas lens: Rong & Horio 1999, Morris et al., Int. J. Heat Mass Transfer 89 (2015) 1277 (Kratos "
+        .source =
+            "gas lens: Rong & Horio 1999, Morris et al., Int. J. Heat Mass Transfer 89 (2015) 1277 (Kratos "
             "surrounding_layer, MFiX-DEM); interior: Peeketi et al., Fusion Eng. Des. 130 (2018) 80",
-        .validity = "k_s/k_f >= 30 (measured within the Hashin-Shtrikman bounds on sc, fcc and the shipped DEM bed from there "
+        .validity =
+            "k_s/k_f >= 30 (measured within the Hashin-Shtrikman bounds on sc, fcc and the shipped DEM bed from there "
             "on; below, the lumped interior cylinder and the overlapping lenses of close neighbours leave them); fluid "
             "layer 0.4 R_max, pairs apart while h < 0.4 R_max",
         .has_gas_path = true,
@@ -45,8 +47,9 @@ class GapIntegral final : public ConductionModel {
     double r_lo = p.contact_radius_m;
     const bool touching = p.contact_radius_m > 0.0 || p.gap_m() <= 0.0;
     const double a = p.contact_radius_m;
-    const double d = touching ? std::sqrt(p.radius_i_m * p.radius_i_m - a * a) + std::sqrt(p.radius_j_m * p.radius_j_m - a * a)
-                              : p.distance_m;
+    const double d =
+        touching ? std::sqrt(p.radius_i_m * p.radius_i_m - a * a) + std::sqrt(p.radius_j_m * p.radius_j_m - a * a)
+                 : p.distance_m;
     if (liquid) {
       const double r = std::min(p.radius_i_m, p.radius_j_m);
       const liquid::BridgeGeometry g = liquid::bridge_geometry(r, p.contact_radius_m, liquid->filling_angle_rad);
@@ -55,9 +58,9 @@ class GapIntegral final : public ConductionModel {
     }
     if (gas) {
       const double r_up = conduction::fluid_layer_radius_m(p.radius_i_m, p.radius_j_m, d, layer_ratio);
-      out.gas_W_per_K = conduction::gas_gap_W_per_K(p.radius_i_m, p.radius_j_m, d, r_lo, r_up,
-                                                    gas->conductivity_W_per_mK,
-                                                    std::max(gas->jump_distance_m, minimum_gap_m));
+      out.gas_W_per_K =
+          conduction::gas_gap_W_per_K(p.radius_i_m, p.radius_j_m, d, r_lo, r_up, gas->conductivity_W_per_mK,
+                                      std::max(gas->jump_distance_m, minimum_gap_m));
     }
     return out;
   }

@@ -24,12 +24,9 @@ struct Entry {
 };
 
 constexpr Entry registry[] = {
-    {"vargas2002", make_vargas2002_model},
-    {"voronoi_core", make_voronoi_core_model},
-    {"gap_integral", make_gap_integral_model},
-    {"batchelor_obrien", make_batchelor_obrien_model},
-    {"liggghts", make_liggghts_model},
-    {"lammps_radius", make_lammps_radius_model},
+    {"vargas2002", make_vargas2002_model},     {"voronoi_core", make_voronoi_core_model},
+    {"gap_integral", make_gap_integral_model}, {"batchelor_obrien", make_batchelor_obrien_model},
+    {"liggghts", make_liggghts_model},         {"lammps_radius", make_lammps_radius_model},
 };
 
 }  // namespace

@@ -17,10 +17,13 @@ class Vargas2002 final : public ConductionModel {
   const ConductionModelInfo& info() const override {
     static const ConductionModelInfo i{
         .name = "vargas2002",
-        .summary = "H_c = 2 k_s a; H_g = k_g* A_g / l_g (averaged lens, Kennard jump); H_l = k_l A_l / l_l (pendular bridge)",
+        .summary =
+            "H_c = 2 k_s a; H_g = k_g* A_g / l_g (averaged lens, Kennard jump); H_l = k_l A_l / l_l (pendular bridge)",
         .source = "Vargas & McCarthy, Int. J. Heat Mass Transfer 45 (2002), eqs. 2-18 (the seed)",
-        .validity = "Bi = 2a/(pi r) << 1 and k_s/k_f large: no resistance inside the particle, no gas between pairs apart; "
-            "leaves the Hashin-Shtrikman upper bound at small k_s/k_f (measured on the shipped DEM bed: 3x above it for glass in "
+        .validity =
+            "Bi = 2a/(pi r) << 1 and k_s/k_f large: no resistance inside the particle, no gas between pairs apart; "
+            "leaves the Hashin-Shtrikman upper bound at small k_s/k_f (measured on the shipped DEM bed: 3x above it "
+            "for glass in "
             "helium, k_s/k_f = 7; within it for glass in air, 40); a warning says so",
         .has_gas_path = true,
         .has_liquid_path = true,
@@ -35,12 +38,11 @@ class Vargas2002 final : public ConductionModel {
       const liquid::BridgeGeometry g = liquid::bridge_geometry(r, a, liquid->filling_angle_rad);
       out.liquid_W_per_K = liquid->conductivity_W_per_mK * g.liquid_area_m2 / g.liquid_length_m;
       if (gas)
-        out.gas_W_per_K = gas::rarefied_conductivity_W_per_mK(gas->conductivity_W_per_mK, gas->jump_distance_m,
-                                                              g.gas_length_m) *
-                          g.gas_area_m2 / g.gas_length_m;
+        out.gas_W_per_K =
+            gas::rarefied_conductivity_W_per_mK(gas->conductivity_W_per_mK, gas->jump_distance_m, g.gas_length_m) *
+            g.gas_area_m2 / g.gas_length_m;
     } else if (gas) {
-      out.gas_W_per_K = gas::dry_conductance_W_per_K(r, a, gas->conductivity_W_per_mK,
-                                                     gas->jump_distance_m);
+      out.gas_W_per_K = gas::dry_conductance_W_per_K(r, a, gas->conductivity_W_per_mK, gas->jump_distance_m);
     }
     return out;
   }

@@ -24,9 +24,13 @@ class VoronoiCore final : public ConductionModel {
   const ConductionModelInfo& info() const override {
     static const ConductionModelInfo i{
         .name = "voronoi_core",
-        .summary = "H = 2 k_s a + (pi/B) ln[(A - B c0)/(A - B c1)], isothermal core 0.5 R, Voronoi face by the porosity rule",
-        .source = "Cheng, Yu & Zulli, Chem. Eng. Sci. 54 (1999) 4199; face rule Yang, Zou & Yu, Phys. Rev. E 65 (2002) 041302",
-        .validity = "k_s/k_f >= 10 (the core is isothermal only for k_s >> k_f; measured within the Hashin-Shtrikman bounds on "
+        .summary =
+            "H = 2 k_s a + (pi/B) ln[(A - B c0)/(A - B c1)], isothermal core 0.5 R, Voronoi face by the porosity rule",
+        .source =
+            "Cheng, Yu & Zulli, Chem. Eng. Sci. 54 (1999) 4199; face rule Yang, Zou & Yu, Phys. Rev. E 65 (2002) "
+            "041302",
+        .validity =
+            "k_s/k_f >= 10 (the core is isothermal only for k_s >> k_f; measured within the Hashin-Shtrikman bounds on "
             "sc, fcc and the shipped DEM bed from there on); near-equal spheres; pairs apart while h < 1.0 R",
         .has_gas_path = true,
         .has_near_pairs = true,
