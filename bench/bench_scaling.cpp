@@ -162,6 +162,8 @@ int main(int argc, char** argv) {
       << "set xlabel 'particles N'\nset ylabel 'steady k_{eff} pipeline, wall time in the process (s)'\n"
       << "set title 'tpdnet steady pipeline (read CSV, contacts, assemble, solve, k_{eff}); 5%-vacant jittered "
          "lattices'\n"
+      // the fit's log beside the plot, not fit.log in the working directory
+      << "set fit logfile '" << (out / "scaling.fit.log").string() << "'\n"
       << "f2(x) = a2 * x**b2; a2 = 1e-6; b2 = 1\nf3(x) = a3 * x**b3; a3 = 1e-6; b3 = 1\n"
       << "fit [50000:*] f3(x) '" << (out / "scaling.csv").string()
       << "' using ($1 == 3 && strcol(5) eq 'total' && strcol(4) eq 'lattice+morton+rcm' && strcol(3) eq 'amg' ? $2 : "
@@ -177,7 +179,7 @@ int main(int argc, char** argv) {
          "'lattice+morton+rcm' ? $2 : 1/0):6 "
          "with linespoints pt 9 title '2-D, CHOLMOD', f3(x) title sprintf('3-D fit: N^{%.2f}', b3) dt 2, "
          "f2(x) title sprintf('2-D fit: N^{%.2f}', b2) dt 3\n";
-  const std::string cmd = "gnuplot " + gp.string() + " 2>" + (out / "scaling.fit.log").string();
-  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "bench_scaling: gnuplot failed (see scaling.fit.log)\n");
+  const std::string cmd = "gnuplot " + gp.string() + " 2>" + (out / "scaling.gnuplot.log").string();
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "bench_scaling: gnuplot failed (see scaling.gnuplot.log)\n");
   std::printf("wrote %s and %s\n", (out / "scaling.csv").c_str(), (out / "scaling.png").c_str());
 }

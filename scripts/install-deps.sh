@@ -17,7 +17,8 @@ packages=(
   libtoml11-dev        # scene files
   nlohmann-json3-dev   # result JSON
   gnuplot-nox          # PNG plots of sweeps
-  python3              # scripts/fuzz.py (the fuzzing test)
+  python3              # scripts/fuzz.py (the fuzzing test), tests/check_layers.py
+  clang-format         # scripts/check-format.sh (clang-format 14 on Debian 12)
 )
 
 missing=()
