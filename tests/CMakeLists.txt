@@ -37,8 +37,14 @@ foreach(t ${TPDNET_TESTS})
     TPDNET_EXE="$<TARGET_FILE:tpdnet>"
     TPDNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # One OpenMP thread per test process: ctest runs two processes on two cores (tests that need more
-  # threads ask for them).
-  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+  # threads ask for them). test_figures runs as one process: its tests share one figure set, which a
+  # process per test would rebuild for each (6 x 5 s, 6 x 27 s under the sanitizers).
+  if(t STREQUAL "test_figures")
+    add_test(NAME FigureSet.AllFigures COMMAND ${t})
+    set_tests_properties(FigureSet.AllFigures PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+  else()
+    gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+  endif()
 endforeach()
 add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
