@@ -32,7 +32,9 @@ foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tpdnet_apps GTest::gtest_main Eigen3::Eigen)  # the apps bring src/: tests see private headers
   target_include_directories(${t} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_compile_options(${t} PRIVATE ${TPDNET_WARNINGS})
+  # The tests' own code is light (the library does the work, built as configured): -O1 compiles the
+  # gtest/JSON-heavy test files in about a third of -O3's time.
+  target_compile_options(${t} PRIVATE ${TPDNET_WARNINGS} -O1)
   target_compile_definitions(${t} PRIVATE
     TPDNET_EXE="$<TARGET_FILE:tpdnet>"
     TPDNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
