@@ -140,10 +140,17 @@ std::vector<Contact> make_contacts(const Packing& packing, const std::vector<con
       const int i = std::min(cf.i, cf.j), j = std::max(cf.i, cf.j);
       const double d = distance(ps[i].position_m, ps[j].position_m);
       const double reach = ps[i].radius_m + ps[j].radius_m;
-      if (d > reach * (1.0 + std::max(relative_tolerance, 1e-3)))
-        throw Error(forces.file_name + ": pair " + std::to_string(k + 1),
-                    "particles " + std::to_string(i) + " and " + std::to_string(j) + " are " + num(d) +
-                        " m apart, more than r_i + r_j = " + num(reach) + " m");
+      if (d > reach * (1.0 + std::max(relative_tolerance, 1e-3))) {
+        // Far apart: a pair across a periodic boundary, which the packing's (unwrapped) positions cannot show.
+        const bool far = d > 4.0 * reach;
+        throw Error(
+            forces.file_name + (cf.line > 0 ? ":" + std::to_string(cf.line) : ": pair " + std::to_string(k + 1)),
+            "particles " + std::to_string(i) + " and " + std::to_string(j) + " (0-based rows of the packing) are " +
+                num(d) + " m apart, more than r_i + r_j = " + num(reach) + " m" +
+                (far ? " (a pair across a periodic boundary? periodic boxes are not read yet: the bed must "
+                       "be walled)"
+                     : " (are the positions and the forces of the same snapshot?)"));
+      }
       contacts.push_back({i, j, d, reach - d, cf.force_N});
     }
     std::sort(contacts.begin(), contacts.end(),

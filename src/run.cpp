@@ -223,6 +223,7 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
     resolve_solids(Packing{{}, {base.material}}, materials_, base);  // throws naming [solid] material
   SceneBed bed = make_scene_bed(base, materials_, progress);
   dem_ = bed.dem;
+  dump_ = bed.dump;
   contact_file_ = std::move(bed.contact_forces);
   // Renumber along a Morton curve for locality: before the contact search when contacts are searched;
   // after reading them when they come from a file (so that its errors name the file's own indices).
@@ -297,6 +298,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.packing = packing_;
   out.input_index = input_index_;
   out.dem = dem_;
+  out.dump = dump_;
   out.contacts = contacts;
   out.conduction_model = model_->info().name;
   out.warnings = setup_warnings_;

@@ -143,6 +143,7 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
                          "format",
                          "pair_id_columns",
                          "pair_force_columns",
+                         "timestep",
                          "generator",
                          "seed",
                          "load_kg",
@@ -191,9 +192,10 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
     p.format = enum_key(t, "format", packing_format_from_string).value_or(PackingFormat::csv);
     p.path = base_dir / t.required_string("path");
     if (auto c = t.string("contacts")) p.contacts_path = base_dir / *c;
-    for (const char* key : {"pair_id_columns", "pair_force_columns"})
+    for (const char* key : {"pair_id_columns", "pair_force_columns", "timestep"})
       if (p.format != PackingFormat::liggghts && t.has(key))
         throw Error(t.place(key), "only for format = \"liggghts\"");
+    p.timestep = t.integer("timestep", 0, std::numeric_limits<long long>::max());
     if (auto ids = t.integer_array("pair_id_columns")) {
       if (ids->size() != 2) throw Error(t.place("pair_id_columns"), "expected two column numbers (1-based)");
       p.pair_columns.id1 = static_cast<int>((*ids)[0]), p.pair_columns.id2 = static_cast<int>((*ids)[1]);

@@ -146,8 +146,9 @@ SceneBed make_scene_bed(const Scene& scene, const MaterialLibrary& materials, co
     case PackingSource::file:
       if (p.format == PackingFormat::liggghts) {
         if (p.embedded) throw Error(scene.source, "embedded packings are CSV files");
-        LammpsAtoms atoms = read_lammps_atom_dump(p.path, scene.material);
+        LammpsAtoms atoms = read_lammps_atom_dump(p.path, scene.material, p.timestep);
         if (p.contacts_path) out.contact_forces = read_lammps_pair_dump(*p.contacts_path, atoms, p.pair_columns);
+        out.dump = DumpRecord{p.path, p.contacts_path, atoms.timestep, atoms.snapshots};
         out.packing = std::move(atoms.packing);
       } else if (p.embedded) {
         out.packing = read_packing_csv_text(embedded_text(p.path), p.path.string(), scene.material);

@@ -17,6 +17,7 @@ struct SceneBed {
   Packing packing;
   std::optional<std::vector<ContactForce>> contact_forces;
   std::optional<dem::DemSummary> dem;  // when the bed was settled for this run
+  std::optional<DumpRecord> dump;      // when the bed was read from LIGGGHTS/LAMMPS dumps
 };
 
 // Builds (lattice, DEM) or reads (CSV, dump; embedded files for the embedded default scene) the bed.

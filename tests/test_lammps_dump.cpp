@@ -136,3 +136,76 @@ axis = "y"
   EXPECT_EQ(r.contacts->size(), 2u);
   EXPECT_GT(r.keff.k_eff_W_per_mK, 0.0);
 }
+
+TEST(LammpsDump, AtomAndPairSnapshotsMustBeOfTheSameTimestep) {
+  test::TempDir dir;
+  // The atom dump's snapshots are of steps 0 and 1000; a pair dump of step 1200 only does not match.
+  std::string later = pairs_dump;
+  later.replace(later.find("1000"), 4, "1200");
+  const auto atoms_path = dir.write("atoms.dump", atoms_dump);
+  const LammpsAtoms last = read_lammps_atom_dump(atoms_path, "ss304");
+  EXPECT_EQ(last.snapshots, 2u);
+  try {
+    read_lammps_pair_dump(dir.write("late.dump", later), last, PairDumpColumns{});
+    ADD_FAILURE() << "a pair dump of another timestep was accepted";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    for (const char* part : {"late.dump", "timesteps 1200", "atoms.dump", "timestep 1000"})
+      EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
+  }
+  // `timestep` picks a snapshot; one the file lacks is an error that lists those it has.
+  const LammpsAtoms first = read_lammps_atom_dump(atoms_path, "ss304", 0);
+  EXPECT_EQ(first.timestep, 0);
+  EXPECT_EQ(first.packing.size(), 2u);
+  try {
+    read_lammps_atom_dump(atoms_path, "ss304", 500);
+    ADD_FAILURE() << "a missing timestep was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no snapshot of timestep 500 (the file holds timesteps 0, 1000)"),
+              std::string::npos)
+        << e.what();
+  }
+  // The forces remember their dump line.
+  const auto forces = read_lammps_pair_dump(dir.write("pairs.dump", pairs_dump), last, PairDumpColumns{});
+  EXPECT_EQ(forces[0].line, 10);
+}
+
+TEST(LammpsDump, IdsInExponentFormAreRefusedWithTheFormatHint) {
+  test::TempDir dir;
+  const LammpsAtoms atoms = read_lammps_atom_dump(dir.write("atoms.dump", atoms_dump), "ss304");
+  std::string g = pairs_dump;
+  g.replace(g.find(" 10 30 "), 7, " 1e+01 30 ");  // dump local's default %g
+  try {
+    read_lammps_pair_dump(dir.write("g.dump", g), atoms, PairDumpColumns{});
+    ADD_FAILURE() << "an id in exponent form was accepted";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("g.dump:10: id1 = \"1e+01\" is in exponent form"), std::string::npos) << m;
+    EXPECT_NE(m.find("dump_modify"), std::string::npos) << m;
+  }
+}
+
+TEST(LammpsDump, SceneRecordsTheDumpsAndPicksATimestep) {
+  test::TempDir dir;
+  dir.write("atoms.dump", atoms_dump);
+  dir.write("pairs.dump", pairs_dump);
+  const auto scene = dir.write("s.toml", test::scene_text("dump_bed_step1000"));
+  const RunResult r = run_scene(load_scene(scene), MaterialLibrary::builtin());
+  ASSERT_TRUE(r.ok());
+  ASSERT_TRUE(r.dump.has_value());
+  EXPECT_EQ(r.dump->timestep, 1000);
+  EXPECT_EQ(r.dump->atom_snapshots, 2u);
+  EXPECT_EQ(r.dump->atom_dump.filename(), "atoms.dump");
+  ASSERT_TRUE(r.dump->pair_dump.has_value());
+  EXPECT_EQ(r.dump->pair_dump->filename(), "pairs.dump");
+  // Asking for step 0 reads the two-atom snapshot, and the pair dump (step 1000 only) no longer matches.
+  std::string text = test::scene_text("dump_bed_step1000");
+  text.replace(text.find("timestep = 1000"), 15, "timestep = 0");
+  const auto step0 = dir.write("s0.toml", text);
+  try {
+    run_scene(load_scene(step0), MaterialLibrary::builtin());
+    ADD_FAILURE() << "mismatched snapshots accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("the pair dump holds timesteps 1000"), std::string::npos) << e.what();
+  }
+}

@@ -33,6 +33,7 @@ struct ContactForce {
   int i = 0;
   int j = 0;
   double force_N = 0.0;
+  long long line = 0;  // the line of the contact file it was read from (0: not from a file)
 };
 
 // The box enclosing the spheres (centre +- radius) of all particles, or of the listed ones.

@@ -98,6 +98,7 @@ struct RunResult {
   double max_biot = 0.0;
   std::optional<TransientReport> transient;  // transient and explicit modes
   std::optional<dem::DemSummary> dem;        // when the bed was settled by DEM for this run
+  std::optional<DumpRecord> dump;            // when the bed was read from LIGGGHTS/LAMMPS dumps
   std::string solver_reason;                 // why the steady back end was chosen
   std::vector<std::string> warnings;
   StageTimes times;
@@ -138,6 +139,7 @@ class SceneRunner {
   std::vector<const Solid*> solids_;
   std::optional<std::vector<ContactForce>> contact_file_;  // forces from a file, dump or DEM
   std::optional<dem::DemSummary> dem_;
+  std::optional<DumpRecord> dump_;
   std::shared_ptr<const std::vector<int>> input_index_;
   std::size_t expected_solves_ = 1;
   SolverChoice choice_;

@@ -35,6 +35,7 @@ struct PackingOptions {
   std::filesystem::path path;
   std::optional<std::filesystem::path> contacts_path;  // csv: i,j,force_N; liggghts: a pair dump
   PairDumpColumns pair_columns;                        // liggghts pair dump layout
+  std::optional<long long> timestep;                   // liggghts: the snapshot to read (default: the last)
   bool embedded = false;  // paths name files compiled into the library (the embedded default scene)
   // dem: the generator and its settling numerics ([dem] table)
   dem::BedSpec bed;

@@ -72,6 +72,16 @@ long long to_integer(const std::string& w, const std::string& where, const std::
   return x;
 }
 
+// An atom id: an integer. One in exponent form (dump local writes ids with %g by default: 1.0005e+06)
+// has lost its last digits and names another atom.
+long long to_id(const std::string& w, const std::string& where, const std::string& what) {
+  if (w.find_first_of("eE") != std::string::npos)
+    throw Error(where, what + " = \"" + w +
+                           "\" is in exponent form, which drops digits of large ids: write ids as "
+                           "integers (dump_modify ... format int %d, or format line with %d for the id columns)");
+  return to_integer(w, where, what);
+}
+
 // The first word of the next line; a blank or missing line is an error that says what was expected.
 std::string first_word(DumpLines& in, const std::string& what) {
   const auto w = words(in.expect(what));
@@ -87,12 +97,26 @@ struct Snapshot {
   std::vector<long long> row_lines;
 };
 
-// Reads every snapshot, keeping the last. `count_item` is "NUMBER OF ATOMS" or "NUMBER OF ENTRIES".
-Snapshot read_last_snapshot(const std::filesystem::path& path, const std::string& count_item,
-                            const std::string& body_item) {
+// The timesteps of a file, for messages: the first few and the last.
+std::string list_timesteps(const std::vector<long long>& steps) {
+  std::string out;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    if (k == 5 && steps.size() > 6) {
+      out += ", ..., " + std::to_string(steps.back());
+      break;
+    }
+    out += (k ? ", " : "") + std::to_string(steps[k]);
+  }
+  return out;
+}
+
+// Reads every snapshot, keeping the one of `wanted` (or the last); `timesteps` gets every timestep
+// found. `count_item` is "NUMBER OF ATOMS" or "NUMBER OF ENTRIES".
+Snapshot read_snapshot(const std::filesystem::path& path, const std::string& count_item, const std::string& body_item,
+                       std::optional<long long> wanted, std::vector<long long>& timesteps) {
   DumpLines in(path);
   Snapshot last;
-  bool any = false;
+  bool any = false, found = false;
   std::string line;
   while (in.next(line)) {
     if (words(line).empty()) continue;
@@ -128,17 +152,24 @@ Snapshot read_last_snapshot(const std::filesystem::path& path, const std::string
                                     ", ITEM: BOX BOUNDS or ITEM: " + body_item + ")");
       }
     }
-    last = std::move(s);
+    timesteps.push_back(s.timestep);
     any = true;
+    if (!found) last = std::move(s);
+    found = found || (wanted && last.timestep == *wanted);
   }
   if (!any) throw Error(path.string(), "no snapshot found (a dump starts with ITEM: TIMESTEP)");
+  if (wanted && !found)
+    throw Error(path.string(), "no snapshot of timestep " + std::to_string(*wanted) + " (the file holds timesteps " +
+                                   list_timesteps(timesteps) + ")");
   return last;
 }
 
 }  // namespace
 
-LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::string& material) {
-  const Snapshot s = read_last_snapshot(path, "NUMBER OF ATOMS", "ATOMS");
+LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::string& material,
+                                  std::optional<long long> timestep) {
+  std::vector<long long> timesteps;
+  const Snapshot s = read_snapshot(path, "NUMBER OF ATOMS", "ATOMS", timestep, timesteps);
   auto column = [&](const std::string& name) {
     const auto it = std::find(s.columns.begin(), s.columns.end(), name);
     return it == s.columns.end() ? -1 : static_cast<int>(it - s.columns.begin());
@@ -156,6 +187,8 @@ LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::
   if (cr < 0 && cd < 0) throw Error(where, "needs a radius (or diameter) column");
   LammpsAtoms out;
   out.timestep = s.timestep;
+  out.snapshots = timesteps.size();
+  out.path = path;
   out.packing.material_names.push_back(material);
   std::set<long long> seen;
   for (std::size_t k = 0; k < s.rows.size(); ++k) {
@@ -165,7 +198,7 @@ LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::
     p.position_m = {to_number(f[cx], at, "x"), to_number(f[cy], at, "y"), to_number(f[cz], at, "z")};
     p.radius_m = cr >= 0 ? to_number(f[cr], at, "radius") : 0.5 * to_number(f[cd], at, "diameter");
     if (!(p.radius_m > 0.0)) throw Error(at, "radius must be positive");
-    const long long id = to_integer(f[cid], at, "id");
+    const long long id = to_id(f[cid], at, "id");
     if (!seen.insert(id).second) throw Error(at, "duplicate atom id " + std::to_string(id));
     out.ids.push_back(id);
     out.packing.particles.push_back(p);
@@ -176,7 +209,17 @@ LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::
 
 std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& path, const LammpsAtoms& atoms,
                                                 const PairDumpColumns& columns) {
-  const Snapshot s = read_last_snapshot(path, "NUMBER OF ENTRIES", "ENTRIES");
+  std::vector<long long> timesteps;
+  Snapshot s;
+  try {
+    s = read_snapshot(path, "NUMBER OF ENTRIES", "ENTRIES", atoms.timestep, timesteps);
+  } catch (const Error&) {
+    if (timesteps.empty() || std::find(timesteps.begin(), timesteps.end(), atoms.timestep) != timesteps.end()) throw;
+    throw Error(path.string(), "the pair dump holds timesteps " + list_timesteps(timesteps) + ", the atom dump " +
+                                   atoms.path.string() + " timestep " + std::to_string(atoms.timestep) +
+                                   ": the forces must be those of the positions (dump both at the same step, or pick "
+                                   "one the two share with [packing] timestep)");
+  }
   const int width = static_cast<int>(s.columns.size());
   const std::string where = path.string() + ": ITEM: ENTRIES";
   std::vector<int> used{columns.id1, columns.id2};
@@ -194,7 +237,7 @@ std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& pat
   for (std::size_t k = 0; k < s.rows.size(); ++k) {
     const auto& f = s.rows[k];
     const std::string at = path.string() + ":" + std::to_string(s.row_lines[k]);
-    const long long a = to_integer(f[columns.id1 - 1], at, "id1"), b = to_integer(f[columns.id2 - 1], at, "id2");
+    const long long a = to_id(f[columns.id1 - 1], at, "id1"), b = to_id(f[columns.id2 - 1], at, "id2");
     const auto ia = index.find(a), ib = index.find(b);
     if (ia == index.end() || ib == index.end())
       throw Error(at, "atom id " + std::to_string(ia == index.end() ? a : b) + " is not in the atom dump");
@@ -215,7 +258,7 @@ std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& pat
       fn = std::abs(proj);
     }
     if (!seen.insert({i, j}).second) continue;
-    out.push_back({i, j, fn});
+    out.push_back({i, j, fn, s.row_lines[k]});
   }
   std::sort(out.begin(), out.end(),
             [](const ContactForce& x, const ContactForce& y) { return std::pair(x.i, x.j) < std::pair(y.i, y.j); });

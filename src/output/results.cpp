@@ -116,6 +116,11 @@ nlohmann::json scene_to_json(const Scene& s) {
     p["path"] = s.packing.path.string();
     if (s.packing.contacts_path) p["contacts"] = s.packing.contacts_path->string();
     if (s.packing.embedded) p["embedded"] = true;
+    if (s.packing.format == PackingFormat::liggghts) {
+      p["pair_id_columns"] = {s.packing.pair_columns.id1, s.packing.pair_columns.id2};
+      p["pair_force_columns"] = s.packing.pair_columns.force;
+      if (s.packing.timestep) p["timestep"] = *s.packing.timestep;
+    }
   } else {
     const dem::BedSpec& b = s.packing.bed;
     p["generator"] = to_string(b.generator);
@@ -219,6 +224,12 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
   if (!r.ok()) j["message"] = r.failure();
   j["mode"] = to_string(scene.solve.mode);
   if (r.dem) j["dem"] = dem_summary_to_json(*r.dem);
+  if (r.dump) {
+    j["dump"] = {{"atom_dump", r.dump->atom_dump.string()},
+                 {"timestep", r.dump->timestep},
+                 {"atom_snapshots", r.dump->atom_snapshots}};
+    if (r.dump->pair_dump) j["dump"]["pair_dump"] = r.dump->pair_dump->string();
+  }
   if (r.transient) {
     const TransientReport& t = *r.transient;
     const TransientResult& s = t.series;
