@@ -168,8 +168,11 @@ std::vector<Contact> make_contacts(const Packing& packing, const std::vector<con
     } else {
       const Solid& si = *solids[static_cast<std::size_t>(ps[c.i].material)];
       const Solid& sj = *solids[static_cast<std::size_t>(ps[c.j].material)];
-      const double E =
-          hertz::effective_modulus_Pa(si.youngs_modulus_Pa, si.poisson_ratio, sj.youngs_modulus_Pa, sj.poisson_ratio);
+      const double Ei = forces.overlap_youngs_modulus_Pa.value_or(si.youngs_modulus_Pa);
+      const double Ej = forces.overlap_youngs_modulus_Pa.value_or(sj.youngs_modulus_Pa);
+      const double nui = forces.overlap_poisson_ratio.value_or(si.poisson_ratio);
+      const double nuj = forces.overlap_poisson_ratio.value_or(sj.poisson_ratio);
+      const double E = hertz::effective_modulus_Pa(Ei, nui, Ej, nuj);
       const double R = hertz::contact_law_radius_m(forces.hertz_radius, ps[c.i].radius_m, ps[c.j].radius_m);
       c.force_N = hertz::force_from_overlap_N(c.overlap_m, R, E);
     }

@@ -49,6 +49,28 @@ auto in_scene(const Scene& scene, F&& f) -> decltype(f()) {
   }
 }
 
+// Forces from overlaps that no gravity could explain: the median contact force above the weight of the
+// whole bed (a DEM run with a softened modulus read at the real one makes every force far too large).
+std::optional<std::string> implausible_overlap_forces(const Packing& packing, const std::vector<const Solid*>& solids,
+                                                      const std::vector<Contact>& contacts, bool modulus_given) {
+  std::vector<double> f;
+  for (const Contact& c : contacts)
+    if (c.force_N > 0.0) f.push_back(c.force_N);
+  if (f.size() < 10) return std::nullopt;
+  std::nth_element(f.begin(), f.begin() + static_cast<std::ptrdiff_t>(f.size() / 2), f.end());
+  const double median_N = f[f.size() / 2];
+  double weight_N = 0.0;
+  for (const Particle& p : packing.particles)
+    weight_N += solids[static_cast<std::size_t>(p.material)]->density_kg_per_m3 * 4.0 / 3.0 * std::numbers::pi *
+                p.radius_m * p.radius_m * p.radius_m * 9.80665;
+  if (!(median_N > weight_N)) return std::nullopt;
+  return "the median contact force from the overlaps, " + detail::format_number(median_N, "%.3g") +
+         " N, exceeds the weight of the whole bed, " + detail::format_number(weight_N, "%.3g") + " N" +
+         (modulus_given ? " (with [packing] dem_youngs_modulus_Pa): is that the modulus the overlaps were made with?"
+                        : ": were the overlaps made with a softened modulus? give it as [packing] "
+                          "dem_youngs_modulus_Pa (forces scale with it)");
+}
+
 // Diffusion keeps every temperature between the lowest and highest of the boundary and initial values;
 // a solution that leaves that range by more than the tolerances allow is a numerical failure.
 // `start` is the uniform initial state as T - T_cold (TimeSpan::initial_rise_K).
@@ -250,12 +272,19 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
   forces.uniform_force_N = base.packing.contact_force_N;
   forces.hertz_radius = base.models.hertz_radius;
   forces.file = contact_file_;
+  forces.overlap_youngs_modulus_Pa = base.packing.dem_youngs_modulus_Pa;
+  forces.overlap_poisson_ratio = base.packing.dem_poisson_ratio;
   forces.file_name = base.packing.source == PackingSource::dem ? base.source + ": the settled DEM bed's contacts"
                      : base.packing.contacts_path              ? base.packing.contacts_path->string()
                                                                : "contact file";
   std::vector<Contact> contacts =
       in_scene(base, [&] { return make_contacts(*packing, solids_, forces, base.packing.contact_tolerance); });
   check_overlaps(*packing, contacts, order, base.source + ": packing");
+  if (!forces.file && !forces.uniform_force_N) {
+    if (auto w =
+            implausible_overlap_forces(*packing, solids_, contacts, base.packing.dem_youngs_modulus_Pa.has_value()))
+      setup_warnings_.push_back(*w);
+  }
   if (renumber && contact_file_) {
     order = morton_order(*packing);
     packing = std::make_shared<Packing>(reorder_packing(*packing, order));

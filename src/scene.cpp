@@ -144,6 +144,8 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
                          "pair_id_columns",
                          "pair_force_columns",
                          "timestep",
+                         "dem_youngs_modulus_Pa",
+                         "dem_poisson_ratio",
                          "generator",
                          "seed",
                          "load_kg",
@@ -163,7 +165,7 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
   }
 
   if (p.source == PackingSource::lattice) {
-    for (const char* key : {"path", "contacts"})
+    for (const char* key : {"path", "contacts", "format", "timestep", "dem_youngs_modulus_Pa", "dem_poisson_ratio"})
       if (t.has(key)) throw Error(t.place(key), "only for source = \"file\"");
     const auto kind = enum_key(t, "lattice", lattice_kind_from_string);
     if (!kind) throw Error(t.place("lattice"), "missing required key (sc, bcc, fcc or hex2d)");
@@ -196,6 +198,18 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
       if (p.format != PackingFormat::liggghts && t.has(key))
         throw Error(t.place(key), "only for format = \"liggghts\"");
     p.timestep = t.integer("timestep", 0, std::numeric_limits<long long>::max());
+    p.dem_youngs_modulus_Pa = t.positive_number("dem_youngs_modulus_Pa");
+    if (auto nu = t.number("dem_poisson_ratio")) {
+      if (!(*nu >= 0.0 && *nu < 0.5))
+        throw Error(t.place("dem_poisson_ratio"), "must lie in [0, 0.5), got " + TableView::format(*nu));
+      p.dem_poisson_ratio = nu;
+    }
+    for (const char* key : {"dem_youngs_modulus_Pa", "dem_poisson_ratio"})
+      if (t.has(key) && (p.contacts_path || p.contact_force_N))
+        throw Error(t.place(key), std::string("only for forces from the overlaps: this scene gives its forces (") +
+                                      (p.contacts_path ? "contacts" : "contact_force_N") + ")");
+    if (p.dem_poisson_ratio && !p.dem_youngs_modulus_Pa)
+      throw Error(t.place("dem_poisson_ratio"), "goes with dem_youngs_modulus_Pa");
     if (auto ids = t.integer_array("pair_id_columns")) {
       if (ids->size() != 2) throw Error(t.place("pair_id_columns"), "expected two column numbers (1-based)");
       p.pair_columns.id1 = static_cast<int>((*ids)[0]), p.pair_columns.id2 = static_cast<int>((*ids)[1]);
@@ -208,7 +222,8 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
   } else {
     if (t.has("contact_force_N"))
       throw Error(t.place("contact_force_N"), "a DEM packing computes its contact forces; drop this key");
-    for (const char* key : {"lattice", "cells", "path", "contacts", "format"})
+    for (const char* key :
+         {"lattice", "cells", "path", "contacts", "format", "timestep", "dem_youngs_modulus_Pa", "dem_poisson_ratio"})
       if (t.has(key)) throw Error(t.place(key), "not for source = \"dem\"");
     parse_dem_bed(t, p.bed);
   }

@@ -209,3 +209,33 @@ TEST(LammpsDump, SceneRecordsTheDumpsAndPicksATimestep) {
     EXPECT_NE(std::string(e.what()).find("the pair dump holds timesteps 1000"), std::string::npos) << e.what();
   }
 }
+
+TEST(LammpsDump, ForcesFromOverlapsUseTheModulusTheDemUsed) {
+  // A 4 x 4 x 4 steel lattice whose neighbours overlap by 1 um, read without forces: Hertz makes them
+  // from the overlaps. At the real modulus each force (about 3 N) far exceeds the bed's weight (0.02 N),
+  // which the run flags; with the DEM's softened modulus (1/1000) every force is 1000x smaller, and in
+  // vacuum H = 2 k a with a = (3 F R / 4 E*)^(1/3) at the real E*: the heat flow falls by 1000^(1/3) = 10.
+  test::TempDir dir;
+  const double r = 1e-3, spacing = 2 * r - 1e-6;
+  std::string csv = "x_m,y_m,z_m,radius_m\n";
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i)
+        csv += test::num(i * spacing) + "," + test::num(j * spacing) + "," + test::num(k * spacing) + ",0.001\n";
+  dir.write("bed.csv", csv);
+  const std::string base = test::scene_text("overlap_bed_steel");
+  const RunResult real = test::run_text(base, dir.path());
+  const RunResult soft = test::run_text(base + "dem_youngs_modulus_Pa = 1.93e8\n", dir.path());
+  ASSERT_TRUE(real.ok() && soft.ok());
+  EXPECT_NEAR(soft.contacts->front().force_N / real.contacts->front().force_N, 1e-3, 1e-12);
+  EXPECT_NEAR(real.keff.heat_flow_W / soft.keff.heat_flow_W, 10.0, 1e-9);
+  auto warned = [](const RunResult& x) {
+    for (const auto& w : x.warnings)
+      if (w.find("exceeds the weight of the whole bed") != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(warned(real));
+  EXPECT_FALSE(warned(soft));
+  // The modulus only means something for forces from overlaps.
+  EXPECT_THROW(test::run_text(base + "dem_youngs_modulus_Pa = 1.93e8\ncontact_force_N = 1.0\n", dir.path()), Error);
+}

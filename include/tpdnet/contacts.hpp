@@ -48,6 +48,10 @@ struct ForceSource {
   std::optional<std::vector<ContactForce>> file;  // pairs and forces from a contact file
   std::string file_name = "contact file";         // names it in messages
   HertzRadius hertz_radius = HertzRadius::textbook;
+  // Forces from overlaps: the modulus the overlaps were made with (a DEM run's softened one), in place
+  // of each material's own. Absent: the materials' moduli.
+  std::optional<double> overlap_youngs_modulus_Pa;
+  std::optional<double> overlap_poisson_ratio;
 };
 
 // The contacts of a packing with their normal forces. With a contact file its pairs are the contacts

@@ -42,8 +42,11 @@ struct PackingOptions {
   dem::DemSettings dem;
   // both
   std::optional<double> contact_force_N;  // one normal force on every contact
-  bool renumber = true;                   // Morton-order the particles for locality (outputs keep input rows)
-  double contact_tolerance = 1e-6;        // relative gap still counted as touching
+  // file without contact forces: the modulus (and Poisson ratio) the DEM that made the overlaps used
+  std::optional<double> dem_youngs_modulus_Pa;
+  std::optional<double> dem_poisson_ratio;
+  bool renumber = true;             // Morton-order the particles for locality (outputs keep input rows)
+  double contact_tolerance = 1e-6;  // relative gap still counted as touching
 };
 
 struct FluidOptions {
