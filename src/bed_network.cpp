@@ -83,8 +83,9 @@ Network build_network(const Packing& packing, const std::vector<const Solid*>& s
   }
   if (!connected)
     throw Error("network", "the hot and cold sets are not connected by any chain of conducting contacts (" +
-                               std::to_string(boundary.hot_count) + " hot, " + std::to_string(boundary.cold_count) +
-                               " cold particles, " + std::to_string(contacts.size()) + " contacts)");
+                               std::to_string(boundary.summary.hot_count) + " hot, " +
+                               std::to_string(boundary.summary.cold_count) + " cold particles, " +
+                               std::to_string(contacts.size()) + " contacts)");
 
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const EdgeConductance& H = conductances.per_contact[k];

@@ -296,6 +296,15 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
   contacts_ = std::make_shared<const std::vector<Contact>>(std::move(contacts));
   contacts_force_N_ = base.packing.contact_force_N;
   boundary_ = in_scene(base, [&] { return assign_boundary(*packing_, base.boundary); });
+  if (base.boundary.kind == BoundaryKind::slab)
+    for (const auto& [name, cover] :
+         {std::pair{"hot", boundary_.summary.hot_coverage}, std::pair{"cold", boundary_.summary.cold_coverage}})
+      if (cover < min_layer_coverage)
+        setup_warnings_.push_back(std::string("the ") + name + " set covers " +
+                                  detail::format_number(100.0 * cover, "%.0f") +
+                                  "% of the bed's footprint seen along the slab axis: k_eff assumes the heat enters "
+                                  "and leaves over the whole cross-section (widen the layer: [boundary] " +
+                                  name + "_layer_m, or layer_rule = \"surface\")");
   setup_.contacts_s = clock.lap();
   dimension_ = bed_dimension(*packing_);
   porosity_ = bed_porosity(*packing_, base.boundary, boundary_, dimension_);
@@ -328,6 +337,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.input_index = input_index_;
   out.dem = dem_;
   out.dump = dump_;
+  out.boundary = boundary_.summary;
   out.contacts = contacts;
   out.conduction_model = model_->info().name;
   out.warnings = setup_warnings_;

@@ -387,13 +387,17 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
   if (!boundary) throw Error(source_name, "missing required table [boundary]");
   {
     const TableView& b = *boundary;
-    b.reject_unknown_keys({"kind", "axis", "hot_K", "cold_K", "R1_m", "R2_m", "layer_tolerance_m"});
+    b.reject_unknown_keys({"kind", "axis", "hot_K", "cold_K", "R1_m", "R2_m", "layer_tolerance_m", "hot_layer_m",
+                           "cold_layer_m", "layer_rule"});
     BoundarySpec& s = scene.boundary;
     s.kind = enum_key(b, "kind", boundary_kind_from_string).value_or(BoundaryKind::slab);
     s.axis = enum_key(b, "axis", axis_from_string).value_or(2);
     s.hot_K = b.positive_number("hot_K").value_or(s.hot_K);
     s.cold_K = b.positive_number("cold_K").value_or(s.cold_K);
     if (auto tol = b.positive_number("layer_tolerance_m")) s.layer_tolerance_m = *tol;
+    if (auto h = b.positive_number("hot_layer_m")) s.hot_layer_m = *h;
+    if (auto c = b.positive_number("cold_layer_m")) s.cold_layer_m = *c;
+    s.layer_rule = enum_key(b, "layer_rule", layer_rule_from_string).value_or(LayerRule::automatic);
     if (s.kind == BoundaryKind::coaxial) {
       const auto r1 = b.positive_number("R1_m");
       const auto r2 = b.positive_number("R2_m");
@@ -401,7 +405,8 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
       if (!r2) throw Error(b.place("R2_m"), "missing: coaxial needs the cold shell radius");
       s.R1_m = *r1;
       s.R2_m = *r2;
-      if (b.has("layer_tolerance_m")) throw Error(b.place("layer_tolerance_m"), "only for kind = \"slab\"");
+      for (const char* key : {"layer_tolerance_m", "hot_layer_m", "cold_layer_m", "layer_rule"})
+        if (b.has(key)) throw Error(b.place(key), "only for kind = \"slab\"");
     } else {
       for (const char* key : {"R1_m", "R2_m"})
         if (b.has(key)) throw Error(b.place(key), "only for kind = \"coaxial\"");

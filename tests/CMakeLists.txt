@@ -10,6 +10,7 @@ set(TPDNET_TESTS
   test_network
   test_steady
   test_keff
+  test_boundary
   test_gas
   test_liquid
   test_correlations

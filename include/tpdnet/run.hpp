@@ -99,6 +99,7 @@ struct RunResult {
   std::optional<TransientReport> transient;  // transient and explicit modes
   std::optional<dem::DemSummary> dem;        // when the bed was settled by DEM for this run
   std::optional<DumpRecord> dump;            // when the bed was read from LIGGGHTS/LAMMPS dumps
+  BoundarySummary boundary;                  // the hot and cold sets as assigned
   std::string solver_reason;                 // why the steady back end was chosen
   std::vector<std::string> warnings;
   StageTimes times;

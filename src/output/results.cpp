@@ -192,8 +192,11 @@ nlohmann::json scene_to_json(const Scene& s) {
   if (s.boundary.kind == BoundaryKind::coaxial) {
     b["R1_m"] = s.boundary.R1_m;
     b["R2_m"] = s.boundary.R2_m;
-  } else if (s.boundary.layer_tolerance_m > 0.0) {
-    b["layer_tolerance_m"] = s.boundary.layer_tolerance_m;
+  } else {
+    if (s.boundary.layer_tolerance_m > 0.0) b["layer_tolerance_m"] = s.boundary.layer_tolerance_m;
+    if (s.boundary.hot_layer_m > 0.0) b["hot_layer_m"] = s.boundary.hot_layer_m;
+    if (s.boundary.cold_layer_m > 0.0) b["cold_layer_m"] = s.boundary.cold_layer_m;
+    b["layer_rule"] = to_string(s.boundary.layer_rule);
   }
   auto& so = j["solve"];
   so["mode"] = to_string(s.solve.mode);
@@ -224,6 +227,20 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
   if (!r.ok()) j["message"] = r.failure();
   j["mode"] = to_string(scene.solve.mode);
   if (r.dem) j["dem"] = dem_summary_to_json(*r.dem);
+  {
+    const BoundarySummary& bs = r.boundary;
+    auto& b = j["boundary"];
+    b["hot_particles"] = bs.hot_count;
+    b["cold_particles"] = bs.cold_count;
+    if (scene.boundary.kind == BoundaryKind::slab) {
+      b["hot_layer_m"] = bs.hot_layer_m;
+      b["cold_layer_m"] = bs.cold_layer_m;
+      b["hot_rule"] = to_string(bs.hot_rule);
+      b["cold_rule"] = to_string(bs.cold_rule);
+      b["hot_coverage"] = bs.hot_coverage;
+      b["cold_coverage"] = bs.cold_coverage;
+    }
+  }
   if (r.dump) {
     j["dump"] = {{"atom_dump", r.dump->atom_dump.string()},
                  {"timestep", r.dump->timestep},
