@@ -77,8 +77,8 @@ long long to_integer(const std::string& w, const std::string& where, const std::
 long long to_id(const std::string& w, const std::string& where, const std::string& what) {
   if (w.find_first_of("eE") != std::string::npos)
     throw Error(where, what + " = \"" + w +
-                           "\" is in exponent form, which drops digits of large ids: write ids as "
-                           "integers (dump_modify ... format int %d, or format line with %d for the id columns)");
+                           "\" is in exponent form, which drops digits of large ids: write the id columns with "
+                           "%.0f (dump_modify <dump-ID> format \"... %.0f %.0f ...\")");
   return to_integer(w, where, what);
 }
 
