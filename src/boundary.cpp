@@ -127,6 +127,9 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
   const int ax = spec.axis;
 
   if (spec.kind == BoundaryKind::slab) {
+    if (packing.box.periodic[static_cast<std::size_t>(ax)])
+      throw Error("boundary", std::string("the slab axis ") + "xyz"[ax] +
+                                  " is periodic in the packing's box: a periodic bed has no hot and cold end along it");
     double lo = std::numeric_limits<double>::infinity(), hi = -lo, r_sum = 0.0;
     for (const auto& p : ps) {
       lo = std::min(lo, p.position_m[ax]);

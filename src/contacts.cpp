@@ -14,9 +14,10 @@ namespace tpdnet {
 
 namespace {
 
-double distance(const Vec3& a, const Vec3& b) {
-  const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
+// Centre distance, by the minimum image along the packing's periodic axes.
+double distance(const PeriodicBox& box, const Vec3& a, const Vec3& b) {
+  const Vec3 d = box.displacement(a, b);
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 
 std::string num(double x) { return detail::format_number(x, "%g"); }
@@ -33,8 +34,8 @@ std::vector<Vec3> centres_of(const std::vector<Particle>& ps, double& r_max) {
   return centres;
 }
 
-bool touching(const Particle& a, const Particle& b, double tol, double& d) {
-  d = distance(a.position_m, b.position_m);
+bool touching(const PeriodicBox& box, const Particle& a, const Particle& b, double tol, double& d) {
+  d = distance(box, a.position_m, b.position_m);
   return d <= (a.radius_m + b.radius_m) * (1.0 + tol);
 }
 
@@ -47,10 +48,10 @@ std::vector<Contact> find_touching_pairs(const Packing& packing, double relative
   double r_max = 0.0;
   const std::vector<Vec3> centres = centres_of(ps, r_max);
   // A cell at least as wide as the largest contact distance: touching pairs lie in adjacent cells.
-  const CellGrid grid(centres, 2.0 * r_max * (1.0 + relative_tolerance));
+  const CellGrid grid(centres, 2.0 * r_max * (1.0 + relative_tolerance), packing.box);
   grid.for_each_candidate_pair([&](int i, int j) {
     double d = 0.0;
-    if (touching(ps[static_cast<std::size_t>(i)], ps[static_cast<std::size_t>(j)], relative_tolerance, d))
+    if (touching(packing.box, ps[static_cast<std::size_t>(i)], ps[static_cast<std::size_t>(j)], relative_tolerance, d))
       out.push_back(
           {i, j, d, ps[static_cast<std::size_t>(i)].radius_m + ps[static_cast<std::size_t>(j)].radius_m - d, 0.0});
   });
@@ -85,12 +86,12 @@ std::vector<Contact> find_near_pairs(const Packing& packing, const std::vector<C
       if (partner[k] == static_cast<std::uint32_t>(j)) return true;
     return false;
   };
-  const CellGrid grid(centres, 2.0 * r_max + max_cutoff_m);
+  const CellGrid grid(centres, 2.0 * r_max + max_cutoff_m, packing.box);
   grid.for_each_candidate_pair([&](int i, int j) {
     const Particle& a = ps[static_cast<std::size_t>(i)];
     const Particle& b = ps[static_cast<std::size_t>(j)];
-    const double dx = a.position_m[0] - b.position_m[0], dy = a.position_m[1] - b.position_m[1],
-                 dz = a.position_m[2] - b.position_m[2];
+    const Vec3 dv = packing.box.displacement(a.position_m, b.position_m);
+    const double dx = dv[0], dy = dv[1], dz = dv[2];
     const double reach = a.radius_m + b.radius_m + max_cutoff_m, d2 = dx * dx + dy * dy + dz * dz;
     if (!(d2 < reach * reach)) return;  // most candidates, without a square root
     const double d = std::sqrt(d2);
@@ -109,7 +110,7 @@ std::vector<Contact> find_touching_pairs_brute_force(const Packing& packing, dou
   for (std::size_t i = 0; i < ps.size(); ++i)
     for (std::size_t j = i + 1; j < ps.size(); ++j) {
       double d = 0.0;
-      if (touching(ps[i], ps[j], relative_tolerance, d))
+      if (touching(packing.box, ps[i], ps[j], relative_tolerance, d))
         out.push_back({static_cast<int>(i), static_cast<int>(j), d, ps[i].radius_m + ps[j].radius_m - d, 0.0});
     }
   return out;
@@ -138,17 +139,17 @@ std::vector<Contact> make_contacts(const Packing& packing, const std::vector<con
     for (std::size_t k = 0; k < forces.file->size(); ++k) {
       const ContactForce& cf = (*forces.file)[k];
       const int i = std::min(cf.i, cf.j), j = std::max(cf.i, cf.j);
-      const double d = distance(ps[i].position_m, ps[j].position_m);
+      const double d = distance(packing.box, ps[i].position_m, ps[j].position_m);
       const double reach = ps[i].radius_m + ps[j].radius_m;
       if (d > reach * (1.0 + std::max(relative_tolerance, 1e-3))) {
-        // Far apart: a pair across a periodic boundary, which the packing's (unwrapped) positions cannot show.
-        const bool far = d > 4.0 * reach;
+        // Far apart: a pair across a periodic boundary the packing does not declare (BOX BOUNDS pp).
+        const bool far = d > 4.0 * reach && !packing.box.any();
         throw Error(
             forces.file_name + (cf.line > 0 ? ":" + std::to_string(cf.line) : ": pair " + std::to_string(k + 1)),
             "particles " + std::to_string(i) + " and " + std::to_string(j) + " (0-based rows of the packing) are " +
                 num(d) + " m apart, more than r_i + r_j = " + num(reach) + " m" +
-                (far ? " (a pair across a periodic boundary? periodic boxes are not read yet: the bed must "
-                       "be walled)"
+                (far ? " (a pair across a periodic boundary? the atom dump's BOX BOUNDS must say pp for a "
+                       "periodic axis)"
                      : " (are the positions and the forces of the same snapshot?)"));
       }
       contacts.push_back({i, j, d, reach - d, cf.force_N});

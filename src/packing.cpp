@@ -34,16 +34,25 @@ Box empty_box() {
 }
 }  // namespace
 
+namespace {
+// Along a periodic axis the bed fills its cell: the box is the cell.
+Box periodic_cell(Box b, const PeriodicBox& cell) {
+  for (int d = 0; d < 3; ++d)
+    if (cell.periodic[d]) b.lo[d] = cell.lo_m[d], b.hi[d] = cell.lo_m[d] + cell.length_m[d];
+  return b;
+}
+}  // namespace
+
 Box sphere_bounding_box(const Packing& packing) {
   Box b = empty_box();
   for (const auto& p : packing.particles) grow(b, p);
-  return b;
+  return periodic_cell(b, packing.box);
 }
 
 Box sphere_bounding_box(const Packing& packing, const std::vector<int>& indices) {
   Box b = empty_box();
   for (int i : indices) grow(b, packing.particles[static_cast<std::size_t>(i)]);
-  return b;
+  return periodic_cell(b, packing.box);
 }
 
 void validate_packing(const Packing& packing, const std::string& source) {

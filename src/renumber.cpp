@@ -45,6 +45,7 @@ std::vector<int> morton_order(const Packing& packing) {
 Packing reorder_packing(const Packing& packing, const std::vector<int>& order) {
   Packing out;
   out.material_names = packing.material_names;
+  out.box = packing.box;
   out.particles.reserve(order.size());
   for (int i : order) out.particles.push_back(packing.particles[static_cast<std::size_t>(i)]);
   return out;

@@ -242,7 +242,7 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
       expected_solves_(expected_solves) {
   Stopwatch clock;
   if (base.packing.source == PackingSource::dem && !materials_.has_solid(base.material))
-    resolve_solids(Packing{{}, {base.material}}, materials_, base);  // throws naming [solid] material
+    resolve_solids(Packing{{}, {base.material}, {}}, materials_, base);  // throws naming [solid] material
   SceneBed bed = make_scene_bed(base, materials_, progress);
   dem_ = bed.dem;
   dump_ = bed.dump;

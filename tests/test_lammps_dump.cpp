@@ -239,3 +239,58 @@ TEST(LammpsDump, ForcesFromOverlapsUseTheModulusTheDemUsed) {
   // The modulus only means something for forces from overlaps.
   EXPECT_THROW(test::run_text(base + "dem_youngs_modulus_Pa = 1.93e8\ncontact_force_N = 1.0\n", dir.path()), Error);
 }
+
+namespace {
+// A 6 x 6 x 6 simple cubic lattice of r = 1 mm spheres in a 12 mm cell, as an atom dump whose BOX
+// BOUNDS declares `flags` (x and y periodic: the first and last columns touch across the boundary).
+std::string lattice_dump(const std::string& flags) {
+  std::string s = "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n216\nITEM: BOX BOUNDS " + flags +
+                  "\n0 0.012\n0 0.012\n0 0.012\nITEM: ATOMS id type x y z radius\n";
+  int id = 1;
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i)
+        s += std::to_string(id++) + " 1 " + test::num(1e-3 + 2e-3 * i) + " " + test::num(1e-3 + 2e-3 * j) + " " +
+             test::num(1e-3 + 2e-3 * k) + " 0.001\n";
+  return s;
+}
+}  // namespace
+
+TEST(LammpsDump, PeriodicBoxesUseTheMinimumImage) {
+  test::TempDir dir;
+  auto run = [&](const std::string& flags) {
+    dir.write("lattice.dump", lattice_dump(flags));
+    return test::run_text(test::scene_text("periodic_lattice_dump"), dir.path());
+  };
+  const RunResult walled = run("ff ff ff"), periodic = run("pp pp ff");
+  ASSERT_TRUE(walled.ok() && periodic.ok());
+  EXPECT_EQ(walled.contacts->size(), 3u * 36u * 5u);           // 540: five layers of bonds along each axis
+  EXPECT_EQ(periodic.contacts->size(), 36u * 6u * 2u + 180u);  // 612: six along x and y, wrapping around
+  // Heat along z: the infinite simple cubic lattice's k = H / (2 r), exactly, with the cell's cross-section.
+  const double H = test::equal_sphere_contact_conductance(1.06, 70e9, 0.25, 1e-3, 1.0);
+  EXPECT_NEAR(periodic.keff.k_eff_W_per_mK / (H / 2e-3), 1.0, 1e-12);
+  EXPECT_NEAR(periodic.keff.cross_section_m2, 0.012 * 0.012, 1e-18);
+  // A pair force across the periodic boundary: atoms 1 (x = 1 mm) and 6 (x = 11 mm) touch by the minimum
+  // image; in a walled box the same pair is 10 mm apart and refused.
+  const std::string pair =
+      "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ENTRIES\n1\nITEM: BOX BOUNDS pp pp ff\n0 0.012\n0 "
+      "0.012\n0 0.012\nITEM: ENTRIES a b c d e f g h i j k l\n0 0 0 0 0 0 1 6 1 2.0 0 0\n";
+  dir.write("lattice.dump", lattice_dump("pp pp ff"));
+  const LammpsAtoms atoms = read_lammps_atom_dump(dir.path() / "lattice.dump", "glass");
+  const auto forces = read_lammps_pair_dump(dir.write("pair.dump", pair), atoms, PairDumpColumns{});
+  ASSERT_EQ(forces.size(), 1u);
+  EXPECT_DOUBLE_EQ(forces[0].force_N, 2.0);  // along the line of centres by the minimum image (x)
+  const std::string scene = test::scene_text("periodic_lattice_dump") + "contacts = \"pair.dump\"\n";
+  std::string with_forces = scene;
+  with_forces.replace(with_forces.find("contact_force_N = 1.0\n"), 22, "");
+  dir.write("lattice.dump", lattice_dump("ff ff ff"));
+  try {
+    test::run_text(with_forces, dir.path());
+    ADD_FAILURE() << "a pair 10 mm apart in a walled box was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("BOX BOUNDS must say pp"), std::string::npos) << e.what();
+  }
+  // A slab along a periodic axis has no ends.
+  dir.write("lattice.dump", lattice_dump("ff ff pp"));
+  EXPECT_THROW(test::run_text(test::scene_text("periodic_lattice_dump"), dir.path()), Error);
+}

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tpdnet/spatial_index.hpp"
+
 namespace tpdnet {
 
 using Vec3 = std::array<double, 3>;
@@ -21,6 +23,7 @@ struct Particle {
 struct Packing {
   std::vector<Particle> particles;
   std::vector<std::string> material_names;  // at least one entry
+  PeriodicBox box;                          // periodic axes of the cell the particles live in (none: a walled bed)
 
   std::size_t size() const { return particles.size(); }
   const std::string& material_of(std::size_t i) const { return material_names[particles[i].material]; }

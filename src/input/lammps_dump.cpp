@@ -92,6 +92,7 @@ std::string first_word(DumpLines& in, const std::string& what) {
 // One snapshot: the header items, then `count` rows under the ITEM line that starts with `body_item`.
 struct Snapshot {
   long long timestep = 0;
+  PeriodicBox box;  // the periodic axes of ITEM: BOX BOUNDS (pp), with their bounds
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
   std::vector<long long> row_lines;
@@ -131,7 +132,25 @@ Snapshot read_snapshot(const std::filesystem::path& path, const std::string& cou
         count = to_integer(first_word(in, "the count after ITEM: " + count_item), in.where(), "count");
         if (count < 0) throw Error(in.where(), "negative count");
       } else if (item.rfind("ITEM: BOX BOUNDS", 0) == 0) {
-        for (int d = 0; d < 3; ++d) in.expect("a box bounds line");
+        // ITEM: BOX BOUNDS [xy xz yz] pp|ff|fm|... x3; a periodic axis ("pp") wraps the bed.
+        const auto w = words(item);
+        std::vector<std::string> flags(w.begin() + 3, w.end());
+        const bool triclinic = !flags.empty() && flags.front() == "xy";
+        if (triclinic) flags.erase(flags.begin(), flags.begin() + std::min<std::size_t>(3, flags.size()));
+        for (int d = 0; d < 3; ++d) {
+          const auto b = words(in.expect("a box bounds line"));
+          if (b.size() < 2) throw Error(in.where(), "expected the low and high bound of the box");
+          if (d < static_cast<int>(flags.size()) && flags[static_cast<std::size_t>(d)] == "pp") {
+            if (triclinic)
+              throw Error(in.where(), "a triclinic periodic box is not supported (tpdnet reads orthogonal boxes)");
+            const double lo = to_number(b[0], in.where(), "box low bound"),
+                         hi = to_number(b[1], in.where(), "box high bound");
+            if (!(hi > lo)) throw Error(in.where(), "the periodic box has no extent along this axis");
+            s.box.periodic[static_cast<std::size_t>(d)] = true;
+            s.box.lo_m[static_cast<std::size_t>(d)] = lo;
+            s.box.length_m[static_cast<std::size_t>(d)] = hi - lo;
+          }
+        }
       } else if (item.rfind("ITEM: " + body_item, 0) == 0) {
         if (count < 0) throw Error(in.where(), "ITEM: " + body_item + " before ITEM: " + count_item);
         const auto w = words(item);
@@ -186,6 +205,7 @@ LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::
   }
   if (cr < 0 && cd < 0) throw Error(where, "needs a radius (or diameter) column");
   LammpsAtoms out;
+  out.packing.box = s.box;
   out.timestep = s.timestep;
   out.snapshots = timesteps.size();
   out.path = path;
@@ -248,13 +268,14 @@ std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& pat
     if (columns.force.size() == 1) {
       fn = std::abs(to_number(f[columns.force[0] - 1], at, "force"));
     } else {
-      const Vec3& pi = atoms.packing.particles[static_cast<std::size_t>(i)].position_m;
-      const Vec3& pj = atoms.packing.particles[static_cast<std::size_t>(j)].position_m;
+      // The line of centres by the minimum image (a pair across a periodic boundary).
+      const Vec3 dv = atoms.packing.box.displacement(atoms.packing.particles[static_cast<std::size_t>(i)].position_m,
+                                                     atoms.packing.particles[static_cast<std::size_t>(j)].position_m);
       double d2 = 0.0, proj = 0.0;
-      for (int d = 0; d < 3; ++d) d2 += (pj[d] - pi[d]) * (pj[d] - pi[d]);
+      for (int d = 0; d < 3; ++d) d2 += dv[d] * dv[d];
       const double dist = std::sqrt(d2);
       if (dist == 0.0) throw Error(at, "the two particles share a centre");
-      for (int d = 0; d < 3; ++d) proj += to_number(f[columns.force[d] - 1], at, "force") * (pj[d] - pi[d]) / dist;
+      for (int d = 0; d < 3; ++d) proj += to_number(f[columns.force[d] - 1], at, "force") * dv[d] / dist;
       fn = std::abs(proj);
     }
     if (!seen.insert({i, j}).second) continue;
