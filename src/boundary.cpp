@@ -2,10 +2,10 @@
 #include "tpdnet/boundary.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <tuple>
 
 #include "format.hpp"
 #include "tpdnet/error.hpp"
@@ -48,64 +48,85 @@ std::string to_string(LayerRule rule) {
 
 namespace {
 
-// The two axes perpendicular to `axis`.
-std::array<int, 2> cross_axes(int axis) { return {(axis + 1) % 3, (axis + 2) % 3}; }
-
-// The fraction of the bed's footprint (the area all its spheres cover, seen along `axis`) that the
-// spheres of the particles with `role` cover, by rasterizing the discs on a grid of up to 1024 x 1024
-// cells over the spheres' bounding box.
-double coverage(const Packing& packing, const std::vector<NodeRole>& roles, NodeRole role, int axis) {
-  const auto [u, v] = cross_axes(axis);
-  const Box box = sphere_bounding_box(packing);
-  double r_min = std::numeric_limits<double>::infinity();
-  for (const auto& p : packing.particles) r_min = std::min(r_min, p.radius_m);
-  const double wu = box.hi[u] - box.lo[u], wv = box.hi[v] - box.lo[v];
-  const int nu = static_cast<int>(std::clamp(std::ceil(wu / (r_min / 3.0)), 1.0, 1024.0));
-  const int nv = static_cast<int>(std::clamp(std::ceil(wv / (r_min / 3.0)), 1.0, 1024.0));
-  const double hu = wu / nu, hv = wv / nv;
-  std::vector<unsigned char> covered(static_cast<std::size_t>(nu) * static_cast<std::size_t>(nv), 0);
-  for (std::size_t i = 0; i < packing.size(); ++i) {
-    const unsigned char mark = roles[i] == role ? 2 : 1;  // 2: the set's, 1: the rest of the footprint
-    const Particle& p = packing.particles[i];
-    const double cu = p.position_m[u] - box.lo[u], cv = p.position_m[v] - box.lo[v], r = p.radius_m;
-    const int a0 = std::max(0, static_cast<int>((cu - r) / hu)), a1 = std::min(nu - 1, static_cast<int>((cu + r) / hu));
-    const int b0 = std::max(0, static_cast<int>((cv - r) / hv)), b1 = std::min(nv - 1, static_cast<int>((cv + r) / hv));
-    for (int b = b0; b <= b1; ++b)
-      for (int a = a0; a <= a1; ++a) {
-        const double du = (a + 0.5) * hu - cu, dv = (b + 0.5) * hv - cv;
-        auto& cell = covered[static_cast<std::size_t>(b) * static_cast<std::size_t>(nu) + a];
-        if (du * du + dv * dv <= r * r) cell = std::max(cell, mark);
-      }
+// The bed seen along the slab axis, built once per assignment: its footprint (the area all its spheres
+// cover), rasterized on a grid of up to 1024 x 1024 cells over the spheres' bounding box, and its
+// columns (the cross-section cut into squares of `column_m`).
+class CrossSection {
+ public:
+  CrossSection(const Packing& packing, int axis, double column_m) : packing_(packing), axis_(axis) {
+    const Box box = sphere_bounding_box(packing);
+    std::tie(u_, v_) = std::pair{(axis + 1) % 3, (axis + 2) % 3};
+    lo_u_ = box.lo[u_], lo_v_ = box.lo[v_];
+    double r_min = std::numeric_limits<double>::infinity();
+    for (const auto& p : packing.particles) r_min = std::min(r_min, p.radius_m);
+    const double wu = box.hi[u_] - lo_u_, wv = box.hi[v_] - lo_v_;
+    nu_ = static_cast<int>(std::clamp(std::ceil(wu / (r_min / 3.0)), 1.0, 1024.0));
+    nv_ = static_cast<int>(std::clamp(std::ceil(wv / (r_min / 3.0)), 1.0, 1024.0));
+    hu_ = wu / nu_, hv_ = wv / nv_;
+    std::vector<unsigned char> all(packing.size(), 1);
+    footprint_cells_ = rasterize(all);
+    column_.reserve(packing.size());
+    std::map<std::pair<long long, long long>, int> index;
+    for (const auto& p : packing.particles) {
+      const std::pair key{static_cast<long long>(std::floor((p.position_m[u_] - lo_u_) / column_m)),
+                          static_cast<long long>(std::floor((p.position_m[v_] - lo_v_) / column_m))};
+      column_.push_back(index.emplace(key, static_cast<int>(index.size())).first->second);
+    }
+    columns_ = index.size();
   }
-  const auto footprint = covered.size() - static_cast<std::size_t>(std::count(covered.begin(), covered.end(), 0));
-  return footprint ? static_cast<double>(std::count(covered.begin(), covered.end(), 2)) / static_cast<double>(footprint)
-                   : 0.0;
-}
 
-// The extreme centre along the axis (lowest for the hot side, highest for the cold) of each particle's
-// column: the cross-section cut into squares of `column_m`.
-// `columns` gets the number of occupied columns.
-std::vector<double> column_extremes(const Packing& packing, int axis, double column_m, bool lowest,
-                                    std::size_t* columns = nullptr) {
-  const auto [u, v] = cross_axes(axis);
-  const Box box = sphere_bounding_box(packing);
-  auto key = [&](const Particle& p) {
-    return std::pair{static_cast<long long>(std::floor((p.position_m[u] - box.lo[u]) / column_m)),
-                     static_cast<long long>(std::floor((p.position_m[v] - box.lo[v]) / column_m))};
-  };
-  std::map<std::pair<long long, long long>, double> extreme;
-  for (const auto& p : packing.particles) {
-    const auto k = key(p);
-    const double x = p.position_m[axis];
-    auto [it, inserted] = extreme.emplace(k, x);
-    if (!inserted) it->second = lowest ? std::min(it->second, x) : std::max(it->second, x);
+  // The fraction of the footprint that the spheres of the particles with in[i] cover.
+  double coverage(const std::vector<unsigned char>& in) const {
+    return footprint_cells_ ? static_cast<double>(rasterize(in)) / static_cast<double>(footprint_cells_) : 0.0;
   }
-  std::vector<double> out;
-  out.reserve(packing.size());
-  for (const auto& p : packing.particles) out.push_back(extreme.at(key(p)));
-  if (columns) *columns = extreme.size();
-  return out;
-}
+
+  // The extreme centre along the axis (lowest for the hot side, highest for the cold) of each particle's column.
+  std::vector<double> column_extremes(bool lowest) const {
+    std::vector<double> extreme(
+        columns_, lowest ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity());
+    for (std::size_t i = 0; i < packing_.size(); ++i) {
+      double& e = extreme[static_cast<std::size_t>(column_[i])];
+      const double x = packing_.particles[i].position_m[axis_];
+      e = lowest ? std::min(e, x) : std::max(e, x);
+    }
+    std::vector<double> out(packing_.size());
+    for (std::size_t i = 0; i < packing_.size(); ++i) out[i] = extreme[static_cast<std::size_t>(column_[i])];
+    return out;
+  }
+
+  std::size_t columns() const { return columns_; }
+
+ private:
+  // The number of grid cells whose centre lies inside the disc of a particle with in[i].
+  std::size_t rasterize(const std::vector<unsigned char>& in) const {
+    std::vector<unsigned char> covered(static_cast<std::size_t>(nu_) * static_cast<std::size_t>(nv_), 0);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < packing_.size(); ++i) {
+      if (!in[i]) continue;
+      const Particle& p = packing_.particles[i];
+      const double cu = p.position_m[u_] - lo_u_, cv = p.position_m[v_] - lo_v_, r = p.radius_m;
+      const int a0 = std::max(0, static_cast<int>((cu - r) / hu_)),
+                a1 = std::min(nu_ - 1, static_cast<int>((cu + r) / hu_));
+      const int b0 = std::max(0, static_cast<int>((cv - r) / hv_)),
+                b1 = std::min(nv_ - 1, static_cast<int>((cv + r) / hv_));
+      for (int b = b0; b <= b1; ++b)
+        for (int a = a0; a <= a1; ++a) {
+          const double du = (a + 0.5) * hu_ - cu, dv = (b + 0.5) * hv_ - cv;
+          auto& cell = covered[static_cast<std::size_t>(b) * static_cast<std::size_t>(nu_) + a];
+          if (!cell && du * du + dv * dv <= r * r) cell = 1, ++count;
+        }
+    }
+    return count;
+  }
+
+  const Packing& packing_;
+  int axis_ = 2, u_ = 0, v_ = 1;
+  double lo_u_ = 0.0, lo_v_ = 0.0, hu_ = 1.0, hv_ = 1.0;
+  int nu_ = 1, nv_ = 1;
+  std::size_t footprint_cells_ = 0;
+  std::vector<int> column_;  // per particle
+  std::size_t columns_ = 0;
+};
 
 }  // namespace
 
@@ -155,11 +176,12 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
         return hot ? out.summary.hot_layer_m : out.summary.cold_layer_m;
       return 2.0 * r_mean;
     };
+    const CrossSection section(packing, ax, column_m);
     auto side = [&](NodeRole role, LayerRule rule) {
       const bool hot = role == NodeRole::hot;
       const double layer = layer_of(hot, rule);
       std::vector<double> extreme;
-      if (rule == LayerRule::surface) extreme = column_extremes(packing, ax, column_m, hot);
+      if (rule == LayerRule::surface) extreme = section.column_extremes(hot);
       std::vector<unsigned char> in(ps.size(), 0);
       for (std::size_t i = 0; i < ps.size(); ++i) {
         const double x = ps[i].position_m[ax];
@@ -168,25 +190,23 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
       }
       return in;
     };
-    // The surface rule needs a cross-section of several columns (a chain or a pillar is one column).
-    std::size_t columns = 0;
-    column_extremes(packing, ax, column_m, false, &columns);
-    auto rules_for = [&](NodeRole role) {
+    // Automatic: the plane where its layer covers at least half the bed's footprint, else the surface;
+    // the plane on a cross-section of fewer than three columns (a chain or a pillar).
+    auto rule_for = [&](NodeRole role, std::vector<unsigned char>& plane_in) {
       if (spec.layer_rule != LayerRule::automatic) return spec.layer_rule;
-      if (columns < 3) return LayerRule::plane;
-      // The plane where its layer covers at least half the bed's footprint, else the surface.
-      const auto in = side(role, LayerRule::plane);
-      std::vector<NodeRole> only(ps.size(), NodeRole::free);
-      for (std::size_t i = 0; i < ps.size(); ++i)
-        if (in[i]) only[i] = role;
-      return coverage(packing, only, role, ax) >= min_layer_coverage ? LayerRule::plane : LayerRule::surface;
+      if (section.columns() < 3) return LayerRule::plane;
+      plane_in = side(role, LayerRule::plane);
+      return section.coverage(plane_in) >= min_layer_coverage ? LayerRule::plane : LayerRule::surface;
     };
-    out.summary.hot_rule = rules_for(NodeRole::hot);
-    out.summary.cold_rule = rules_for(NodeRole::cold);
+    std::vector<unsigned char> hot_in, cold_in;
+    out.summary.hot_rule = rule_for(NodeRole::hot, hot_in);
+    out.summary.cold_rule = rule_for(NodeRole::cold, cold_in);
     out.summary.hot_layer_m = layer_of(true, out.summary.hot_rule);
     out.summary.cold_layer_m = layer_of(false, out.summary.cold_rule);
-    const auto hot_in = side(NodeRole::hot, out.summary.hot_rule),
-               cold_in = side(NodeRole::cold, out.summary.cold_rule);
+    // The plane sets already found stand; the others are found by their rule.
+    if (hot_in.empty() || out.summary.hot_rule != LayerRule::plane) hot_in = side(NodeRole::hot, out.summary.hot_rule);
+    if (cold_in.empty() || out.summary.cold_rule != LayerRule::plane)
+      cold_in = side(NodeRole::cold, out.summary.cold_rule);
     for (std::size_t i = 0; i < ps.size(); ++i) {
       // A particle in both layers (a column one layer deep) goes to the side whose plane is nearer.
       if (hot_in[i] && cold_in[i])
@@ -196,8 +216,11 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
       else if (cold_in[i])
         out.role[i] = NodeRole::cold;
     }
-    out.summary.hot_coverage = coverage(packing, out.role, NodeRole::hot, ax);
-    out.summary.cold_coverage = coverage(packing, out.role, NodeRole::cold, ax);
+    std::vector<unsigned char> is_hot(ps.size()), is_cold(ps.size());
+    for (std::size_t i = 0; i < ps.size(); ++i)
+      is_hot[i] = out.role[i] == NodeRole::hot, is_cold[i] = out.role[i] == NodeRole::cold;
+    out.summary.hot_coverage = section.coverage(is_hot);
+    out.summary.cold_coverage = section.coverage(is_cold);
   } else {
     if (!(spec.R1_m > 0.0 && spec.R2_m > spec.R1_m))
       throw Error("boundary", "coaxial needs 0 < R1_m < R2_m, got R1_m = " + detail::format_number(spec.R1_m, "%g") +
