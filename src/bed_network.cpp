@@ -69,7 +69,7 @@ Network build_network(const Packing& packing, const std::vector<const Solid*>& s
       net.role.push_back(boundary.role[i]);
       const Particle& p = packing.particles[i];
       const Solid& s = *solids[static_cast<std::size_t>(p.material)];
-      const double volume = 4.0 / 3.0 * std::numbers::pi * p.radius_m * p.radius_m * p.radius_m;
+      const double volume = sphere_volume_m3(p.radius_m);
       net.capacity_J_per_K.push_back(s.density_kg_per_m3 * s.heat_capacity_J_per_kgK * volume);
     } else {
       ++net.pruned.particles;

@@ -17,7 +17,7 @@ BedPorosity bed_porosity(const Packing& packing, const BoundarySpec& spec, const
   constexpr double pi = std::numbers::pi;
   double spheres_m3 = 0.0, circles_m2 = 0.0;
   for (const auto& p : packing.particles) {
-    spheres_m3 += 4.0 / 3.0 * pi * p.radius_m * p.radius_m * p.radius_m;
+    spheres_m3 += sphere_volume_m3(p.radius_m);
     circles_m2 += pi * p.radius_m * p.radius_m;
   }
   const Box box = sphere_bounding_box(packing);

@@ -61,8 +61,8 @@ std::optional<std::string> implausible_overlap_forces(const Packing& packing, co
   const double median_N = f[f.size() / 2];
   double weight_N = 0.0;
   for (const Particle& p : packing.particles)
-    weight_N += solids[static_cast<std::size_t>(p.material)]->density_kg_per_m3 * 4.0 / 3.0 * std::numbers::pi *
-                p.radius_m * p.radius_m * p.radius_m * 9.80665;
+    weight_N +=
+        solids[static_cast<std::size_t>(p.material)]->density_kg_per_m3 * sphere_volume_m3(p.radius_m) * 9.80665;
   if (!(median_N > weight_N)) return std::nullopt;
   return "the median contact force from the overlaps, " + detail::format_number(median_N, "%.3g") +
          " N, exceeds the weight of the whole bed, " + detail::format_number(weight_N, "%.3g") + " N" +
@@ -121,7 +121,7 @@ struct BedVolumes {
 BedVolumes bed_volumes(const Packing& packing) {
   double spheres = 0.0, r_sum = 0.0;
   for (const auto& p : packing.particles) {
-    spheres += 4.0 / 3.0 * std::numbers::pi * std::pow(p.radius_m, 3);
+    spheres += sphere_volume_m3(p.radius_m);
     r_sum += p.radius_m;
   }
   return {sphere_bounding_box(packing).volume() - spheres, r_sum / static_cast<double>(packing.size())};

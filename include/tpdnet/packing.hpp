@@ -39,6 +39,11 @@ struct ContactForce {
   long long line = 0;  // the line of the contact file it was read from (0: not from a file)
 };
 
+// The volume of a sphere of radius r, 4/3 pi r^3.
+inline double sphere_volume_m3(double radius_m) {
+  return 4.0 / 3.0 * 3.14159265358979323846 * radius_m * radius_m * radius_m;
+}
+
 // The box enclosing the spheres (centre +- radius) of all particles, or of the listed ones.
 struct Box {
   Vec3 lo{0.0, 0.0, 0.0};
