@@ -28,6 +28,7 @@ find_package(CLI11 REQUIRED)
 find_package(SUNDIALS 6.4 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HYPRE REQUIRED)
+find_package(ZLIB REQUIRED)  # gzip-compressed dumps
 
 set(TPDNET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -118,7 +119,7 @@ target_compile_definitions(tpdnet_lib PUBLIC TPDNET_VERSION="${PROJECT_VERSION}"
                                   PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)  # C API of MPI only
 target_link_libraries(tpdnet_lib
   PUBLIC nlohmann_json::nlohmann_json
-  PRIVATE OpenMP::OpenMP_CXX HYPRE::HYPRE
+  PRIVATE OpenMP::OpenMP_CXX HYPRE::HYPRE ZLIB::ZLIB
   PRIVATE CHOLMOD::CHOLMOD Eigen3::Eigen toml11::toml11
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixsparse_shared
           SUNDIALS::sunlinsolklu_shared SUNDIALS::sunlinsolspgmr_shared)

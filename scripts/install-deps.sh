@@ -19,6 +19,7 @@ packages=(
   gnuplot-nox          # PNG plots of sweeps
   python3              # scripts/fuzz.py (the fuzzing test), tests/check_layers.py
   clang-format         # scripts/check-format.sh (clang-format 14 on Debian 12)
+  zlib1g-dev           # gzip-compressed LIGGGHTS/LAMMPS dumps
 )
 
 missing=()

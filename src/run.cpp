@@ -103,8 +103,11 @@ std::vector<const Solid*> resolve_solids(const Packing& packing, const MaterialL
     if (!materials.has_solid(name)) {
       std::string known;
       for (const auto& n : materials.solid_names()) known += (known.empty() ? "" : ", ") + n;
-      const std::string where = name == scene.material ? scene.source + ": [solid] material"
-                                                       : scene.packing.path.string() + ": material column";
+      bool typed = false;
+      for (const auto& [type, solid] : scene.packing.type_materials) typed = typed || solid == name;
+      const std::string where = typed                    ? scene.source + ": [packing] type_materials"
+                                : name == scene.material ? scene.source + ": [solid] material"
+                                                         : scene.packing.path.string() + ": material column";
       throw Error(where, "unknown solid \"" + name + "\" (known: " + known + ")");
     }
     solids.push_back(&materials.solid(name));
@@ -257,8 +260,9 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
   }
   auto packing = std::make_shared<Packing>(std::move(bed.packing));
   solids_ = resolve_solids(*packing, materials_, base);
+  setup_warnings_.insert(setup_warnings_.end(), bed.warnings.begin(), bed.warnings.end());
   for (const auto& name : packing->material_names)
-    if (name != base.material) {
+    if (name != base.material && base.packing.type_materials.empty()) {
       std::size_t n = 0;
       const int m = static_cast<int>(&name - packing->material_names.data());
       for (const auto& p : packing->particles) n += p.material == m;

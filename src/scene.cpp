@@ -2,6 +2,7 @@
 #include "tpdnet/scene.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -130,6 +131,26 @@ SolveMode solve_mode_from_string(std::string_view s) {
   throw Error("mode \"" + std::string(s) + "\"", "unknown solve mode (known: steady, transient, explicit)");
 }
 
+// type_materials = { 1 = "ss304", 2 = "glass" }: atom types (positive integers) to solid names (checked
+// against the library with the packing's other materials).
+TypeMaterials parse_type_materials(const TableView& t) {
+  const toml::value& v = t.raw("type_materials");
+  if (!v.is_table() || v.as_table().empty())
+    throw Error(t.place("type_materials"),
+                "expected a table of atom types to solids, e.g. { 1 = \"ss304\", 2 = \"glass\" }");
+  TypeMaterials out;
+  for (const auto& [key, name] : v.as_table()) {
+    long long type = 0;
+    const auto [end, ec] = std::from_chars(key.data(), key.data() + key.size(), type);
+    if (ec != std::errc() || end != key.data() + key.size() || type < 1)
+      throw Error(t.place("type_materials"), "key \"" + key + "\" is not an atom type (a positive integer)");
+    if (!name.is_string() || name.as_string().str.empty())
+      throw Error(t.place("type_materials"), "type " + key + ": expected the name of a solid");
+    out[type] = name.as_string().str;
+  }
+  return out;
+}
+
 void parse_packing(const TableView& t, const std::filesystem::path& base_dir, PackingOptions& p) {
   t.reject_unknown_keys({"source",
                          "lattice",
@@ -144,6 +165,7 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
                          "pair_id_columns",
                          "pair_force_columns",
                          "timestep",
+                         "type_materials",
                          "dem_youngs_modulus_Pa",
                          "dem_poisson_ratio",
                          "generator",
@@ -165,7 +187,8 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
   }
 
   if (p.source == PackingSource::lattice) {
-    for (const char* key : {"path", "contacts", "format", "timestep", "dem_youngs_modulus_Pa", "dem_poisson_ratio"})
+    for (const char* key :
+         {"path", "contacts", "format", "timestep", "type_materials", "dem_youngs_modulus_Pa", "dem_poisson_ratio"})
       if (t.has(key)) throw Error(t.place(key), "only for source = \"file\"");
     const auto kind = enum_key(t, "lattice", lattice_kind_from_string);
     if (!kind) throw Error(t.place("lattice"), "missing required key (sc, bcc, fcc or hex2d)");
@@ -194,7 +217,7 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
     p.format = enum_key(t, "format", packing_format_from_string).value_or(PackingFormat::csv);
     p.path = base_dir / t.required_string("path");
     if (auto c = t.string("contacts")) p.contacts_path = base_dir / *c;
-    for (const char* key : {"pair_id_columns", "pair_force_columns", "timestep"})
+    for (const char* key : {"pair_id_columns", "pair_force_columns", "timestep", "type_materials"})
       if (p.format != PackingFormat::liggghts && t.has(key))
         throw Error(t.place(key), "only for format = \"liggghts\"");
     p.timestep = t.integer("timestep", 0, std::numeric_limits<long long>::max());
@@ -210,15 +233,22 @@ void parse_packing(const TableView& t, const std::filesystem::path& base_dir, Pa
                                       (p.contacts_path ? "contacts" : "contact_force_N") + ")");
     if (p.dem_poisson_ratio && !p.dem_youngs_modulus_Pa)
       throw Error(t.place("dem_poisson_ratio"), "goes with dem_youngs_modulus_Pa");
-    if (auto ids = t.integer_array("pair_id_columns")) {
-      if (ids->size() != 2) throw Error(t.place("pair_id_columns"), "expected two column numbers (1-based)");
-      p.pair_columns.id1 = static_cast<int>((*ids)[0]), p.pair_columns.id2 = static_cast<int>((*ids)[1]);
+    if (t.has("pair_id_columns") || t.has("pair_force_columns")) {
+      // Given columns replace the layout told by the column count; one of the two keys keeps the
+      // default (pos id force) of the other.
+      PairDumpColumns c;
+      if (auto ids = t.integer_array("pair_id_columns")) {
+        if (ids->size() != 2) throw Error(t.place("pair_id_columns"), "expected two column numbers (1-based)");
+        c.id1 = static_cast<int>((*ids)[0]), c.id2 = static_cast<int>((*ids)[1]);
+      }
+      if (auto f = t.integer_array("pair_force_columns")) {
+        if (f->size() != 1 && f->size() != 3)
+          throw Error(t.place("pair_force_columns"), "expected one column (normal force) or three (force vector)");
+        c.force.assign(f->begin(), f->end());
+      }
+      p.pair_columns = c;
     }
-    if (auto f = t.integer_array("pair_force_columns")) {
-      if (f->size() != 1 && f->size() != 3)
-        throw Error(t.place("pair_force_columns"), "expected one column (normal force) or three (force vector)");
-      p.pair_columns.force.assign(f->begin(), f->end());
-    }
+    if (t.has("type_materials")) p.type_materials = parse_type_materials(t);
   } else {
     if (t.has("contact_force_N"))
       throw Error(t.place("contact_force_N"), "a DEM packing computes its contact forces; drop this key");

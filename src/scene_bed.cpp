@@ -146,9 +146,17 @@ SceneBed make_scene_bed(const Scene& scene, const MaterialLibrary& materials, co
     case PackingSource::file:
       if (p.format == PackingFormat::liggghts) {
         if (p.embedded) throw Error(scene.source, "embedded packings are CSV files");
-        LammpsAtoms atoms = read_lammps_atom_dump(p.path, scene.material, p.timestep);
-        if (p.contacts_path) out.contact_forces = read_lammps_pair_dump(*p.contacts_path, atoms, p.pair_columns);
-        out.dump = DumpRecord{p.path, p.contacts_path, atoms.timestep, atoms.snapshots};
+        LammpsAtoms atoms = read_lammps_atom_dump(p.path, scene.material, p.timestep, p.type_materials);
+        out.dump = DumpRecord{p.path, p.contacts_path, atoms.timestep, atoms.snapshots, {}, atoms.type_counts};
+        if (p.contacts_path) {
+          PairDump pairs = read_lammps_pair_dump(*p.contacts_path, atoms, p.pair_columns);
+          out.contact_forces = std::move(pairs.forces);
+          out.dump->pair_layout = pairs.layout;
+        }
+        if (p.type_materials.empty() && atoms.type_counts.size() > 1)
+          out.warnings.push_back(p.path.string() + ": the atoms are of " + std::to_string(atoms.type_counts.size()) +
+                                 " types, all read as [solid] material = \"" + scene.material +
+                                 "\": give each type its solid with [packing] type_materials = { 1 = \"...\", ... }");
         out.packing = std::move(atoms.packing);
       } else if (p.embedded) {
         out.packing = read_packing_csv_text(embedded_text(p.path), p.path.string(), scene.material);

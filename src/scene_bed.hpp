@@ -18,6 +18,7 @@ struct SceneBed {
   std::optional<std::vector<ContactForce>> contact_forces;
   std::optional<dem::DemSummary> dem;  // when the bed was settled for this run
   std::optional<DumpRecord> dump;      // when the bed was read from LIGGGHTS/LAMMPS dumps
+  std::vector<std::string> warnings;   // about the input (e.g. atom types read as one material)
 };
 
 // Builds (lattice, DEM) or reads (CSV, dump; embedded files for the embedded default scene) the bed.

@@ -1,6 +1,13 @@
 // LIGGGHTS/LAMMPS text dumps: atoms and pair forces from small files written here; malformed dumps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/input/lammps_dump.hpp"
@@ -60,7 +67,9 @@ TEST(LammpsDump, ReadsTheLastSnapshotAndPairForces) {
   EXPECT_DOUBLE_EQ(atoms.packing.particles[0].position_m[0], 0.004);
   EXPECT_DOUBLE_EQ(atoms.packing.particles[2].radius_m, 0.002);
 
-  const auto forces = read_lammps_pair_dump(dir.write("pairs.dump", pairs_dump), atoms, PairDumpColumns{});
+  const PairDump pairs = read_lammps_pair_dump(dir.write("pairs.dump", pairs_dump), atoms);
+  EXPECT_EQ(pairs.layout, "compute pair/gran/local pos id force");  // told by its 12 columns
+  const auto& forces = pairs.forces;
   ASSERT_EQ(forces.size(), 2u);
   // ids 10 (index 1) and 30 (index 0): the normal force is the force projected on the line of centres (x).
   EXPECT_EQ(forces[0].i, 0);
@@ -72,8 +81,9 @@ TEST(LammpsDump, ReadsTheLastSnapshotAndPairForces) {
   EXPECT_DOUBLE_EQ(forces[1].force_N, 4.0);
 
   PairDumpColumns one{7, 8, {11}};  // a single normal-force column
-  const auto fy = read_lammps_pair_dump(dir.path() / "pairs.dump", atoms, one);
-  EXPECT_DOUBLE_EQ(fy[0].force_N, 0.3);
+  const PairDump fy = read_lammps_pair_dump(dir.path() / "pairs.dump", atoms, one);
+  EXPECT_EQ(fy.layout, "given columns");
+  EXPECT_DOUBLE_EQ(fy.forces[0].force_N, 0.3);
 }
 
 TEST(LammpsDump, MalformedDumpsNameTheLineAndWhatWasExpected) {
@@ -108,7 +118,7 @@ TEST(LammpsDump, MalformedDumpsNameTheLineAndWhatWasExpected) {
   std::string bad = pairs_dump;
   bad.replace(bad.find(" 10 30 "), 7, " 10 99 ");
   try {
-    read_lammps_pair_dump(dir.write("p.dump", bad), atoms, PairDumpColumns{});
+    read_lammps_pair_dump(dir.write("p.dump", bad), atoms);
     ADD_FAILURE() << "unknown id accepted";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("p.dump:10: atom id 99 is not in the atom dump"), std::string::npos)
@@ -146,7 +156,7 @@ TEST(LammpsDump, AtomAndPairSnapshotsMustBeOfTheSameTimestep) {
   const LammpsAtoms last = read_lammps_atom_dump(atoms_path, "ss304");
   EXPECT_EQ(last.snapshots, 2u);
   try {
-    read_lammps_pair_dump(dir.write("late.dump", later), last, PairDumpColumns{});
+    read_lammps_pair_dump(dir.write("late.dump", later), last);
     ADD_FAILURE() << "a pair dump of another timestep was accepted";
   } catch (const Error& e) {
     const std::string m = e.what();
@@ -166,7 +176,7 @@ TEST(LammpsDump, AtomAndPairSnapshotsMustBeOfTheSameTimestep) {
         << e.what();
   }
   // The forces remember their dump line.
-  const auto forces = read_lammps_pair_dump(dir.write("pairs.dump", pairs_dump), last, PairDumpColumns{});
+  const auto forces = read_lammps_pair_dump(dir.write("pairs.dump", pairs_dump), last).forces;
   EXPECT_EQ(forces[0].line, 10);
 }
 
@@ -176,7 +186,7 @@ TEST(LammpsDump, IdsInExponentFormAreRefusedWithTheFormatHint) {
   std::string g = pairs_dump;
   g.replace(g.find(" 10 30 "), 7, " 1e+01 30 ");  // dump local's default %g
   try {
-    read_lammps_pair_dump(dir.write("g.dump", g), atoms, PairDumpColumns{});
+    read_lammps_pair_dump(dir.write("g.dump", g), atoms);
     ADD_FAILURE() << "an id in exponent form was accepted";
   } catch (const Error& e) {
     const std::string m = e.what();
@@ -277,7 +287,7 @@ TEST(LammpsDump, PeriodicBoxesUseTheMinimumImage) {
       "0.012\n0 0.012\nITEM: ENTRIES a b c d e f g h i j k l\n0 0 0 0 0 0 1 6 1 2.0 0 0\n";
   dir.write("lattice.dump", lattice_dump("pp pp ff"));
   const LammpsAtoms atoms = read_lammps_atom_dump(dir.path() / "lattice.dump", "glass");
-  const auto forces = read_lammps_pair_dump(dir.write("pair.dump", pair), atoms, PairDumpColumns{});
+  const auto forces = read_lammps_pair_dump(dir.write("pair.dump", pair), atoms).forces;
   ASSERT_EQ(forces.size(), 1u);
   EXPECT_DOUBLE_EQ(forces[0].force_N, 2.0);  // along the line of centres by the minimum image (x)
   const std::string scene = test::scene_text("periodic_lattice_dump") + "contacts = \"pair.dump\"\n";
@@ -293,4 +303,181 @@ TEST(LammpsDump, PeriodicBoxesUseTheMinimumImage) {
   // A slab along a periodic axis has no ends.
   dir.write("lattice.dump", lattice_dump("ff ff pp"));
   EXPECT_THROW(test::run_text(test::scene_text("periodic_lattice_dump"), dir.path()), Error);
+}
+
+// Real LIGGGHTS 3.8 dumps (tests/data/liggghts/small.in: 59 spheres of two types, poured and settled).
+namespace {
+
+std::filesystem::path liggghts_data(const std::string& name) {
+  return std::filesystem::path(TPDNET_SOURCE_DIR) / "tests" / "data" / "liggghts" / name;
+}
+
+std::string what_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(LammpsDump, RealLiggghtsDumpsInBothPairLayouts) {
+  const LammpsAtoms atoms = read_lammps_atom_dump(liggghts_data("atoms.dump"), "ss304");
+  EXPECT_EQ(atoms.snapshots, 2u);
+  EXPECT_EQ(atoms.timestep, 81000);
+  ASSERT_EQ(atoms.packing.size(), 59u);
+  ASSERT_EQ(atoms.type_counts.size(), 2u);
+  EXPECT_EQ(atoms.type_counts.at(1) + atoms.type_counts.at(2), 59u);
+  // The same compute dumped as pos id force (12 columns) and without keywords (25): each layout told by
+  // its width, the same pairs and forces.
+  const PairDump twelve = read_lammps_pair_dump(liggghts_data("pairs.dump"), atoms);
+  const PairDump all = read_lammps_pair_dump(liggghts_data("pairs25.dump"), atoms);
+  EXPECT_EQ(twelve.layout, known_pair_dump_layouts()[0].name);
+  EXPECT_EQ(all.layout, known_pair_dump_layouts()[1].name);
+  ASSERT_GT(twelve.forces.size(), 50u);
+  ASSERT_EQ(twelve.forces.size(), all.forces.size());
+  for (std::size_t k = 0; k < twelve.forces.size(); ++k) {
+    EXPECT_EQ(twelve.forces[k].i, all.forces[k].i);
+    EXPECT_EQ(twelve.forces[k].j, all.forces[k].j);
+    EXPECT_DOUBLE_EQ(twelve.forces[k].force_N, all.forces[k].force_N);
+    EXPECT_GT(twelve.forces[k].force_N, 0.0);
+  }
+  // A width no known layout has: the error lists the ones tpdnet knows.
+  test::TempDir dir;
+  std::ifstream in(liggghts_data("pairs.dump"));
+  std::string text((std::istreambuf_iterator<char>(in)), {}), cut;
+  for (std::istringstream lines(text); std::getline(lines, text);) {
+    if (text.rfind("ITEM: ENTRIES", 0) == 0)
+      text += " extra";
+    else if (std::isdigit(static_cast<unsigned char>(text[0])) && text.find(' ') != std::string::npos &&
+             text.find('.') != std::string::npos)
+      text += " 0";
+    cut += text + "\n";
+  }
+  const std::string message = what_of([&] { read_lammps_pair_dump(dir.write("p13.dump", cut), atoms); });
+  for (const char* part :
+       {"13 columns", "pair_id_columns", "12 columns: compute pair/gran/local pos id force", "25 columns"})
+    EXPECT_NE(message.find(part), std::string::npos) << message;
+}
+
+TEST(LammpsDump, GzipDumpsReadAsTheirTextAndOtherKindsAreRefusedByName) {
+  const LammpsAtoms plain = read_lammps_atom_dump(liggghts_data("atoms.dump"), "ss304");
+  const LammpsAtoms gz = read_lammps_atom_dump(liggghts_data("atoms.dump.gz"), "ss304");
+  ASSERT_EQ(gz.packing.size(), plain.packing.size());
+  EXPECT_EQ(gz.ids, plain.ids);
+  EXPECT_EQ(gz.snapshots, 2u);
+  for (std::size_t k = 0; k < plain.packing.size(); ++k)
+    EXPECT_EQ(gz.packing.particles[k].position_m, plain.packing.particles[k].position_m);
+  // A gzip file cut short names the file.
+  test::TempDir dir;
+  std::ifstream in(liggghts_data("atoms.dump.gz"), std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const auto cut = dir.write("cut.dump.gz", bytes.substr(0, bytes.size() / 2));
+  const std::string truncated = what_of([&] { read_lammps_atom_dump(cut, "ss304"); });
+  EXPECT_NE(truncated.find("cut.dump.gz:"), std::string::npos) << truncated;
+  EXPECT_NE(truncated.find("corrupt or cut short"), std::string::npos) << truncated;
+  // LIGGGHTS' binary and VTK dumps of the same atoms: refused by name, with the dump to write instead.
+  const std::string binary = what_of([] { read_lammps_atom_dump(liggghts_data("atoms.bin"), "ss304"); });
+  EXPECT_NE(binary.find("is a binary file"), std::string::npos) << binary;
+  EXPECT_NE(binary.find("dump custom"), std::string::npos) << binary;
+  const std::string vtk = what_of([] { read_lammps_atom_dump(liggghts_data("atoms.vtk"), "ss304"); });
+  EXPECT_NE(vtk.find("is a VTK file"), std::string::npos) << vtk;
+  EXPECT_NE(vtk.find("dump custom"), std::string::npos) << vtk;
+}
+
+TEST(LammpsDump, RealDumpsOfAnotherStepAreRefusedNamingBoth) {
+  // The atom dump holds steps 80000 and 81000, the pair dump 81000 only.
+  const LammpsAtoms earlier = read_lammps_atom_dump(liggghts_data("atoms.dump"), "ss304", 80000);
+  EXPECT_EQ(earlier.timestep, 80000);
+  const std::string message = what_of([&] { read_lammps_pair_dump(liggghts_data("pairs.dump"), earlier); });
+  for (const char* part : {"pairs.dump", "timesteps 81000", "atoms.dump", "timestep 80000"})
+    EXPECT_NE(message.find(part), std::string::npos) << message;
+}
+
+TEST(LammpsDump, AtomTypesPickTheirMaterials) {
+  const TypeMaterials types{{1, "ss304"}, {2, "glass"}};
+  const LammpsAtoms typed = read_lammps_atom_dump(liggghts_data("atoms.dump"), "ss304", std::nullopt, types);
+  // Each particle's material is that of its type column (read here independently from the text).
+  std::ifstream in(liggghts_data("atoms.dump"));
+  std::map<long long, long long> type_of_id;
+  std::string line;
+  int snapshot = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("ITEM: TIMESTEP", 0) == 0) ++snapshot;
+    long long id = 0, type = 0;
+    if (snapshot == 2 && std::sscanf(line.c_str(), "%lld %lld", &id, &type) == 2 &&
+        line.find(' ') != std::string::npos && line.rfind("ITEM", 0) != 0 &&
+        std::count(line.begin(), line.end(), ' ') >= 5)
+      type_of_id[id] = type;
+  }
+  ASSERT_EQ(type_of_id.size(), 59u);
+  for (std::size_t k = 0; k < typed.packing.size(); ++k)
+    EXPECT_EQ(typed.packing.material_of(k), types.at(type_of_id.at(typed.ids[k])));
+  // A type without a material, and type materials without a type column.
+  const std::string unmapped = what_of([] {
+    read_lammps_atom_dump(liggghts_data("atoms.dump"), "ss304", std::nullopt, {{1, "ss304"}});
+  });
+  EXPECT_NE(unmapped.find("atoms.dump:"), std::string::npos) << unmapped;
+  EXPECT_NE(unmapped.find("is of type 2, which has no material"), std::string::npos) << unmapped;
+  test::TempDir dir;
+  std::string without_types = atoms_dump;
+  for (std::size_t at; (at = without_types.find("id type x")) != std::string::npos;)
+    without_types.replace(at, 9, "id x");
+  for (const char* row : {"\n1 1 ", "\n2 1 ", "\n30 1 ", "\n10 1 ", "\n20 1 "}) {
+    const std::string r = row;
+    without_types.replace(without_types.find(r), r.size(), r.substr(0, r.size() - 2));
+  }
+  const auto untyped = dir.write("untyped.dump", without_types);
+  ASSERT_EQ(read_lammps_atom_dump(untyped, "ss304").packing.size(), 3u);
+  const std::string no_column = what_of([&] { read_lammps_atom_dump(untyped, "ss304", std::nullopt, types); });
+  EXPECT_NE(no_column.find("has no type column"), std::string::npos) << no_column;
+}
+
+TEST(LammpsDump, TypedBedRunsAsTheSameBedWithAMaterialColumn) {
+  // The two-type LIGGGHTS bed through [packing] type_materials against the same positions written as a
+  // CSV with a material column (the other reader): the same k_eff; forces from the overlaps at the DEM's
+  // modulus in both.
+  test::TempDir dir;
+  const TypeMaterials types{{1, "ss304"}, {2, "glass"}};
+  const LammpsAtoms typed = read_lammps_atom_dump(liggghts_data("atoms.dump"), "ss304", std::nullopt, types);
+  std::string csv = "x_m,y_m,z_m,radius_m,material\n";
+  for (std::size_t k = 0; k < typed.packing.size(); ++k) {
+    const auto& p = typed.packing.particles[k];
+    csv += test::num(p.position_m[0]) + "," + test::num(p.position_m[1]) + "," + test::num(p.position_m[2]) + "," +
+           test::num(p.radius_m) + "," + typed.packing.material_of(k) + "\n";
+  }
+  dir.write("bed.csv", csv);
+  const std::string tail =
+      "dem_youngs_modulus_Pa = 5e7\n[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
+  const std::string dump_scene = "[packing]\nsource = \"file\"\nformat = \"liggghts\"\npath = \"" +
+                                 liggghts_data("atoms.dump").string() +
+                                 "\"\ntype_materials = { 1 = \"ss304\", 2 = \"glass\" }\n" + tail;
+  const RunResult from_types = test::run_text(dump_scene, dir.path());
+  const RunResult from_csv = test::run_text("[packing]\nsource = \"file\"\npath = \"bed.csv\"\n" + tail, dir.path());
+  EXPECT_NEAR(from_types.keff.k_eff_W_per_mK / from_csv.keff.k_eff_W_per_mK, 1.0, 1e-12);
+  // No warning about materials: the scene named them.
+  for (const auto& w : from_types.warnings) EXPECT_EQ(w.find("material"), std::string::npos) << w;
+  // All steel, all glass: the mixed bed lies between, and two types read as one material warn.
+  std::string steel = dump_scene;
+  steel.replace(steel.find("type_materials"),
+                steel.find('\n', steel.find("type_materials")) - steel.find("type_materials"), "timestep = 81000");
+  const RunResult all_steel = test::run_text(steel, dir.path());
+  std::string glass = dump_scene;
+  glass.replace(glass.find("2 = \"glass\""), 11, "2 = \"ss304\"");
+  glass.replace(glass.find("1 = \"ss304\""), 11, "1 = \"glass\"");
+  glass.replace(glass.find("2 = \"ss304\""), 11, "2 = \"glass\"");
+  const RunResult all_glass = test::run_text(glass, dir.path());
+  EXPECT_LT(from_types.keff.k_eff_W_per_mK, all_steel.keff.k_eff_W_per_mK);
+  EXPECT_GT(from_types.keff.k_eff_W_per_mK, all_glass.keff.k_eff_W_per_mK);
+  bool warned = false;
+  for (const auto& w : all_steel.warnings) warned = warned || w.find("atoms are of 2 types") != std::string::npos;
+  EXPECT_TRUE(warned);
+  // A type mapped to an unknown solid names the scene key.
+  std::string unknown = dump_scene;
+  unknown.replace(unknown.find("\"glass\""), 7, "\"basalt\"");
+  const std::string message = what_of([&] { test::run_text(unknown, dir.path()); });
+  EXPECT_NE(message.find("[packing] type_materials"), std::string::npos) << message;
+  EXPECT_NE(message.find("unknown solid \"basalt\""), std::string::npos) << message;
 }

@@ -34,8 +34,10 @@ struct PackingOptions {
   PackingFormat format = PackingFormat::csv;
   std::filesystem::path path;
   std::optional<std::filesystem::path> contacts_path;  // csv: i,j,force_N; liggghts: a pair dump
-  PairDumpColumns pair_columns;                        // liggghts pair dump layout
+  std::optional<PairDumpColumns> pair_columns;         // liggghts pair dump layout (default: by column count)
   std::optional<long long> timestep;                   // liggghts: the snapshot to read (default: the last)
+  TypeMaterials type_materials;                        // liggghts: the solid of each atom type (default: all
+                                                       //   of [solid] material)
   bool embedded = false;  // paths name files compiled into the library (the embedded default scene)
   // dem: the generator and its settling numerics ([dem] table)
   dem::BedSpec bed;

@@ -1,10 +1,12 @@
-// LIGGGHTS/LAMMPS text dump readers (the format of LAMMPS' dump custom and dump local, text mode).
+// LIGGGHTS/LAMMPS text dump readers (the format of LAMMPS' dump custom and dump local, text mode, plain or
+// gzip-compressed).
 #include "tpdnet/input/lammps_dump.hpp"
+
+#include <zlib.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -16,14 +18,37 @@ namespace tpdnet {
 
 namespace {
 
+// The lines of a text dump, plain or gzip-compressed (zlib reads both; LAMMPS writes .gz dumps through
+// gzip). A file that is not a text dump but another kind LAMMPS or LIGGGHTS writes (binary, VTK) is
+// refused by name with what to write instead.
 class DumpLines {
  public:
-  explicit DumpLines(const std::filesystem::path& path)
-      : name_(path.string()), in_((detail::require_input_file(path, "dump file"), path)) {
-    if (!in_) throw Error(name_, "cannot open file for reading");
+  explicit DumpLines(const std::filesystem::path& path) : name_(path.string()) {
+    detail::require_input_file(path, "dump file");
+    file_ = gzopen(name_.c_str(), "rb");
+    if (!file_) throw Error(name_, "cannot open file for reading");
+    gzbuffer(file_, 1 << 17);
+    refuse_other_kinds();
   }
+  ~DumpLines() { gzclose(file_); }
+  DumpLines(const DumpLines&) = delete;
+  DumpLines& operator=(const DumpLines&) = delete;
+
   bool next(std::string& line) {
-    if (!std::getline(in_, line)) return false;
+    line.clear();
+    char buffer[4096];
+    while (true) {
+      if (!gzgets(file_, buffer, sizeof buffer)) {
+        check_stream();
+        if (line.empty()) return false;
+        break;
+      }
+      line += buffer;
+      if (!line.empty() && line.back() == '\n') {
+        line.pop_back();
+        break;
+      }
+    }
     ++number_;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     return true;
@@ -37,8 +62,35 @@ class DumpLines {
   long long line() const { return number_; }
 
  private:
+  void check_stream() const {
+    int code = Z_OK;
+    const char* message = gzerror(file_, &code);
+    if (code != Z_OK && code != Z_STREAM_END)
+      throw Error(name_ + ":" + std::to_string(number_ + 1),
+                  std::string("the compressed file is corrupt or cut short (zlib: ") + message + ")");
+  }
+  // Looks at the first bytes (decompressed) and rewinds.
+  void refuse_other_kinds() {
+    char head[512];
+    const int n = gzread(file_, head, sizeof head);
+    if (n < 0) check_stream();
+    const std::string start(head, static_cast<std::size_t>(std::max(n, 0)));
+    static const std::string write_text =
+        ": tpdnet reads text dumps, write `dump custom N atoms.dump id type x y z radius` (and `dump local` for "
+        "the pairs)";
+    if (start.rfind("# vtk DataFile", 0) == 0 || start.rfind("<?xml", 0) == 0 || start.rfind("<VTKFile", 0) == 0)
+      throw Error(name_, "is a VTK file (dump custom/vtk or dump vtk), not a text dump" + write_text);
+    const bool binary = std::any_of(start.begin(), start.end(), [](char c) {
+      const auto u = static_cast<unsigned char>(c);
+      return u == 0 || (u < 32 && c != '\n' && c != '\r' && c != '\t');
+    });
+    if (binary)
+      throw Error(name_, "is a binary file (a LAMMPS binary dump, dump ... *.bin?), not a text dump" + write_text);
+    if (gzrewind(file_) != 0) check_stream();
+  }
+
   std::string name_;
-  std::ifstream in_;
+  gzFile file_ = nullptr;
   long long number_ = 0;
 };
 
@@ -185,8 +237,17 @@ Snapshot read_snapshot(const std::filesystem::path& path, const std::string& cou
 
 }  // namespace
 
+const std::vector<PairDumpLayout>& known_pair_dump_layouts() {
+  static const std::vector<PairDumpLayout> layouts{
+      {"compute pair/gran/local pos id force", 12, {7, 8, {10, 11, 12}}},
+      {"compute pair/gran/local without keywords (pos vel id force torque history contactArea)",
+       25,
+       {13, 14, {16, 17, 18}}}};
+  return layouts;
+}
+
 LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::string& material,
-                                  std::optional<long long> timestep) {
+                                  std::optional<long long> timestep, const TypeMaterials& types) {
   std::vector<long long> timesteps;
   const Snapshot s = read_snapshot(path, "NUMBER OF ATOMS", "ATOMS", timestep, timesteps);
   auto column = [&](const std::string& name) {
@@ -204,12 +265,15 @@ LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::
     throw Error(where, "needs the columns x y z");
   }
   if (cr < 0 && cd < 0) throw Error(where, "needs a radius (or diameter) column");
+  const int ctype = column("type");
+  if (!types.empty() && ctype < 0)
+    throw Error(where, "has no type column for the type materials (dump custom ... id type x y z radius)");
   LammpsAtoms out;
   out.packing.box = s.box;
   out.timestep = s.timestep;
   out.snapshots = timesteps.size();
   out.path = path;
-  out.packing.material_names.push_back(material);
+  out.packing.material_names.push_back(types.empty() ? material : types.begin()->second);
   std::set<long long> seen;
   for (std::size_t k = 0; k < s.rows.size(); ++k) {
     const auto& f = s.rows[k];
@@ -220,6 +284,20 @@ LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::
     if (!(p.radius_m > 0.0)) throw Error(at, "radius must be positive");
     const long long id = to_id(f[cid], at, "id");
     if (!seen.insert(id).second) throw Error(at, "duplicate atom id " + std::to_string(id));
+    if (ctype >= 0) {
+      const long long type = to_integer(f[ctype], at, "type");
+      ++out.type_counts[type];
+      if (!types.empty()) {
+        const auto it = types.find(type);
+        if (it == types.end()) {
+          std::string mapped;
+          for (const auto& [t, name] : types) mapped += (mapped.empty() ? "" : ", ") + std::to_string(t);
+          throw Error(at, "atom " + std::to_string(id) + " is of type " + std::to_string(type) +
+                              ", which has no material (type materials are given for types " + mapped + ")");
+        }
+        p.material = out.packing.material_index(it->second);
+      }
+    }
     out.ids.push_back(id);
     out.packing.particles.push_back(p);
   }
@@ -227,8 +305,46 @@ LammpsAtoms read_lammps_atom_dump(const std::filesystem::path& path, const std::
   return out;
 }
 
-std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& path, const LammpsAtoms& atoms,
-                                                const PairDumpColumns& columns) {
+namespace {
+
+// The columns of a pair dump whose scene gives none: the known layout of its width, checked on the first
+// row (integer ids, a periodic flag of 0 or 1).
+PairDumpLayout layout_by_width(const Snapshot& s, const std::filesystem::path& path) {
+  const std::size_t width = s.columns.size();
+  std::string known;
+  for (const auto& l : known_pair_dump_layouts()) {
+    known += "\n  " + std::to_string(l.width) + " columns: " + l.name;
+    if (l.width != width) continue;
+    if (!s.rows.empty()) {
+      const auto& f = s.rows.front();
+      const std::string at = path.string() + ":" + std::to_string(s.row_lines.front());
+      auto integral = [&](int column) {
+        double x = 0.0;
+        const std::string& w = f[static_cast<std::size_t>(column - 1)];
+        const auto [p, ec] = std::from_chars(w.data(), w.data() + w.size(), x);
+        return ec == std::errc() && p == w.data() + w.size() && x == std::floor(x);
+      };
+      const int flag = l.columns.id2 + 1;
+      const std::string& flag_word = f[static_cast<std::size_t>(flag - 1)];
+      if (!integral(l.columns.id1) || !integral(l.columns.id2) || (flag_word != "0" && flag_word != "1"))
+        throw Error(at, "the entries have " + std::to_string(width) + " columns, the width of " + l.name +
+                            ", but columns " + std::to_string(l.columns.id1) + "-" + std::to_string(flag) +
+                            " do not hold two atom ids and a periodic flag: give [packing] pair_id_columns and "
+                            "pair_force_columns");
+    }
+    return l;
+  }
+  throw Error(path.string() + ": ITEM: ENTRIES",
+              "the entries have " + std::to_string(width) +
+                  " columns, a layout tpdnet does not know: give [packing] pair_id_columns and pair_force_columns "
+                  "(1-based), or dump one of the layouts it knows:" +
+                  known);
+}
+
+}  // namespace
+
+PairDump read_lammps_pair_dump(const std::filesystem::path& path, const LammpsAtoms& atoms,
+                               const std::optional<PairDumpColumns>& given) {
   std::vector<long long> timesteps;
   Snapshot s;
   try {
@@ -239,6 +355,16 @@ std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& pat
                                    atoms.path.string() + " timestep " + std::to_string(atoms.timestep) +
                                    ": the forces must be those of the positions (dump both at the same step, or pick "
                                    "one the two share with [packing] timestep)");
+  }
+  PairDump out;
+  PairDumpColumns columns;
+  if (given) {
+    columns = *given;
+    out.layout = "given columns";
+  } else {
+    const PairDumpLayout layout = layout_by_width(s, path);
+    columns = layout.columns;
+    out.layout = layout.name;
   }
   const int width = static_cast<int>(s.columns.size());
   const std::string where = path.string() + ": ITEM: ENTRIES";
@@ -252,7 +378,7 @@ std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& pat
                              " columns)");
   std::unordered_map<long long, int> index;
   for (std::size_t i = 0; i < atoms.ids.size(); ++i) index[atoms.ids[i]] = static_cast<int>(i);
-  std::vector<ContactForce> out;
+  std::vector<ContactForce>& forces = out.forces;
   std::set<std::pair<int, int>> seen;
   for (std::size_t k = 0; k < s.rows.size(); ++k) {
     const auto& f = s.rows[k];
@@ -279,9 +405,9 @@ std::vector<ContactForce> read_lammps_pair_dump(const std::filesystem::path& pat
       fn = std::abs(proj);
     }
     if (!seen.insert({i, j}).second) continue;
-    out.push_back({i, j, fn, s.row_lines[k]});
+    forces.push_back({i, j, fn, s.row_lines[k]});
   }
-  std::sort(out.begin(), out.end(),
+  std::sort(forces.begin(), forces.end(),
             [](const ContactForce& x, const ContactForce& y) { return std::pair(x.i, x.j) < std::pair(y.i, y.j); });
   return out;
 }

@@ -117,9 +117,16 @@ nlohmann::json scene_to_json(const Scene& s) {
     if (s.packing.contacts_path) p["contacts"] = s.packing.contacts_path->string();
     if (s.packing.embedded) p["embedded"] = true;
     if (s.packing.format == PackingFormat::liggghts) {
-      p["pair_id_columns"] = {s.packing.pair_columns.id1, s.packing.pair_columns.id2};
-      p["pair_force_columns"] = s.packing.pair_columns.force;
+      if (s.packing.pair_columns) {
+        p["pair_id_columns"] = {s.packing.pair_columns->id1, s.packing.pair_columns->id2};
+        p["pair_force_columns"] = s.packing.pair_columns->force;
+      }
       if (s.packing.timestep) p["timestep"] = *s.packing.timestep;
+      if (!s.packing.type_materials.empty()) {
+        nlohmann::json types = nlohmann::json::object();
+        for (const auto& [type, name] : s.packing.type_materials) types[std::to_string(type)] = name;
+        p["type_materials"] = types;
+      }
     }
   } else {
     const dem::BedSpec& b = s.packing.bed;
@@ -245,7 +252,15 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
     j["dump"] = {{"atom_dump", r.dump->atom_dump.string()},
                  {"timestep", r.dump->timestep},
                  {"atom_snapshots", r.dump->atom_snapshots}};
-    if (r.dump->pair_dump) j["dump"]["pair_dump"] = r.dump->pair_dump->string();
+    if (r.dump->pair_dump) {
+      j["dump"]["pair_dump"] = r.dump->pair_dump->string();
+      j["dump"]["pair_layout"] = r.dump->pair_layout;
+    }
+    if (!r.dump->type_counts.empty()) {
+      nlohmann::json types = nlohmann::json::object();
+      for (const auto& [type, n] : r.dump->type_counts) types[std::to_string(type)] = n;
+      j["dump"]["atoms_per_type"] = types;
+    }
   }
   if (r.transient) {
     const TransientReport& t = *r.transient;
