@@ -20,6 +20,7 @@ packages=(
   python3              # scripts/fuzz.py (the fuzzing test), tests/check_layers.py
   clang-format         # scripts/check-format.sh (clang-format 14 on Debian 12)
   zlib1g-dev           # gzip-compressed LIGGGHTS/LAMMPS dumps
+  liggghts             # tests: a real LIGGGHTS pour read back (tests/test_liggghts.cpp)
 )
 
 missing=()

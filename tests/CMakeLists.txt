@@ -22,6 +22,7 @@ set(TPDNET_TESTS
   test_dem
   test_amg
   test_lammps_dump
+  test_liggghts
   test_figures
   test_cli
   test_robustness
@@ -52,6 +53,13 @@ endforeach()
 add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
 add_dependencies(test_robustness tpdnet)
+# test_liggghts runs a real LIGGGHTS pour (Debian's liggghts; scripts/install-deps.sh installs it).
+find_program(TPDNET_LIGGGHTS_EXECUTABLE liggghts)
+if(NOT TPDNET_LIGGGHTS_EXECUTABLE)
+  message(WARNING "liggghts not found: test_liggghts skips its LIGGGHTS runs (scripts/install-deps.sh installs it)")
+  set(TPDNET_LIGGGHTS_EXECUTABLE "")
+endif()
+target_compile_definitions(test_liggghts PRIVATE TPDNET_LIGGGHTS="${TPDNET_LIGGGHTS_EXECUTABLE}")
 
 # A short seeded fuzzing run of the CLI (scripts/fuzz.py; about 200 mutated scenes, packings and dumps):
 # fails on a signal, an internal error, a time-out, a leftover file or a non-finite number.
