@@ -111,6 +111,7 @@ add_library(tpdnet_lib
   src/output/plot.cpp
   src/output/sweep_output.cpp
   src/output/transient_output.cpp
+  src/output/vtk_output.cpp
   "${TPDNET_EMBEDDED_CPP}")
 target_include_directories(tpdnet_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
                                       PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")

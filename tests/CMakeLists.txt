@@ -18,6 +18,7 @@ set(TPDNET_TESTS
   test_transient
   test_integrators
   test_transient_io
+  test_vtk_output
   test_scene
   test_dem
   test_amg
@@ -53,6 +54,7 @@ endforeach()
 add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
 add_dependencies(test_robustness tpdnet)
+add_dependencies(test_vtk_output tpdnet)
 # test_liggghts runs a real LIGGGHTS pour (Debian's liggghts; scripts/install-deps.sh installs it).
 find_program(TPDNET_LIGGGHTS_EXECUTABLE liggghts)
 if(NOT TPDNET_LIGGGHTS_EXECUTABLE)

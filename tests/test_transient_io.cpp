@@ -18,35 +18,6 @@ std::string slurp(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// Well-formedness of the simple XML we write: every <tag> closed in order, one root.
-bool well_formed(const std::string& xml, std::string& why) {
-  std::vector<std::string> stack;
-  std::size_t pos = 0, roots = 0;
-  while ((pos = xml.find('<', pos)) != std::string::npos) {
-    const std::size_t end = xml.find('>', pos);
-    if (end == std::string::npos) return why = "unterminated tag", false;
-    const std::string tag = xml.substr(pos + 1, end - pos - 1);
-    pos = end + 1;
-    if (tag.empty() || tag[0] == '?') continue;
-    if (tag[0] == '/') {
-      const std::string name = tag.substr(1);
-      if (stack.empty() || stack.back() != name) return why = "mismatched </" + name + ">", false;
-      stack.pop_back();
-      continue;
-    }
-    const std::string name = tag.substr(0, tag.find_first_of(" \t\n/"));
-    if (tag.back() == '/') {
-      roots += stack.empty();
-      continue;
-    }
-    roots += stack.empty();
-    stack.push_back(name);
-  }
-  if (!stack.empty()) return why = "unclosed <" + stack.back() + ">", false;
-  if (roots != 1) return why = "expected one root element", false;
-  return true;
-}
-
 const std::string transient_scene =
     lattice_scene("hex2d", "[8, 10]", 3e-3, 3.0, "y") + "[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n";
 

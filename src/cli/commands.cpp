@@ -25,6 +25,7 @@
 #include "tpdnet/output/results.hpp"
 #include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/output/transient_output.hpp"
+#include "tpdnet/output/vtk_output.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
@@ -94,12 +95,13 @@ int run_command(const RunArgs& args) {
   const bool json_to_stdout = args.json_path && *args.json_path == "-";
   // Every output path is checked, and its temporary created, before the solve.
   OutputSet outputs(scene_inputs(scene, args.scene_path));
-  std::optional<std::filesystem::path> json_tmp, temperatures_tmp, contacts_tmp, out_tmp;
+  std::optional<std::filesystem::path> json_tmp, temperatures_tmp, contacts_tmp, out_tmp, vtk_tmp;
   if (root) {
     if (args.json_path && !json_to_stdout) json_tmp = outputs.add(*args.json_path);
     if (args.temperatures_path) temperatures_tmp = outputs.add(*args.temperatures_path);
     if (args.contacts_path) contacts_tmp = outputs.add(*args.contacts_path);
     if (args.out_dir) out_tmp = outputs.add_folder(*args.out_dir);
+    if (args.vtk_path) vtk_tmp = outputs.add(*args.vtk_path);
   }
   const RunResult result = run_scene(scene, materials, root ? settle_progress() : dem::SettleProgressFn{});
   end_progress_line();
@@ -115,6 +117,7 @@ int run_command(const RunArgs& args) {
   if (temperatures_tmp) write_temperatures_csv(result, *temperatures_tmp);
   if (contacts_tmp) write_contacts_csv(result, *contacts_tmp);
   if (out_tmp) write_transient_outputs(scene, result, *out_tmp);
+  if (vtk_tmp) write_vtu(result, result.final_rise_K(), *vtk_tmp, true);
   if (json_tmp) write_text_atomically(*json_tmp, json.dump(2) + "\n");
   outputs.commit();
   if (json_to_stdout) std::cout << json.dump(2) << "\n" << std::flush;

@@ -21,6 +21,7 @@ struct RunArgs {
   std::optional<std::string> temperatures_path;  // per-particle CSV
   std::optional<std::string> contacts_path;      // per-contact CSV (forces, radii, H parts)
   std::optional<std::string> out_dir;            // transient outputs (CSV, VTK)
+  std::optional<std::string> vtk_path;           // the final field with the network's edges (VTU)
   bool quiet = false;                            // no human summary
 };
 

@@ -35,6 +35,10 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_args.out_dir,
                   "Transient and explicit modes: write heat_flow.csv, layers.csv and VTK temperature fields into DIR")
       ->type_name("DIR");
+  run->add_option("--vtk", run_args.vtk_path,
+                  "Write the temperature field (the final one of a transient) with the network's edges and their heat "
+                  "flows as VTK (.vtu) to PATH, for ParaView")
+      ->type_name("PATH");
   run->add_flag("-q,--quiet", run_args.quiet, "No human summary");
 
   SweepArgs sweep_args;

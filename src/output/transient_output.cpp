@@ -8,6 +8,7 @@
 #include "atomic_file.hpp"
 #include "format.hpp"
 #include "tpdnet/error.hpp"
+#include "tpdnet/output/vtk_output.hpp"
 
 namespace tpdnet {
 
@@ -55,47 +56,6 @@ std::vector<int> layer_of(const Scene& scene, const RunResult& r, int& count) {
 }
 
 }  // namespace
-
-void write_vtu(const RunResult& r, const std::vector<double>& rise_K, const std::filesystem::path& path) {
-  write_file_atomically(path, [&](std::ostream& os) {
-    const std::size_t n = r.network.node_count();
-    os << "<?xml version=\"1.0\"?>\n"
-       << "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-       << "  <UnstructuredGrid>\n"
-       << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
-       << "      <PointData Scalars=\"temperature_K\">\n"
-       << "        <DataArray type=\"Float64\" Name=\"temperature_K\" format=\"ascii\">\n";
-    for (std::size_t v = 0; v < n; ++v) os << num(r.network.cold_K + rise_K[v]) << '\n';
-    os << "        </DataArray>\n"
-       << "        <DataArray type=\"Float64\" Name=\"radius_m\" format=\"ascii\">\n";
-    for (std::size_t v = 0; v < n; ++v)
-      os << num(r.packing->particles[static_cast<std::size_t>(r.network.particle[v])].radius_m) << '\n';
-    os << "        </DataArray>\n"
-       << "      </PointData>\n"
-       << "      <Points>\n"
-       << "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (std::size_t v = 0; v < n; ++v) {
-      const auto& p = r.packing->particles[static_cast<std::size_t>(r.network.particle[v])].position_m;
-      os << num(p[0]) << ' ' << num(p[1]) << ' ' << num(p[2]) << '\n';
-    }
-    os << "        </DataArray>\n"
-       << "      </Points>\n"
-       << "      <Cells>\n"
-       << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (std::size_t v = 0; v < n; ++v) os << v << '\n';
-    os << "        </DataArray>\n"
-       << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (std::size_t v = 0; v < n; ++v) os << v + 1 << '\n';
-    os << "        </DataArray>\n"
-       << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (std::size_t v = 0; v < n; ++v) os << "1\n";  // VTK_VERTEX
-    os << "        </DataArray>\n"
-       << "      </Cells>\n"
-       << "    </Piece>\n"
-       << "  </UnstructuredGrid>\n"
-       << "</VTKFile>\n";
-  });
-}
 
 void write_transient_outputs(const Scene& scene, const RunResult& r, const std::filesystem::path& dir) {
   if (!r.transient) throw Error(dir.string(), "--out needs mode = \"transient\" or \"explicit\"");

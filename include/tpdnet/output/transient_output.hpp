@@ -15,8 +15,4 @@ namespace tpdnet {
 // Writes the files above into `dir` (created if missing); each file is written atomically.
 void write_transient_outputs(const Scene& scene, const RunResult& result, const std::filesystem::path& dir);
 
-// One VTK UnstructuredGrid (ASCII) of the network's particles as vertices with radius_m and
-// temperature_K point data.
-void write_vtu(const RunResult& result, const std::vector<double>& rise_K, const std::filesystem::path& path);
-
 }  // namespace tpdnet
