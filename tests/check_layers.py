@@ -13,7 +13,7 @@ import sys
 # without its extension; directories put every module under them on one layer.
 LAYERS = [
     ("base", ["error", "spatial_index", "format", "csv", "input_file", "toml_access", "atomic_file",
-              "parallel", "embedded_data"]),
+              "embedded_data"]),
     ("bed data", ["materials", "material_tables", "packing", "lattice", "network"]),
     ("physics, geometry and readers", ["physics/", "boundary", "porosity", "correlations", "input/"]),
     ("the bed", ["contacts", "conductance", "bed_network", "keff", "renumber", "dem/"]),

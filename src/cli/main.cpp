@@ -11,7 +11,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "parallel.hpp"
+#include "solvers/parallel.hpp"
 #include "tpdnet/error.hpp"
 
 int main(int argc, char** argv) {

@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "format.hpp"
-#include "parallel.hpp"
+#include "solvers/parallel.hpp"
 
 namespace tpdnet {
 

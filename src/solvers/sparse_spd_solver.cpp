@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "solvers/amg_solver.hpp"
+#include "solvers/amg_module.hpp"
 #include "solvers/cholmod_solver.hpp"
 #include "tpdnet/error.hpp"
 
@@ -40,7 +40,7 @@ std::string to_string(SolveStatus status) {
 
 std::unique_ptr<SparseSpdSolver> make_sparse_spd_solver(std::string_view name, const IterativeOptions& options) {
   if (name == "cholmod") return std::make_unique<CholmodSolver>();
-  if (name == "amg") return std::make_unique<AmgSolver>(options);
+  if (name == "amg") return amg_module().make_solver(options);  // loads MPI and hypre on first use
   throw Error("solver \"" + std::string(name) + "\"", "unknown linear solver (known: cholmod, amg)");
 }
 

@@ -1,15 +1,19 @@
-// MPI start-up and shutdown behind a function-local guard (the one process-wide resource MPI imposes).
-#include "parallel.hpp"
+// The AMG module's side (libtpdnet_amg.so): MPI start-up and shutdown behind a function-local guard (the
+// one process-wide resource MPI imposes) and the entry point that hands the library its table.
+#include "solvers/amg_module.hpp"
 
 #include <HYPRE_utilities.h>
 #include <mpi.h>
 
 #include <cstdlib>
-#include <initializer_list>
 
-namespace tpdnet::parallel {
+#include "solvers/amg_solver.hpp"
+#include "solvers/parallel.hpp"
+
+namespace tpdnet {
 
 namespace {
+
 struct Guard {
   bool we_started = false;
   Guard() {
@@ -19,7 +23,7 @@ struct Guard {
       // A process not started by mpirun is a one-rank world: Open MPI need neither start its runtime
       // daemon nor probe the network transports (measured: MPI_Init 0.36-0.47 s -> 0.10 s). The user's
       // own settings win (overwrite = 0).
-      if (!launched_by_mpi()) {
+      if (!parallel::launched_by_mpi()) {
         setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
         setenv("OMPI_MCA_pml", "ob1", 0);
         setenv("OMPI_MCA_btl", "self", 0);
@@ -36,15 +40,8 @@ struct Guard {
     if (we_started && !finalized) MPI_Finalize();
   }
 };
-}  // namespace
 
-void ensure_started() { static const Guard guard; }
-
-bool launched_by_mpi() {
-  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
-    if (std::getenv(v)) return true;
-  return false;
-}
+void start() { static const Guard guard; }
 
 int rank() {
   int initialized = 0;
@@ -64,4 +61,14 @@ int size() {
   return s;
 }
 
-}  // namespace tpdnet::parallel
+std::unique_ptr<SparseSpdSolver> make_solver(const IterativeOptions& options) {
+  return std::make_unique<AmgSolver>(options);
+}
+
+const AmgModule table{amg_module_abi, &start, &rank, &size, &make_solver};
+
+}  // namespace
+
+}  // namespace tpdnet
+
+extern "C" const tpdnet::AmgModule* tpdnet_amg_module_entry() { return &tpdnet::table; }
