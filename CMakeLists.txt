@@ -96,6 +96,7 @@ add_library(tpdnet_lib SHARED
   src/solvers/sparse_spd_solver.cpp
   src/solvers/cholmod_solver.cpp
   src/solvers/amg_module_loader.cpp
+  src/solvers/ic_pcg_solver.cpp
   src/solvers/solver_rule.cpp
   src/solvers/free_system.cpp
   src/solvers/steady.cpp

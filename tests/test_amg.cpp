@@ -34,6 +34,28 @@ TEST(Amg, AgreesWithCholmodOnLatticeBedsUpTo1e5) {
   }
 }
 
+TEST(PcgIc, AgreesWithCholmodOnLatticeAndSettledBeds) {
+  // Incomplete-Cholesky PCG (relative residual 1e-12) against the exact direct solve: the simple cubic
+  // bed (also against H/(2r)) and the shipped DEM bed in air.
+  const std::string base = lattice_scene("sc", "[22, 22, 22]", 1e-3, 2.0, "z");
+  const RunResult chol = run_text(with_solve(base, "solver = \"cholmod\""));
+  const RunResult pcg = run_text(with_solve(base, "solver = \"pcg-ic\"\namg_tolerance = 1e-12"));
+  ASSERT_TRUE(chol.ok() && pcg.ok()) << pcg.failure();
+  EXPECT_EQ(pcg.steady.solver, "pcg-ic");
+  EXPECT_GT(pcg.steady.cg_iterations, 0);
+  EXPECT_NEAR(pcg.keff.k_eff_W_per_mK / chol.keff.k_eff_W_per_mK, 1.0, 1e-8);
+  const double H = equal_sphere_contact_conductance(ss304_k, ss304_E, ss304_nu, 1e-3, 2.0);
+  EXPECT_NEAR(pcg.keff.k_eff_W_per_mK / (H / 2e-3), 1.0, 1e-8);
+  EXPECT_LT(pcg.steady.relative_residual, 1e-11);
+  const auto scene = std::filesystem::path(TPDNET_SOURCE_DIR) / "data/scenes/coaxial3d_ss304_10kg_air.toml";
+  Scene a = load_scene(scene), b = a;
+  a.solve.solver = "cholmod";
+  b.solve.solver = "pcg-ic";
+  const RunResult ra = run_scene(a, MaterialLibrary::builtin()), rb = run_scene(b, MaterialLibrary::builtin());
+  ASSERT_TRUE(ra.ok() && rb.ok()) << rb.failure();
+  EXPECT_NEAR(rb.keff.k_eff_W_per_mK / ra.keff.k_eff_W_per_mK, 1.0, 1e-8);
+}
+
 TEST(Amg, AgreesWithCholmodOnTheSettledThreeDimensionalBed) {
   // The shipped DEM bed: random node order, a real force network, gas conduction.
   const auto scene = std::filesystem::path(TPDNET_SOURCE_DIR) / "data/scenes/coaxial3d_ss304_10kg_air.toml";
@@ -48,6 +70,8 @@ TEST(Amg, AgreesWithCholmodOnTheSettledThreeDimensionalBed) {
 
 TEST(SolverRule, PicksCholmodForSmallBedsAndAmgForLarge3D) {
   EXPECT_EQ(choose_steady_solver("auto", 3, 1000, 1).solver, "cholmod");
+  EXPECT_EQ(choose_steady_solver("auto", 3, 10'000, 1).solver, "pcg-ic");
+  EXPECT_EQ(choose_steady_solver("pcg-ic", 3, 10, 1).solver, "pcg-ic");
   EXPECT_EQ(choose_steady_solver("auto", 3, 1'000'000, 1).solver, "amg");
   EXPECT_EQ(choose_steady_solver("auto", 3, 100'000, 1).solver, "amg");
   EXPECT_EQ(choose_steady_solver("auto", 3, 100'000, 25).solver, "cholmod");  // a sweep re-uses the factor
@@ -103,7 +127,7 @@ TEST(Amg, SingularSystemIsAStatusNotAKeff) {
   e1.i = 0, e1.j = 1, e1.H.contact_W_per_K = 1.0;
   e2.i = 1, e2.j = 3, e2.H.contact_W_per_K = 1.0;
   net.edges = {e1, e2};
-  for (const char* solver : {"cholmod", "amg"}) {
+  for (const char* solver : {"cholmod", "amg", "pcg-ic"}) {
     const SteadySolution s = solve_steady(net, solver);
     EXPECT_FALSE(s.ok()) << solver;
     EXPECT_FALSE(s.message.empty());

@@ -85,7 +85,7 @@ TEST_P(SolverConformance, SingularOrIndefiniteIsAStatusNotAnAnswer) {
   EXPECT_FALSE(solver->solve(rhs, x).ok());
 }
 
-INSTANTIATE_TEST_SUITE_P(Backends, SolverConformance, ::testing::Values("cholmod", "amg"));
+INSTANTIATE_TEST_SUITE_P(Backends, SolverConformance, ::testing::Values("cholmod", "amg", "pcg-ic"));
 
 TEST(SolverFactory, UnknownNameIsAnError) { EXPECT_THROW(make_sparse_spd_solver("mumps"), Error); }
 

@@ -339,6 +339,7 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
   j["solver"] = r.steady.solver;
   j["solver_reason"] = r.solver_reason;
   if (r.steady.solver == "amg") j["amg_iterations"] = r.steady.cg_iterations;
+  if (r.steady.solver == "pcg-ic") j["pcg_iterations"] = r.steady.cg_iterations;
   j["relative_residual"] = r.steady.relative_residual;
   if (!r.steady.refactorized && r.steady.solver == "cholmod") j["cg_iterations"] = r.steady.cg_iterations;
   j["max_biot"] = r.max_biot;

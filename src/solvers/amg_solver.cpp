@@ -94,14 +94,12 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
   if (m.n != n_ || m.row_index.size() != slot_a_.size())
     return {SolveStatus::failed, "amg: the matrix pattern differs from the analysed one"};
   release();
-  // A cheap necessary condition (CHOLMOD would find the rest): every diagonal entry positive and finite.
-  for (int c = 0; c < m.n; ++c) {
-    const double d = m.values[static_cast<std::size_t>(m.col_ptr[c])];
-    if (!(d > 0.0 && std::isfinite(d)))
-      return {SolveStatus::not_positive_definite, "amg: diagonal entry " + std::to_string(c) + " is " +
-                                                      detail::format_number(d, "%.3g") +
-                                                      " (the matrix is not positive definite)"};
-  }
+  // A cheap necessary condition (CHOLMOD would find the rest).
+  if (const int c = m.nonpositive_diagonal(); c >= 0)
+    return {SolveStatus::not_positive_definite,
+            "amg: diagonal entry " + std::to_string(c) + " is " +
+                detail::format_number(m.values[static_cast<std::size_t>(m.col_ptr[c])], "%.3g") +
+                " (the matrix is not positive definite)"};
   for (std::size_t k = 0; k < m.values.size(); ++k) {
     if (slot_a_[k] >= 0) values_[slot_a_[k]] = m.values[k];
     if (slot_b_[k] >= 0) values_[slot_b_[k]] = m.values[k];

@@ -11,9 +11,14 @@ namespace tpdnet {
 SolverChoice choose_steady_solver(std::string_view requested, int dimension, std::size_t free_nodes, std::size_t solves,
                                   const SolverRule& rule) {
   const std::string n = std::to_string(free_nodes);
-  if (requested == "cholmod" || requested == "amg") return {std::string(requested), "requested by [solve] solver"};
-  if (requested != "auto")
-    throw Error("steady solver", "solver \"" + std::string(requested) + "\": unknown (known: auto, cholmod, amg)");
+  const auto& names = sparse_spd_solver_names();
+  if (std::find(names.begin(), names.end(), requested) != names.end())
+    return {std::string(requested), "requested by [solve] solver"};
+  if (requested != "auto") {
+    std::string known = "auto";
+    for (const auto& name : names) known += ", " + name;
+    throw Error("steady solver", "solver \"" + std::string(requested) + "\": unknown (known: " + known + ")");
+  }
   if (dimension == 2) {
     if (free_nodes <= rule.cholmod_max_2d)
       return {"cholmod", "2-D bed of " + n + " free nodes: Cholesky fill stays small, the direct solve is exact"};
@@ -22,13 +27,15 @@ SolverChoice choose_steady_solver(std::string_view requested, int dimension, std
   }
   if (free_nodes <= rule.cholmod_max_3d)
     return {"cholmod", "3-D bed of " + n + " free nodes: up to " + std::to_string(rule.cholmod_max_3d) +
-                           " a factorization costs less than an AMG setup and solve"};
+                           " the exact factorization takes a few milliseconds"};
   if (solves >= rule.sweep_points && free_nodes <= rule.cholmod_max_3d_sweep)
     return {"cholmod", "3-D bed of " + n + " free nodes swept over " + std::to_string(solves) +
                            " points: one analysis, and the factor preconditions the later points"};
-  return {"amg", "3-D bed of " + n + " free nodes: Cholesky fill grows too fast beyond " +
-                     std::to_string(solves >= rule.sweep_points ? rule.cholmod_max_3d_sweep : rule.cholmod_max_3d) +
-                     ", AMG-PCG cost grows about linearly"};
+  if (free_nodes <= rule.pcg_max_3d)
+    return {"pcg-ic", "3-D bed of " + n + " free nodes: up to " + std::to_string(rule.pcg_max_3d) +
+                          " incomplete-Cholesky PCG is faster than a factorization or an AMG setup (and needs no MPI)"};
+  return {"amg", "3-D bed of " + n + " free nodes: beyond " + std::to_string(rule.pcg_max_3d) +
+                     " AMG-PCG's iterations stay flat while incomplete Cholesky's grow"};
 }
 
 }  // namespace tpdnet

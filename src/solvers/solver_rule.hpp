@@ -1,5 +1,6 @@
 // Private: the rule that picks the steady solver back end from the bed: CHOLMOD where factorization is cheap or
-// re-used across many right-hand sides, AMG-PCG for large 3-D beds where Cholesky fill explodes.
+// re-used across many right-hand sides, incomplete-Cholesky PCG for mid-sized 3-D beds, AMG-PCG for large
+// 3-D beds where Cholesky fill explodes.
 #pragma once
 
 #include <cstddef>
@@ -11,13 +12,18 @@ namespace tpdnet {
 
 // Thresholds of the rule (free nodes), set from the measurements in bench/bench_scaling.
 struct SolverRule {
-  std::size_t cholmod_max_3d = 5000;          // a single 3-D solve: CHOLMOD up to here (AMG won at 1e4)
+  // A single 3-D solve (sc lattices and the shipped DEM bed, fresh processes; issue 17's note): CHOLMOD
+  // up to here, exact and a few ms; incomplete-Cholesky PCG beat CHOLMOD from 2 197 nodes on (4.4 vs
+  // 18.7 ms of solver stages) and tied AMG at 29 791 (0.23 vs 0.24 s wall), AMG winning beyond.
+  std::size_t cholmod_max_3d = 1000;
+  std::size_t pcg_max_3d = 30000;
   std::size_t cholmod_max_3d_sweep = 150000;  // a sweep of many points keeps one symbolic analysis and factor
   std::size_t sweep_points = 8;               // "many points"
   std::size_t cholmod_max_2d = 2000000;       // 2-D fill stays near N log N
 };
 
-// `requested` is "auto", "cholmod" or "amg"; `dimension` 2 or 3; `solves` the number of sweep points.
+// `requested` is "auto" or a name of sparse_spd_solver_names(); `dimension` 2 or 3; `solves` the number of
+// sweep points.
 SolverChoice choose_steady_solver(std::string_view requested, int dimension, std::size_t free_nodes, std::size_t solves,
                                   const SolverRule& rule = {});
 

@@ -2,9 +2,11 @@
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "solvers/amg_module.hpp"
 #include "solvers/cholmod_solver.hpp"
+#include "solvers/ic_pcg_solver.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -26,6 +28,14 @@ void SymmetricCsc::multiply(const double* x, double* y) const {
   }
 }
 
+int SymmetricCsc::nonpositive_diagonal() const {
+  for (int c = 0; c < n; ++c) {
+    const double d = values[static_cast<std::size_t>(col_ptr[c])];
+    if (!(d > 0.0 && std::isfinite(d))) return c;
+  }
+  return -1;
+}
+
 std::string to_string(SolveStatus status) {
   switch (status) {
     case SolveStatus::ok:
@@ -38,10 +48,18 @@ std::string to_string(SolveStatus status) {
   return "?";
 }
 
+const std::vector<std::string>& sparse_spd_solver_names() {
+  static const std::vector<std::string> names{"cholmod", "amg", "pcg-ic"};
+  return names;
+}
+
 std::unique_ptr<SparseSpdSolver> make_sparse_spd_solver(std::string_view name, const IterativeOptions& options) {
   if (name == "cholmod") return std::make_unique<CholmodSolver>();
   if (name == "amg") return amg_module().make_solver(options);  // loads MPI and hypre on first use
-  throw Error("solver \"" + std::string(name) + "\"", "unknown linear solver (known: cholmod, amg)");
+  if (name == "pcg-ic") return std::make_unique<IcPcgSolver>(options);
+  std::string known;
+  for (const auto& n : sparse_spd_solver_names()) known += (known.empty() ? "" : ", ") + n;
+  throw Error("solver \"" + std::string(name) + "\"", "unknown linear solver (known: " + known + ")");
 }
 
 }  // namespace tpdnet

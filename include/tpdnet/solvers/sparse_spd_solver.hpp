@@ -1,5 +1,5 @@
 // Sparse symmetric positive definite linear solvers behind one interface, chosen by name: CHOLMOD
-// (direct) and hypre BoomerAMG-preconditioned CG (iterative). No C library types appear here.
+// (direct), hypre BoomerAMG-preconditioned CG and incomplete-Cholesky CG (iterative). No C library types appear here.
 #pragma once
 
 #include <memory>
@@ -20,6 +20,9 @@ struct SymmetricCsc {
   // y = A x using both triangles (y resized to n; x and y of n entries for the pointer form).
   void multiply(const std::vector<double>& x, std::vector<double>& y) const;
   void multiply(const double* x, double* y) const;
+  // The first column whose diagonal entry is not positive and finite (a cheap necessary condition of
+  // positive definiteness), or -1.
+  int nonpositive_diagonal() const;
 };
 
 enum class SolveStatus { ok, not_positive_definite, failed };
@@ -53,8 +56,10 @@ class SparseSpdSolver {
   virtual int last_iterations() const { return 0; }
 };
 
-// "cholmod": CHOLMOD supernodal Cholesky; "amg": hypre BoomerAMG-PCG with `options`. Throws
-// tpdnet::Error listing the known names otherwise.
+// The back ends by name: "cholmod" (CHOLMOD supernodal Cholesky), "amg" (hypre BoomerAMG-PCG, loaded
+// on first use with MPI), "pcg-ic" (CG with an incomplete Cholesky preconditioner, single process).
+const std::vector<std::string>& sparse_spd_solver_names();
+// The back end `name` with `options` (iterative ones). Throws tpdnet::Error listing the known names otherwise.
 std::unique_ptr<SparseSpdSolver> make_sparse_spd_solver(std::string_view name, const IterativeOptions& options = {});
 
 }  // namespace tpdnet
