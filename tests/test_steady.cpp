@@ -11,6 +11,20 @@
 namespace tpdnet {
 namespace {
 
+// The lower triangle of a dense symmetric matrix as CSC (its nonzeros and every diagonal entry).
+SymmetricCsc lower_csc(const Eigen::MatrixXd& dense) {
+  const int n = static_cast<int>(dense.rows());
+  SymmetricCsc m;
+  m.n = n;
+  m.col_ptr.push_back(0);
+  for (int c = 0; c < n; ++c) {
+    for (int r = c; r < n; ++r)
+      if (r == c || dense(r, c) != 0.0) m.row_index.push_back(r), m.values.push_back(dense(r, c));
+    m.col_ptr.push_back(static_cast<int>(m.row_index.size()));
+  }
+  return m;
+}
+
 // A random weighted graph Laplacian plus a positive diagonal shift (a grounded network), as lower CSC.
 SymmetricCsc random_grounded_laplacian(int n, unsigned seed, Eigen::MatrixXd& dense, double shift = 0.1) {
   std::mt19937_64 rng(seed);
@@ -24,15 +38,7 @@ SymmetricCsc random_grounded_laplacian(int n, unsigned seed, Eigen::MatrixXd& de
     dense(a, a) += h, dense(b, b) += h, dense(a, b) -= h, dense(b, a) -= h;
   }
   for (int i = 0; i < n; ++i) dense(i, i) += shift;
-  SymmetricCsc m;
-  m.n = n;
-  m.col_ptr.push_back(0);
-  for (int c = 0; c < n; ++c) {
-    for (int r = c; r < n; ++r)
-      if (r == c || dense(r, c) != 0.0) m.row_index.push_back(r), m.values.push_back(dense(r, c));
-    m.col_ptr.push_back(static_cast<int>(m.row_index.size()));
-  }
-  return m;
+  return lower_csc(dense);
 }
 
 class SolverConformance : public ::testing::TestWithParam<std::string> {};
@@ -86,6 +92,35 @@ TEST_P(SolverConformance, SingularOrIndefiniteIsAStatusNotAnAnswer) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Backends, SolverConformance, ::testing::Values("cholmod", "amg", "pcg-ic"));
+
+TEST(PcgIc, ZeroFillFactorIsExactOnATree) {
+  // A weighted random tree (each node joined to one earlier node) plus grounding: Cholesky of a tree in
+  // this order makes no fill, so IC(0) is the exact factor and CG converges in one iteration (Meijerink &
+  // van der Vorst 1977). Any error in the factorization shows as more iterations.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> w(0.1, 10.0);
+  const int n = 200;
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 1; i < n; ++i) {
+    const int parent = std::uniform_int_distribution<int>(0, i - 1)(rng);
+    const double h = w(rng);
+    // Node i before its parent: eliminating a leaf first adds nothing outside the pattern.
+    const int a = n - 1 - i, b = n - 1 - parent;
+    dense(a, a) += h, dense(b, b) += h, dense(a, b) -= h, dense(b, a) -= h;
+  }
+  dense(n - 1, n - 1) += 1.0;  // the root is grounded
+  const SymmetricCsc m = lower_csc(dense);
+  // A tolerance rounding reaches in one exact step (1e-14 may need a second).
+  auto solver = make_sparse_spd_solver("pcg-ic", IterativeOptions{1e-10, 100, 0.5});
+  ASSERT_TRUE(solver->analyze(m).ok());
+  ASSERT_TRUE(solver->factorize(m).ok());
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+  std::vector<double> rhs(b.data(), b.data() + n), x;
+  ASSERT_TRUE(solver->solve(rhs, x).ok());
+  EXPECT_EQ(solver->last_iterations(), 1);
+  const Eigen::VectorXd ref = dense.ldlt().solve(b);
+  for (int i = 0; i < n; ++i) EXPECT_NEAR(x[static_cast<std::size_t>(i)] / ref(i), 1.0, 1e-10);
+}
 
 TEST(SolverFactory, UnknownNameIsAnError) { EXPECT_THROW(make_sparse_spd_solver("mumps"), Error); }
 

@@ -1,87 +1,127 @@
-// IC(0)-preconditioned CG: Eigen builds the incomplete factor of the lower triangle; the CG loop is here
-// (the symmetric product of SymmetricCsc, the relative residual of IterativeOptions).
+// IC(0)-preconditioned CG on the lower CSC pattern: a right-looking factorization that keeps only the
+// matrix's own entries, column-oriented triangular solves, and the CG loop to IterativeOptions' relative
+// residual.
 #include "solvers/ic_pcg_solver.hpp"
 
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/SparseCore>
 #include <cmath>
 
 #include "format.hpp"
 
 namespace tpdnet {
 
-struct IcPcgSolver::Eigen {
-  using Matrix = ::Eigen::SparseMatrix<double, ::Eigen::ColMajor, int>;
-  ::Eigen::IncompleteCholesky<double, ::Eigen::Lower, ::Eigen::AMDOrdering<int>> ic;
-  Matrix lower;
-};
-
-IcPcgSolver::IcPcgSolver(const IterativeOptions& options) : options_(options), e_(std::make_unique<Eigen>()) {}
-IcPcgSolver::~IcPcgSolver() = default;
-
 namespace {
-::Eigen::SparseMatrix<double, ::Eigen::ColMajor, int> to_eigen(const SymmetricCsc& m) {
-  const auto nnz = static_cast<::Eigen::Index>(m.values.size());
-  return ::Eigen::Map<const ::Eigen::SparseMatrix<double, ::Eigen::ColMajor, int>>(m.n, m.n, nnz, m.col_ptr.data(),
-                                                                                   m.row_index.data(), m.values.data());
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) s += a[k] * b[k];
+  return s;
 }
+
 }  // namespace
 
 LinearSolveSummary IcPcgSolver::analyze(const SymmetricCsc& m) {
-  e_->lower = to_eigen(m);
-  e_->ic.analyzePattern(e_->lower);
+  matrix_ = m;  // the pattern (the values come with factorize)
   ready_ = false;
   return {};
 }
 
 LinearSolveSummary IcPcgSolver::factorize(const SymmetricCsc& m) {
   ready_ = false;
-  // Eigen's shifted factorization succeeds on any matrix: check first what CHOLMOD would refuse outright,
-  // a diagonal entry that is not positive and finite (the rest shows as non-positive curvature in CG).
+  if (m.n != matrix_.n || m.row_index.size() != matrix_.row_index.size())
+    return {SolveStatus::failed, "pcg-ic: the matrix pattern differs from the analysed one"};
   if (const int c = m.nonpositive_diagonal(); c >= 0)
     return {SolveStatus::not_positive_definite,
             "pcg-ic: diagonal entry " + std::to_string(c) + " is " +
                 detail::format_number(m.values[static_cast<std::size_t>(m.col_ptr[c])], "%.3g") +
                 " (the matrix is not positive definite)"};
   matrix_ = m;
-  e_->lower = to_eigen(m);
-  e_->ic.factorize(e_->lower);
-  ready_ = e_->ic.info() == ::Eigen::Success;
-  if (!ready_) return {SolveStatus::not_positive_definite, "the incomplete Cholesky factorization failed"};
+  factor_ = m.values;
+  const int n = m.n;
+  const auto& cp = m.col_ptr;
+  const auto& ri = m.row_index;
+  // Column j: its pivot, then its entries scaled; each product of two of them updates the entry (i, k)
+  // of a later column k when the pattern has it (rows ascend in every column, so one merge per pair).
+  for (int j = 0; j < n; ++j) {
+    const int diag = cp[j];
+    const double pivot = factor_[static_cast<std::size_t>(diag)];
+    if (!(pivot > 0.0))
+      return {SolveStatus::not_positive_definite,
+              "pcg-ic: the incomplete factorization broke down at column " + std::to_string(j) + " (not an M-matrix?)"};
+    const double d = std::sqrt(pivot);
+    factor_[static_cast<std::size_t>(diag)] = d;
+    for (int p = diag + 1; p < cp[j + 1]; ++p) factor_[static_cast<std::size_t>(p)] /= d;
+    for (int q = diag + 1; q < cp[j + 1]; ++q) {
+      const int k = ri[q];
+      const double l_kj = factor_[static_cast<std::size_t>(q)];
+      // Entries (i, k), i >= k, of column k against the rows i of column j from q on.
+      int s = cp[k];
+      for (int p = q; p < cp[j + 1]; ++p) {
+        const int i = ri[p];
+        while (s < cp[k + 1] && ri[s] < i) ++s;
+        if (s == cp[k + 1]) break;
+        if (ri[s] == i) factor_[static_cast<std::size_t>(s)] -= factor_[static_cast<std::size_t>(p)] * l_kj;
+      }
+    }
+  }
+  ready_ = true;
   return {};
+}
+
+void IcPcgSolver::precondition(const std::vector<double>& r, std::vector<double>& z) const {
+  const int n = matrix_.n;
+  const auto& cp = matrix_.col_ptr;
+  const auto& ri = matrix_.row_index;
+  z = r;
+  for (int j = 0; j < n; ++j) {  // L y = r
+    const double y = z[static_cast<std::size_t>(j)] /= factor_[static_cast<std::size_t>(cp[j])];
+    for (int p = cp[j] + 1; p < cp[j + 1]; ++p)
+      z[static_cast<std::size_t>(ri[p])] -= factor_[static_cast<std::size_t>(p)] * y;
+  }
+  for (int j = n - 1; j >= 0; --j) {  // L^T z = y
+    double s = z[static_cast<std::size_t>(j)];
+    for (int p = cp[j] + 1; p < cp[j + 1]; ++p)
+      s -= factor_[static_cast<std::size_t>(p)] * z[static_cast<std::size_t>(ri[p])];
+    z[static_cast<std::size_t>(j)] = s / factor_[static_cast<std::size_t>(cp[j])];
+  }
 }
 
 LinearSolveSummary IcPcgSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {
   iterations_ = 0;
-  if (!ready_) return {SolveStatus::failed, "solve before a successful factorize"};
+  if (!ready_) return {SolveStatus::failed, "pcg-ic: solve before a successful factorize"};
   const auto n = static_cast<std::size_t>(matrix_.n);
-  using Vector = ::Eigen::VectorXd;
-  const ::Eigen::Map<const Vector> b(rhs.data(), matrix_.n);
-  const double b_norm = b.norm();
+  const double b_norm = std::sqrt(dot(rhs, rhs));
   x.assign(n, 0.0);
   if (b_norm == 0.0) return {};
-  ::Eigen::Map<Vector> xv(x.data(), matrix_.n);
-  Vector r = b, z = e_->ic.solve(r), p = z, q(matrix_.n);
-  double rz = r.dot(z);
+  std::vector<double> r = rhs, z, p, q(n);
+  precondition(r, z);
+  p = z;
+  double rz = dot(r, z), r_norm = b_norm;
   const double target = options_.tolerance * b_norm;
   for (int k = 0; k < options_.max_iterations; ++k) {
     matrix_.multiply(p.data(), q.data());
-    const double pq = p.dot(q);
-    if (!(pq > 0.0)) return {SolveStatus::not_positive_definite, "CG met a direction of non-positive curvature"};
+    const double pq = dot(p, q);
+    if (!(pq > 0.0))
+      return {SolveStatus::not_positive_definite, "pcg-ic: CG met a direction of non-positive curvature"};
     const double alpha = rz / pq;
-    xv += alpha * p;
-    r -= alpha * q;
+    double rr = 0.0;
+    for (std::size_t v = 0; v < n; ++v) {
+      x[v] += alpha * p[v];
+      r[v] -= alpha * q[v];
+      rr += r[v] * r[v];
+    }
     iterations_ = k + 1;
-    if (r.norm() <= target) return {};
-    z = e_->ic.solve(r);
-    const double rz_next = r.dot(z);
-    p = z + (rz_next / rz) * p;
+    r_norm = std::sqrt(rr);
+    if (r_norm <= target) return {};
+    precondition(r, z);
+    const double rz_next = dot(r, z);
+    const double beta = rz_next / rz;
+    for (std::size_t v = 0; v < n; ++v) p[v] = z[v] + beta * p[v];
     rz = rz_next;
   }
-  return {SolveStatus::failed, "PCG did not reach a relative residual of " +
+  return {SolveStatus::failed, "pcg-ic: PCG did not reach a relative residual of " +
                                    detail::format_number(options_.tolerance, "%.3g") + " in " +
                                    std::to_string(options_.max_iterations) + " iterations (reached " +
-                                   detail::format_number(r.norm() / b_norm, "%.3g") + ")"};
+                                   detail::format_number(r_norm / b_norm, "%.3g") + ")"};
 }
 
 }  // namespace tpdnet

@@ -1,9 +1,11 @@
-// Conjugate gradients preconditioned by an incomplete Cholesky factor (Eigen's IncompleteCholesky,
-// AMD-ordered, with its diagonal shift for robustness) behind SparseSpdSolver: an iterative back end for
-// 3-D beds that needs neither MPI nor hypre.
+// Conjugate gradients preconditioned by the zero-fill incomplete Cholesky factor IC(0) of the matrix's
+// own pattern, behind SparseSpdSolver: an iterative back end for 3-D beds that needs neither MPI nor
+// hypre. The free-node systems are grounded graph Laplacians, symmetric M-matrices, for which IC(0)
+// exists without breakdown (Meijerink & van der Vorst, Math. Comp. 31 (1977) 148); the rows keep the
+// network's (RCM) order.
 #pragma once
 
-#include <memory>
+#include <vector>
 
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 
@@ -11,10 +13,7 @@ namespace tpdnet {
 
 class IcPcgSolver final : public SparseSpdSolver {
  public:
-  explicit IcPcgSolver(const IterativeOptions& options);
-  ~IcPcgSolver() override;
-  IcPcgSolver(const IcPcgSolver&) = delete;
-  IcPcgSolver& operator=(const IcPcgSolver&) = delete;
+  explicit IcPcgSolver(const IterativeOptions& options) : options_(options) {}
 
   std::string name() const override { return "pcg-ic"; }
   LinearSolveSummary analyze(const SymmetricCsc& matrix) override;
@@ -23,10 +22,11 @@ class IcPcgSolver final : public SparseSpdSolver {
   int last_iterations() const override { return iterations_; }
 
  private:
-  struct Eigen;
+  // z = (L L^T)^-1 r with the factor in factor_ (the pattern of matrix_, diagonal first in a column).
+  void precondition(const std::vector<double>& r, std::vector<double>& z) const;
   IterativeOptions options_;
-  std::unique_ptr<Eigen> e_;
-  SymmetricCsc matrix_;  // the factorized matrix (its product drives CG)
+  SymmetricCsc matrix_;         // the factorized matrix (its product drives CG)
+  std::vector<double> factor_;  // L on matrix_'s lower pattern
   bool ready_ = false;
   int iterations_ = 0;
 };

@@ -33,9 +33,9 @@ SolverChoice choose_steady_solver(std::string_view requested, int dimension, std
                            " points: one analysis, and the factor preconditions the later points"};
   if (free_nodes <= rule.pcg_max_3d)
     return {"pcg-ic", "3-D bed of " + n + " free nodes: up to " + std::to_string(rule.pcg_max_3d) +
-                          " incomplete-Cholesky PCG is faster than a factorization or an AMG setup (and needs no MPI)"};
+                          " IC(0)-preconditioned CG is faster than a factorization or an AMG setup (and needs no MPI)"};
   return {"amg", "3-D bed of " + n + " free nodes: beyond " + std::to_string(rule.pcg_max_3d) +
-                     " AMG-PCG's iterations stay flat while incomplete Cholesky's grow"};
+                     " AMG-PCG's iterations stay flat while IC(0)'s grow"};
 }
 
 }  // namespace tpdnet

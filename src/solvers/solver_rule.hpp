@@ -12,11 +12,12 @@ namespace tpdnet {
 
 // Thresholds of the rule (free nodes), set from the measurements in bench/bench_scaling.
 struct SolverRule {
-  // A single 3-D solve (sc lattices and the shipped DEM bed, fresh processes; issue 17's note): CHOLMOD
-  // up to here, exact and a few ms; incomplete-Cholesky PCG beat CHOLMOD from 2 197 nodes on (4.4 vs
-  // 18.7 ms of solver stages) and tied AMG at 29 791 (0.23 vs 0.24 s wall), AMG winning beyond.
+  // A single 3-D solve (fresh processes on sc lattices and the shipped DEM bed, issue 17's note): CHOLMOD
+  // up to here, exact and a few ms; IC(0)-PCG beat CHOLMOD from 4 913 nodes (solver stages 2.8 vs 46 ms)
+  // and AMG up to 1e6 on lattices (1e4: 7.3 vs 25 ms; 1e5: 0.15 vs 0.21 s; 1e6: 3.7 vs 3.8 s). Beyond
+  // 2e5 AMG is kept: its iterations stay flat (19 vs 223 at 1e6) where irregular beds are unmeasured.
   std::size_t cholmod_max_3d = 1000;
-  std::size_t pcg_max_3d = 30000;
+  std::size_t pcg_max_3d = 200000;
   std::size_t cholmod_max_3d_sweep = 150000;  // a sweep of many points keeps one symbolic analysis and factor
   std::size_t sweep_points = 8;               // "many points"
   std::size_t cholmod_max_2d = 2000000;       // 2-D fill stays near N log N
