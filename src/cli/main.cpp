@@ -6,6 +6,8 @@
 //   tpdnet pack bed.toml -o bed.csv settle a DEM scene, write the packing and its contact forces
 //   tpdnet figures --out figs       the seed's figures and a report from the shipped packings
 //   tpdnet materials                the material table with sources
+#include <malloc.h>
+
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -16,6 +18,12 @@
 
 int main(int argc, char** argv) {
   using namespace tpdnet::cli;
+  // A run allocates and frees many large arrays (contacts, edges, matrices) stage after stage. By default
+  // glibc maps each one afresh and unmaps it when freed, so every stage pays page faults for new zeroed
+  // pages (expensive in a VM); keeping freed memory in the heap lets the next stage reuse it. Measured on
+  // the 1e4 lattice: 2 479 -> 1 962 page faults, system time 50-52 -> 39-42 ms per fresh process.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"tpdnet " TPDNET_VERSION
                ": effective thermal conductivity of granular beds (thermal particle dynamics, contact-conductance "
                "networks)"};
