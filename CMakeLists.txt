@@ -94,8 +94,7 @@ add_library(tpdnet_lib SHARED
   src/dem/settle.cpp
   src/dem/generators.cpp
   src/solvers/sparse_spd_solver.cpp
-  src/solvers/cholmod_solver.cpp
-  src/solvers/amg_module_loader.cpp
+  src/solvers/solver_module_loader.cpp
   src/solvers/ic_pcg_solver.cpp
   src/solvers/solver_rule.cpp
   src/solvers/free_system.cpp
@@ -120,21 +119,26 @@ target_compile_definitions(tpdnet_lib PUBLIC TPDNET_VERSION="${PROJECT_VERSION}"
 target_link_libraries(tpdnet_lib
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE OpenMP::OpenMP_CXX ZLIB::ZLIB ${CMAKE_DL_LIBS}
-  PRIVATE CHOLMOD::CHOLMOD Eigen3::Eigen toml11::toml11
+  PRIVATE Eigen3::Eigen toml11::toml11
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixsparse_shared
           SUNDIALS::sunlinsolklu_shared SUNDIALS::sunlinsolspgmr_shared)
 set_target_properties(tpdnet_lib PROPERTIES OUTPUT_NAME tpdnet LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 # Calls inside the library bind to its own functions at link time: fewer symbol lookups at every start.
 target_link_options(tpdnet_lib PRIVATE -Wl,-Bsymbolic-functions)
 
-# The AMG back end (hypre and MPI, about twenty shared libraries) as a module the library loads on
-# demand from its own folder: runs that never take the AMG path do not load them.
+# The AMG and CHOLMOD back ends (hypre and MPI, about twenty shared libraries; CHOLMOD and OpenBLAS) as
+# modules the library loads on demand from its own folder: runs that never take a path do not load it.
 add_library(tpdnet_amg MODULE src/solvers/amg_module.cpp src/solvers/amg_solver.cpp)
 target_include_directories(tpdnet_amg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_amg PRIVATE ${TPDNET_WARNINGS})
 target_compile_definitions(tpdnet_amg PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)  # C API of MPI only
 target_link_libraries(tpdnet_amg PRIVATE tpdnet_lib HYPRE::HYPRE OpenMP::OpenMP_CXX)
 set_target_properties(tpdnet_amg PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+add_library(tpdnet_cholmod MODULE src/solvers/cholmod_module.cpp src/solvers/cholmod_solver.cpp)
+target_include_directories(tpdnet_cholmod PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_compile_options(tpdnet_cholmod PRIVATE ${TPDNET_WARNINGS})
+target_link_libraries(tpdnet_cholmod PRIVATE tpdnet_lib CHOLMOD::CHOLMOD)
+set_target_properties(tpdnet_cholmod PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 
 # Applications on the library, next to the CLI: the paper's figures and the validation against
 # measured beds.
@@ -142,7 +146,7 @@ add_library(tpdnet_apps src/apps/measurements.cpp src/apps/validate.cpp src/apps
 target_include_directories(tpdnet_apps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_apps PRIVATE ${TPDNET_WARNINGS})
 target_link_libraries(tpdnet_apps PUBLIC tpdnet_lib)
-add_dependencies(tpdnet_apps tpdnet_amg)  # everything that runs the library can take the AMG path
+add_dependencies(tpdnet_apps tpdnet_amg tpdnet_cholmod)  # everything that runs the library can take the AMG path
 
 add_executable(tpdnet src/cli/main.cpp src/cli/commands.cpp)
 target_compile_options(tpdnet PRIVATE ${TPDNET_WARNINGS})

@@ -1,7 +1,5 @@
 // The AMG module's side (libtpdnet_amg.so): MPI start-up and shutdown behind a function-local guard (the
 // one process-wide resource MPI imposes) and the entry point that hands the library its table.
-#include "solvers/amg_module.hpp"
-
 #include <HYPRE_utilities.h>
 #include <mpi.h>
 
@@ -9,6 +7,7 @@
 
 #include "solvers/amg_solver.hpp"
 #include "solvers/parallel.hpp"
+#include "solvers/solver_module.hpp"
 
 namespace tpdnet {
 
@@ -65,10 +64,10 @@ std::unique_ptr<SparseSpdSolver> make_solver(const IterativeOptions& options) {
   return std::make_unique<AmgSolver>(options);
 }
 
-const AmgModule table{amg_module_abi, &start, &rank, &size, &make_solver};
+const SolverModule table{solver_module_abi, &make_solver, &start, &rank, &size};
 
 }  // namespace
 
 }  // namespace tpdnet
 
-extern "C" const tpdnet::AmgModule* tpdnet_amg_module_entry() { return &tpdnet::table; }
+extern "C" const tpdnet::SolverModule* tpdnet_solver_module_entry() { return &tpdnet::table; }

@@ -4,9 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solvers/amg_module.hpp"
-#include "solvers/cholmod_solver.hpp"
 #include "solvers/ic_pcg_solver.hpp"
+#include "solvers/solver_module.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -54,8 +53,9 @@ const std::vector<std::string>& sparse_spd_solver_names() {
 }
 
 std::unique_ptr<SparseSpdSolver> make_sparse_spd_solver(std::string_view name, const IterativeOptions& options) {
-  if (name == "cholmod") return std::make_unique<CholmodSolver>();
-  if (name == "amg") return amg_module().make_solver(options);  // loads MPI and hypre on first use
+  // CHOLMOD (with its BLAS) and hypre (with MPI) are loaded on first use.
+  if (name == "cholmod") return solver_module(ModuleName::cholmod).make_solver(options);
+  if (name == "amg") return solver_module(ModuleName::amg).make_solver(options);
   if (name == "pcg-ic") return std::make_unique<IcPcgSolver>(options);
   std::string known;
   for (const auto& n : sparse_spd_solver_names()) known += (known.empty() ? "" : ", ") + n;
