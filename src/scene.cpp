@@ -12,9 +12,9 @@
 #include "embedded_data.hpp"
 #include "input_file.hpp"
 #include "material_tables.hpp"
+#include "solvers/solver_rule.hpp"
 #include "toml_access.hpp"
 #include "tpdnet/error.hpp"
-#include "tpdnet/solvers/sparse_spd_solver.hpp"
 
 namespace tpdnet {
 
@@ -461,14 +461,7 @@ Scene parse_scene(std::string_view toml_text, const std::string& source_name, co
     SolveOptions& o = scene.solve;
     o.mode = enum_key(*s, "mode", solve_mode_from_string).value_or(SolveMode::steady);
     o.solver = s->string("solver").value_or(o.solver);
-    if (o.solver != "auto") {
-      const auto& names = sparse_spd_solver_names();
-      if (std::find(names.begin(), names.end(), o.solver) == names.end()) {
-        std::string known = "auto";
-        for (const auto& name : names) known += ", " + name;
-        throw Error(s->place("solver"), "unknown solver \"" + o.solver + "\" (known: " + known + ")");
-      }
-    }
+    if (const std::string why = unknown_steady_solver(o.solver); !why.empty()) throw Error(s->place("solver"), why);
     if (auto tol = s->positive_number("amg_tolerance")) {
       if (*tol > 1e-8)
         throw Error(s->place("amg_tolerance"),

@@ -95,11 +95,7 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
     return {SolveStatus::failed, "amg: the matrix pattern differs from the analysed one"};
   release();
   // A cheap necessary condition (CHOLMOD would find the rest).
-  if (const int c = m.nonpositive_diagonal(); c >= 0)
-    return {SolveStatus::not_positive_definite,
-            "amg: diagonal entry " + std::to_string(c) + " is " +
-                detail::format_number(m.values[static_cast<std::size_t>(m.col_ptr[c])], "%.3g") +
-                " (the matrix is not positive definite)"};
+  if (const LinearSolveSummary d = check_positive_diagonal(m, "amg"); !d.ok()) return d;
   for (std::size_t k = 0; k < m.values.size(); ++k) {
     if (slot_a_[k] >= 0) values_[slot_a_[k]] = m.values[k];
     if (slot_b_[k] >= 0) values_[slot_b_[k]] = m.values[k];

@@ -20,7 +20,11 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 LinearSolveSummary IcPcgSolver::analyze(const SymmetricCsc& m) {
-  matrix_ = m;  // the pattern (the values come with factorize)
+  // The pattern; the values come with each factorize.
+  matrix_.n = m.n;
+  matrix_.col_ptr = m.col_ptr;
+  matrix_.row_index = m.row_index;
+  matrix_.values.clear();
   ready_ = false;
   return {};
 }
@@ -29,16 +33,12 @@ LinearSolveSummary IcPcgSolver::factorize(const SymmetricCsc& m) {
   ready_ = false;
   if (m.n != matrix_.n || m.row_index.size() != matrix_.row_index.size())
     return {SolveStatus::failed, "pcg-ic: the matrix pattern differs from the analysed one"};
-  if (const int c = m.nonpositive_diagonal(); c >= 0)
-    return {SolveStatus::not_positive_definite,
-            "pcg-ic: diagonal entry " + std::to_string(c) + " is " +
-                detail::format_number(m.values[static_cast<std::size_t>(m.col_ptr[c])], "%.3g") +
-                " (the matrix is not positive definite)"};
-  matrix_ = m;
+  if (const LinearSolveSummary d = check_positive_diagonal(m, "pcg-ic"); !d.ok()) return d;
+  matrix_.values = m.values;
   factor_ = m.values;
-  const int n = m.n;
-  const auto& cp = m.col_ptr;
-  const auto& ri = m.row_index;
+  const int n = matrix_.n;
+  const auto& cp = matrix_.col_ptr;
+  const auto& ri = matrix_.row_index;
   // Column j: its pivot, then its entries scaled; each product of two of them updates the entry (i, k)
   // of a later column k when the pattern has it (rows ascend in every column, so one merge per pair).
   for (int j = 0; j < n; ++j) {

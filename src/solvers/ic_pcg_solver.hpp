@@ -25,7 +25,7 @@ class IcPcgSolver final : public SparseSpdSolver {
   // z = (L L^T)^-1 r with the factor in factor_ (the pattern of matrix_, diagonal first in a column).
   void precondition(const std::vector<double>& r, std::vector<double>& z) const;
   IterativeOptions options_;
-  SymmetricCsc matrix_;         // the factorized matrix (its product drives CG)
+  SymmetricCsc matrix_;         // the analysed pattern with the factorized values (its product drives CG)
   std::vector<double> factor_;  // L on matrix_'s lower pattern
   bool ready_ = false;
   int iterations_ = 0;

@@ -22,7 +22,7 @@ struct SolverModule {
 };
 inline constexpr int solver_module_abi = 2;
 
-enum class ModuleName { amg, cholmod };
+enum class ModuleName { amg = 0, cholmod = 1 };
 
 // Loads libtpdnet_<name>.so once, from the folder of the library that holds this code; throws
 // tpdnet::Error naming the file and the loader's message when it cannot.

@@ -20,15 +20,21 @@ namespace {
 // resource, like MPI itself).
 std::array<std::atomic<const SolverModule*>, 2> loaded{};
 
-std::size_t slot(ModuleName name) { return name == ModuleName::amg ? 0 : 1; }
-const char* file_name(ModuleName name) { return name == ModuleName::amg ? "libtpdnet_amg.so" : "libtpdnet_cholmod.so"; }
-const char* solver_name(ModuleName name) { return name == ModuleName::amg ? "amg" : "cholmod"; }
+// Each module's back-end name and file, in ModuleName's order.
+struct ModuleFile {
+  const char* solver;
+  const char* file;
+};
+constexpr std::array<ModuleFile, 2> files{{{"amg", "libtpdnet_amg.so"}, {"cholmod", "libtpdnet_cholmod.so"}}};
+
+std::size_t slot(ModuleName name) { return static_cast<std::size_t>(name); }
 
 std::filesystem::path module_path(ModuleName name) {
+  const char* file = files[slot(name)].file;
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&solver_module), &info) != 0 && info.dli_fname)
-    return std::filesystem::path(info.dli_fname).parent_path() / file_name(name);
-  return file_name(name);
+    return std::filesystem::path(info.dli_fname).parent_path() / file;
+  return file;
 }
 
 }  // namespace
@@ -44,7 +50,7 @@ const SolverModule& solver_module(ModuleName name) {
   // Kept loaded for the process's life (MPI cannot be restarted).
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle)
-    throw Error("steady solver: ", std::string("the ") + solver_name(name) + " back end cannot be loaded (" +
+    throw Error("steady solver: ", std::string("the ") + files[slot(name)].solver + " back end cannot be loaded (" +
                                        dlerror() + "): rebuild (the module is built beside the library)");
   using Entry = const SolverModule* (*)();
   const auto entry = reinterpret_cast<Entry>(dlsym(handle, "tpdnet_solver_module_entry"));

@@ -8,17 +8,19 @@
 
 namespace tpdnet {
 
+std::string unknown_steady_solver(std::string_view requested) {
+  const auto& names = sparse_spd_solver_names();
+  if (requested == "auto" || std::find(names.begin(), names.end(), requested) != names.end()) return {};
+  std::string known = "auto";
+  for (const auto& name : names) known += ", " + name;
+  return "unknown solver \"" + std::string(requested) + "\" (known: " + known + ")";
+}
+
 SolverChoice choose_steady_solver(std::string_view requested, int dimension, std::size_t free_nodes, std::size_t solves,
                                   const SolverRule& rule) {
   const std::string n = std::to_string(free_nodes);
-  const auto& names = sparse_spd_solver_names();
-  if (std::find(names.begin(), names.end(), requested) != names.end())
-    return {std::string(requested), "requested by [solve] solver"};
-  if (requested != "auto") {
-    std::string known = "auto";
-    for (const auto& name : names) known += ", " + name;
-    throw Error("steady solver", "solver \"" + std::string(requested) + "\": unknown (known: " + known + ")");
-  }
+  if (const std::string why = unknown_steady_solver(requested); !why.empty()) throw Error("steady solver", why);
+  if (requested != "auto") return {std::string(requested), "requested by [solve] solver"};
   if (dimension == 2) {
     if (free_nodes <= rule.cholmod_max_2d)
       return {"cholmod", "2-D bed of " + n + " free nodes: Cholesky fill stays small, the direct solve is exact"};

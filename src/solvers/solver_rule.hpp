@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 #include "tpdnet/solvers/steady.hpp"
@@ -22,6 +23,10 @@ struct SolverRule {
   std::size_t sweep_points = 8;               // "many points"
   std::size_t cholmod_max_2d = 2000000;       // 2-D fill stays near N log N
 };
+
+// Why `requested` is not a steady solver name ("auto" or one of sparse_spd_solver_names()), or empty when
+// it is one.
+std::string unknown_steady_solver(std::string_view requested);
 
 // `requested` is "auto" or a name of sparse_spd_solver_names(); `dimension` 2 or 3; `solves` the number of
 // sweep points.

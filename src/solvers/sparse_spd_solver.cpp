@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "format.hpp"
 #include "solvers/ic_pcg_solver.hpp"
 #include "solvers/solver_module.hpp"
 #include "tpdnet/error.hpp"
@@ -27,12 +28,15 @@ void SymmetricCsc::multiply(const double* x, double* y) const {
   }
 }
 
-int SymmetricCsc::nonpositive_diagonal() const {
-  for (int c = 0; c < n; ++c) {
-    const double d = values[static_cast<std::size_t>(col_ptr[c])];
-    if (!(d > 0.0 && std::isfinite(d))) return c;
+LinearSolveSummary check_positive_diagonal(const SymmetricCsc& m, std::string_view solver) {
+  for (int c = 0; c < m.n; ++c) {
+    const double d = m.values[static_cast<std::size_t>(m.col_ptr[c])];
+    if (!(d > 0.0 && std::isfinite(d)))
+      return {SolveStatus::not_positive_definite, std::string(solver) + ": diagonal entry " + std::to_string(c) +
+                                                      " is " + detail::format_number(d, "%.3g") +
+                                                      " (the matrix is not positive definite)"};
   }
-  return -1;
+  return {};
 }
 
 std::string to_string(SolveStatus status) {

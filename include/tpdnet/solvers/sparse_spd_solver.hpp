@@ -20,9 +20,6 @@ struct SymmetricCsc {
   // y = A x using both triangles (y resized to n; x and y of n entries for the pointer form).
   void multiply(const std::vector<double>& x, std::vector<double>& y) const;
   void multiply(const double* x, double* y) const;
-  // The first column whose diagonal entry is not positive and finite (a cheap necessary condition of
-  // positive definiteness), or -1.
-  int nonpositive_diagonal() const;
 };
 
 enum class SolveStatus { ok, not_positive_definite, failed };
@@ -33,6 +30,11 @@ struct LinearSolveSummary {
   std::string message;
   bool ok() const { return status == SolveStatus::ok; }
 };
+
+// A cheap necessary condition of positive definiteness for the back ends that do not factorize exactly:
+// every diagonal entry positive and finite. Not ok (not_positive_definite, naming `solver`, the column and
+// its value) otherwise.
+LinearSolveSummary check_positive_diagonal(const SymmetricCsc& matrix, std::string_view solver);
 
 // Settings of an iterative back end.
 struct IterativeOptions {
