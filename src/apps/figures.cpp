@@ -129,6 +129,11 @@ class Figures {
     wrote(path);
   }
 
+  void write_plot(const LinePlot& plot, const fs::path& path) {
+    write_line_plot_png(plot, path);
+    wrote(path);
+  }
+
   void ensure_2d_beds() {
     for (double kg : figure_loads_2d_kg())
       for (auto d : {dem::LoadDirection::parallel, dem::LoadDirection::perpendicular}) {
@@ -226,8 +231,7 @@ class Figures {
       plot.series.push_back(zbs);
     }
     write_csv(o_.out_dir / "fig5_pressure_2d.csv", csv.str());
-    write_line_plot_png(plot, o_.out_dir / "fig5_pressure_2d.png");
-    wrote(o_.out_dir / "fig5_pressure_2d.png");
+    write_plot(plot, o_.out_dir / "fig5_pressure_2d.png");
   }
 
   // Seed fig. 6: the 3-D bed against air pressure at three loads.
@@ -258,8 +262,7 @@ class Figures {
       }
     }
     write_csv(o_.out_dir / "fig6_pressure_3d.csv", csv.str());
-    write_line_plot_png(plot, o_.out_dir / "fig6_pressure_3d.png");
-    wrote(o_.out_dir / "fig6_pressure_3d.png");
+    write_plot(plot, o_.out_dir / "fig6_pressure_3d.png");
   }
 
   // Seed fig. 7: the 3-D bed against liquid saturation, water/glycerin/ethanol on glass and SS-304.
@@ -294,8 +297,7 @@ class Figures {
         plot.series.push_back(net);
       }
     write_csv(o_.out_dir / "fig7_saturation_3d.csv", csv.str());
-    write_line_plot_png(plot, o_.out_dir / "fig7_saturation_3d.png");
-    wrote(o_.out_dir / "fig7_saturation_3d.png");
+    write_plot(plot, o_.out_dir / "fig7_saturation_3d.png");
   }
 
   // Seed figs. 8 and 9: the 2-D bed against load, parallel and perpendicular, and the mechanism fractions.
@@ -340,10 +342,8 @@ class Figures {
       }
     write_csv(o_.out_dir / "fig8_load_2d.csv", csv.str());
     write_csv(o_.out_dir / "fig9_fractions_2d.csv", csv.str());
-    write_line_plot_png(k_plot, o_.out_dir / "fig8_load_2d.png");
-    wrote(o_.out_dir / "fig8_load_2d.png");
-    write_line_plot_png(f_plot, o_.out_dir / "fig9_fractions_2d.png");
-    wrote(o_.out_dir / "fig9_fractions_2d.png");
+    write_plot(k_plot, o_.out_dir / "fig8_load_2d.png");
+    write_plot(f_plot, o_.out_dir / "fig9_fractions_2d.png");
   }
 
   // The conduction models side by side: k_eff/k_f against k_s/k_f on the shipped 3-D bed in air at 1 atm
@@ -405,8 +405,7 @@ class Figures {
     for (auto* s : {&zbs, &hadley, &lo, &hi}) plot.series.push_back(*s);
     models_ratios_ = ratios;
     write_csv(o_.out_dir / "models_3d.csv", csv.str());
-    write_line_plot_png(plot, o_.out_dir / "models_3d.png");
-    wrote(o_.out_dir / "models_3d.png");
+    write_plot(plot, o_.out_dir / "models_3d.png");
   }
 
   // Seed fig. 10 from the cached validation beds (tpdnet validate settles missing ones; here they are

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <tuple>
 
@@ -27,6 +28,14 @@ const char* role_name(NodeRole r) {
 }
 
 const char* axis_name(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
+
+// A map keyed by LAMMPS atom type as a JSON object ({"1": ..., "2": ...}).
+template <class Value>
+nlohmann::json by_atom_type(const std::map<long long, Value>& m) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [type, value] : m) out[std::to_string(type)] = value;
+  return out;
+}
 
 }  // namespace
 
@@ -123,9 +132,7 @@ nlohmann::json scene_to_json(const Scene& s) {
       }
       if (s.packing.timestep) p["timestep"] = *s.packing.timestep;
       if (!s.packing.type_materials.empty()) {
-        nlohmann::json types = nlohmann::json::object();
-        for (const auto& [type, name] : s.packing.type_materials) types[std::to_string(type)] = name;
-        p["type_materials"] = types;
+        p["type_materials"] = by_atom_type(s.packing.type_materials);
       }
     }
   } else {
@@ -257,9 +264,7 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
       j["dump"]["pair_layout"] = r.dump->pair_layout;
     }
     if (!r.dump->type_counts.empty()) {
-      nlohmann::json types = nlohmann::json::object();
-      for (const auto& [type, n] : r.dump->type_counts) types[std::to_string(type)] = n;
-      j["dump"]["atoms_per_type"] = types;
+      j["dump"]["atoms_per_type"] = by_atom_type(r.dump->type_counts);
     }
   }
   if (r.transient) {
