@@ -103,6 +103,7 @@ add_library(tpdnet_lib SHARED
   src/solvers/transient.cpp
   src/solvers/explicit.cpp
   src/scene.cpp
+  src/scene_keys.cpp
   src/scene_bed.cpp
   src/run.cpp
   src/sweep.cpp

@@ -113,10 +113,8 @@ template <class Map>
 const typename Map::mapped_type& lookup(const Map& m, std::string_view name, const char* kind) {
   auto it = m.find(name);
   if (it == m.end()) {
-    std::string known;
-    for (const auto& n : names_of(m)) known += (known.empty() ? "" : ", ") + n;
     throw Error(std::string(kind) + " \"" + std::string(name) + "\"",
-                std::string("unknown ") + kind + " (known: " + known + ")");
+                std::string("unknown ") + kind + " (known: " + detail::join(names_of(m)) + ")");
   }
   return it->second;
 }

@@ -101,8 +101,7 @@ std::vector<const Solid*> resolve_solids(const Packing& packing, const MaterialL
   std::vector<const Solid*> solids;
   for (const auto& name : packing.material_names) {
     if (!materials.has_solid(name)) {
-      std::string known;
-      for (const auto& n : materials.solid_names()) known += (known.empty() ? "" : ", ") + n;
+      const std::string known = detail::join(materials.solid_names());
       bool typed = false;
       for (const auto& [type, solid] : scene.packing.type_materials) typed = typed || solid == name;
       const std::string where = typed                    ? scene.source + ": [packing] type_materials"

@@ -26,8 +26,10 @@ inline std::string where(const toml::value& v, const std::string& table, const s
 // A view of one TOML table with its dotted name, for error messages.
 class TableView {
  public:
-  TableView(const toml::value& table, std::string name, std::string file)
-      : table_(table), name_(std::move(name)), file_(std::move(file)) {}
+  // `located`: the values carry their file and line (false for a table built in memory, whose places
+  // name `file` alone).
+  TableView(const toml::value& table, std::string name, std::string file, bool located = true)
+      : table_(table), name_(std::move(name)), file_(std::move(file)), located_(located) {}
 
   const std::string& name() const { return name_; }
   const toml::value& table() const { return table_; }
@@ -35,7 +37,7 @@ class TableView {
   const toml::value& raw(const std::string& key) const { return table_.at(key); }
 
   std::string place(const std::string& key) const {
-    if (has(key)) return where(raw(key), name_, key);
+    if (located_ && has(key)) return where(raw(key), name_, key);
     return file_ + ": " + (name_.empty() ? key : "[" + name_ + "] " + key);
   }
 
@@ -144,6 +146,7 @@ class TableView {
   const toml::value& table_;
   std::string name_;
   std::string file_;
+  bool located_ = true;
 };
 
 // Parses TOML text; syntax errors become tpdnet::Error with toml11's located message.

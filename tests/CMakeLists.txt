@@ -20,6 +20,7 @@ set(TPDNET_TESTS
   test_transient_io
   test_vtk_output
   test_scene
+  test_scene_keys
   test_dem
   test_amg
   test_lammps_dump

@@ -18,7 +18,7 @@ LAYERS = [
     ("physics, geometry and readers", ["physics/", "boundary", "porosity", "correlations", "input/"]),
     ("the bed", ["contacts", "conductance", "bed_network", "keff", "renumber", "dem/"]),
     ("solvers", ["solvers/"]),
-    ("the scene", ["scene", "scene_bed"]),
+    ("the scene", ["scene", "scene_keys", "scene_key_table", "scene_bed"]),
     ("runs", ["run", "sweep"]),
     ("writers", ["output/"]),
     ("applications", ["apps/", "cli/"]),

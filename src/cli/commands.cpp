@@ -29,6 +29,7 @@
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
+#include "tpdnet/scene_keys.hpp"
 #include "tpdnet/sweep.hpp"
 
 namespace tpdnet::cli {
@@ -296,6 +297,25 @@ int models_command() {
       "Choose one with [conduction] model = \"NAME\"; [conduction] interior = \"none\" | \"cylinder\" overrides the\n"
       "model's interior (a solid cylinder of radius 0.71 r_eff and length R per particle in series with the gas\n"
       "and liquid paths; Peeketi et al. 2018).\n");
+  return exit_ok;
+}
+
+int keys_command() {
+  std::string_view section = "-";
+  for (const SceneKeyInfo& k : scene_keys()) {
+    if (k.section != section) {
+      section = k.section;
+      std::printf("%s%s\n", section.empty() ? "(top level)" : "[",
+                  section.empty() ? "" : (std::string(section) + "]").c_str());
+    }
+    std::printf("  %-24s %-8s %-8s default %s; %s%s\n      %s\n", std::string(k.name).c_str(),
+                to_string(k.type).c_str(), k.unit.empty() ? "-" : std::string(k.unit).c_str(),
+                std::string(k.default_value).c_str(), std::string(k.allowed).c_str(), k.sweepable ? "; sweepable" : "",
+                std::string(k.doc).c_str());
+  }
+  std::printf(
+      "\nNot keys of this table: [solid.NAME], [gas.NAME] and [liquid.NAME] define materials in the form of\n"
+      "data/materials.toml and data/fluids.toml (tpdnet materials lists the built-in ones).\n");
   return exit_ok;
 }
 

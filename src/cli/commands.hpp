@@ -53,6 +53,8 @@ struct FiguresArgs {
 int figures_command(const FiguresArgs& args);
 int materials_command();
 int models_command();
+// Prints the options schema: every scene key with its type, unit, default, allowed values and doc.
+int keys_command();
 
 struct ValidateArgs {
   std::string out_dir;

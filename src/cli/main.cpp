@@ -90,6 +90,8 @@ int main(int argc, char** argv) {
   validate->add_option("--data", validate_args.data_dir, "The repository's data folder (default: data)");
   CLI::App* models = app.add_subcommand(
       "models", "List the conduction models ([conduction] model) with their paths, source and validity");
+  CLI::App* keys = app.add_subcommand(
+      "keys", "List every scene key: type, unit, default, allowed values, whether a sweep may vary it");
   CLI::App* default_scene = app.add_subcommand("default-scene", "Print the embedded default scene (TOML)");
 
   try {
@@ -108,6 +110,7 @@ int main(int argc, char** argv) {
     if (*figures) return figures_command(figures_args);
     if (*materials) return materials_command();
     if (*models) return models_command();
+    if (*keys) return keys_command();
     if (*validate) return validate_command(validate_args);
     if (*default_scene) return default_scene_command();
   } catch (const tpdnet::Error& e) {

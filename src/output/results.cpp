@@ -27,8 +27,6 @@ const char* role_name(NodeRole r) {
   return "?";
 }
 
-const char* axis_name(int axis) { return axis == 0 ? "x" : axis == 1 ? "y" : "z"; }
-
 // A map keyed by LAMMPS atom type as a JSON object ({"1": ..., "2": ...}).
 template <class Value>
 nlohmann::json by_atom_type(const std::map<long long, Value>& m) {
@@ -109,66 +107,27 @@ nlohmann::json dem_summary_to_json(const dem::DemSummary& d) {
   return j;
 }
 
+nlohmann::json scene_value_to_json(const SceneValue& value) {
+  return std::visit(
+      [](const auto& x) -> nlohmann::json {
+        if constexpr (std::is_same_v<std::decay_t<decltype(x)>, std::monostate>)
+          return nullptr;
+        else
+          return x;
+      },
+      value);
+}
+
 nlohmann::json scene_to_json(const Scene& s) {
+  // Every key of the schema (null: an optional key left out, or one of another packing source), then
+  // what is not a key: where the scene came from and the materials it defines.
   nlohmann::json j;
-  j["name"] = s.name;
-  j["source"] = s.source;
-  auto& p = j["packing"];
-  p["source"] = to_string(s.packing.source);
-  if (s.packing.source == PackingSource::lattice) {
-    p["lattice"] = to_string(s.packing.lattice);
-    p["cells"] = s.packing.lattice == LatticeKind::hex2d ? nlohmann::json{s.packing.cells[0], s.packing.cells[1]}
-                                                         : nlohmann::json(s.packing.cells);
-    p["radius_m"] = s.packing.radius_m;
-  } else if (s.packing.source == PackingSource::file) {
-    p["format"] = to_string(s.packing.format);
-    p["path"] = s.packing.path.string();
-    if (s.packing.contacts_path) p["contacts"] = s.packing.contacts_path->string();
-    if (s.packing.embedded) p["embedded"] = true;
-    if (s.packing.format == PackingFormat::liggghts) {
-      if (s.packing.pair_columns) {
-        p["pair_id_columns"] = {s.packing.pair_columns->id1, s.packing.pair_columns->id2};
-        p["pair_force_columns"] = s.packing.pair_columns->force;
-      }
-      if (s.packing.timestep) p["timestep"] = *s.packing.timestep;
-      if (!s.packing.type_materials.empty()) {
-        p["type_materials"] = by_atom_type(s.packing.type_materials);
-      }
-    }
-  } else {
-    const dem::BedSpec& b = s.packing.bed;
-    p["generator"] = to_string(b.generator);
-    p["seed"] = b.seed;
-    p["radius_m"] = b.radius_m;
-    p["load_N"] = b.load_N;
-    if (b.generator == dem::Generator::bed2d) {
-      p["per_row"] = b.per_row, p["rows"] = b.rows, p["removal_fraction"] = b.removal_fraction;
-      p["direction"] = to_string(b.direction);
-    } else {
-      p["particles"] = b.particles, p["cylinder_radius_m"] = b.cylinder_radius_m;
-      p["initial_fraction"] = b.initial_fraction;
-    }
-    const dem::DemSettings& d = s.packing.dem;
-    p["dem"] = {{"restitution", d.restitution},
-                {"modulus_scale", d.modulus_scale == 0.0 ? nlohmann::json("auto") : nlohmann::json(d.modulus_scale)},
-                {"target_overlap_ratio", d.target_overlap_ratio},
-                {"local_damping", d.local_damping},
-                {"relax_local_damping", d.relax_local_damping},
-                {"viscous_decay_steps", d.viscous_decay_steps},
-                {"rattler_decay_steps", d.rattler_decay_steps},
-                {"kinetic_ratio", d.stop.kinetic_ratio},
-                {"force_ratio", d.stop.force_ratio},
-                {"load_ratio", d.stop.load_ratio},
-                {"max_steps", d.stop.max_steps},
-                {"gravity_m_per_s2", d.gravity_m_per_s2}};
-    if (d.target_porosity)
-      p["dem"]["target_porosity"] = *d.target_porosity,
-      p["dem"]["target_porosity_tolerance"] = d.target_porosity_tolerance;
+  for (const SceneKeyInfo& key : scene_keys()) {
+    nlohmann::json& section = key.section.empty() ? j : j[std::string(key.section)];
+    section[std::string(key.name)] = scene_value_to_json(scene_value(s, key.dotted()));
   }
-  if (s.packing.contact_force_N) p["contact_force_N"] = *s.packing.contact_force_N;
-  p["contact_tolerance"] = s.packing.contact_tolerance;
-  j["solid"] = {{"material", s.material}, {"hertz_radius", to_string(s.models.hertz_radius)}};
-  for (const auto& [key, value] : s.solid_overrides) j["solid"]["overrides"][key] = value;
+  j["source"] = s.source;
+  if (s.packing.embedded) j["packing"]["embedded"] = true;
   auto names = [](const auto& entries) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& e : entries) list.push_back(e.name);
@@ -178,59 +137,6 @@ nlohmann::json scene_to_json(const Scene& s) {
     j["materials_defined"] = {{"solids", names(s.materials.solids)},
                               {"gases", names(s.materials.gases)},
                               {"liquids", names(s.materials.liquids)}};
-  j["conduction"] = {{"model", s.models.conduction}, {"interior", to_string(s.models.interior)}};
-  auto& f = j["fluid"];
-  f["gas"] = s.fluid.gas;
-  f["pressure_Pa"] = s.fluid.pressure_Pa;
-  f["temperature_K"] = s.fluid_temperature_K();
-  if (s.fluid.accommodation) f["accommodation"] = *s.fluid.accommodation;
-  f["kennard"] = to_string(s.models.kennard);
-  if (s.fluid.liquid) {
-    f["liquid"] = *s.fluid.liquid;
-    if (s.fluid.saturation) f["saturation"] = *s.fluid.saturation;
-    if (s.fluid.filling_angle_deg) f["filling_angle_deg"] = *s.fluid.filling_angle_deg;
-  }
-  f["max_filling_angle_deg"] = s.fluid.max_filling_angle_deg;
-  auto& c = j["correlations"];
-  c["zbs_shape_factor"] = s.correlations.zbs_shape_factor;
-  c["zbs_flattening"] = s.correlations.zbs_flattening;
-  if (s.correlations.masamune_alpha) {
-    c["masamune_alpha"] = *s.correlations.masamune_alpha;
-    c["masamune_film_ratio"] = *s.correlations.masamune_film_ratio;
-  }
-  auto& b = j["boundary"];
-  b["kind"] = to_string(s.boundary.kind);
-  b["axis"] = axis_name(s.boundary.axis);
-  b["hot_K"] = s.boundary.hot_K;
-  b["cold_K"] = s.boundary.cold_K;
-  if (s.boundary.kind == BoundaryKind::coaxial) {
-    b["R1_m"] = s.boundary.R1_m;
-    b["R2_m"] = s.boundary.R2_m;
-  } else {
-    if (s.boundary.layer_tolerance_m > 0.0) b["layer_tolerance_m"] = s.boundary.layer_tolerance_m;
-    if (s.boundary.hot_layer_m > 0.0) b["hot_layer_m"] = s.boundary.hot_layer_m;
-    if (s.boundary.cold_layer_m > 0.0) b["cold_layer_m"] = s.boundary.cold_layer_m;
-    b["layer_rule"] = to_string(s.boundary.layer_rule);
-  }
-  auto& so = j["solve"];
-  so["mode"] = to_string(s.solve.mode);
-  so["solver"] = s.solve.solver;
-  so["amg_tolerance"] = s.solve.amg_tolerance;
-  so["amg_max_iterations"] = s.solve.amg_max_iterations;
-  so["ordering"] = s.solve.ordering;
-  if (s.solve.mode != SolveMode::steady) {
-    so["rtol"] = s.solve.rtol;
-    so["atol"] = s.solve.atol_K;
-    so["t_end_s"] = s.solve.t_end_s;
-    so["until_steady"] = s.solve.until_steady;
-    so["steady_tol"] = s.solve.steady_tol;
-    so["output_times_s"] = s.solve.output_times_s;
-    so["initial_K"] = s.solve.initial_K.value_or(s.boundary.cold_K);
-    if (s.solve.dt_s) so["dt_s"] = *s.solve.dt_s;
-    so["explicit_form"] = s.solve.explicit_form;
-    so["linear_solver"] = s.solve.linear_solver;
-    so["max_steps"] = s.solve.max_steps;
-  }
   return j;
 }
 

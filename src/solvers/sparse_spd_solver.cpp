@@ -61,9 +61,8 @@ std::unique_ptr<SparseSpdSolver> make_sparse_spd_solver(std::string_view name, c
   if (name == "cholmod") return solver_module(ModuleName::cholmod).make_solver(options);
   if (name == "amg") return solver_module(ModuleName::amg).make_solver(options);
   if (name == "pcg-ic") return std::make_unique<IcPcgSolver>(options);
-  std::string known;
-  for (const auto& n : sparse_spd_solver_names()) known += (known.empty() ? "" : ", ") + n;
-  throw Error("solver \"" + std::string(name) + "\"", "unknown linear solver (known: " + known + ")");
+  throw Error("solver \"" + std::string(name) + "\"",
+              "unknown linear solver (known: " + detail::join(sparse_spd_solver_names()) + ")");
 }
 
 }  // namespace tpdnet

@@ -7,11 +7,15 @@
 
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
+#include "tpdnet/scene_keys.hpp"
 
 namespace tpdnet {
 
-// The scene as parsed (every option with its value, defaults included).
+// The scene as parsed: every key of the options schema (scene_keys) by section, defaults filled in,
+// null for an optional key left out; plus its source and the materials it defines.
 nlohmann::json scene_to_json(const Scene& scene);
+// One key's value as JSON (null when left out).
+nlohmann::json scene_value_to_json(const SceneValue& value);
 // What a DEM settling run did (steps, criteria reached, softening, fraction, coordination).
 nlohmann::json dem_summary_to_json(const dem::DemSummary& summary);
 // The result of a run (keys are a contract; see README.md "Result JSON").
