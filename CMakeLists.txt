@@ -154,6 +154,35 @@ target_compile_options(tpdnet PRIVATE ${TPDNET_WARNINGS})
 target_include_directories(tpdnet PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(tpdnet PRIVATE tpdnet_apps CLI11::CLI11)
 
+# The Python module (import tpdnet) at build/python/tpdnet/, when pybind11 and Debian's python3 with numpy
+# are found (scripts/install-deps.sh installs them). Debian's interpreter is preferred: its numpy is the
+# one the module and the tests use (a python3 earlier on PATH, e.g. pyenv's, may have none).
+option(TPDNET_BUILD_PYTHON "Build the Python module when pybind11 is found" ON)
+if(TPDNET_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.9 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(Python_FOUND AND pybind11_FOUND)
+    set(TPDNET_PYTHON_DIR "${CMAKE_BINARY_DIR}/python")
+    pybind11_add_module(tpdnet_python NO_EXTRAS src/python/module.cpp)  # no LTO: a minute of link for nothing
+    set_target_properties(tpdnet_python PROPERTIES OUTPUT_NAME _tpdnet LIBRARY_OUTPUT_DIRECTORY "${TPDNET_PYTHON_DIR}/tpdnet")
+    target_compile_options(tpdnet_python PRIVATE ${TPDNET_WARNINGS})
+    target_link_libraries(tpdnet_python PRIVATE tpdnet_apps)
+    add_custom_command(
+      TARGET tpdnet_python POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/src/python/tpdnet/__init__.py"
+              "${TPDNET_PYTHON_DIR}/tpdnet/__init__.py"
+      COMMENT "Placing the tpdnet Python package in ${TPDNET_PYTHON_DIR}")
+  else()
+    message(WARNING "tpdnet: no Python module (needs pybind11-dev, python3-dev, python3-numpy: scripts/install-deps.sh)")
+  endif()
+endif()
+
 if(TPDNET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

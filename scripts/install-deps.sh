@@ -21,6 +21,9 @@ packages=(
   clang-format         # scripts/check-format.sh (clang-format 14 on Debian 12)
   zlib1g-dev           # gzip-compressed LIGGGHTS/LAMMPS dumps
   liggghts             # tests: a real LIGGGHTS pour read back (tests/test_liggghts.cpp)
+  pybind11-dev python3-dev python3-numpy   # the Python module (import tpdnet)
+  python3-pytest       # its tests (tests/python/, run by ctest)
+  python3-matplotlib   # examples/: the pressure sweep's plot
 )
 
 missing=()

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # -O1 -g1 (line tables only): half the compile time of -O2 -g (test_cli.cpp 54 -> 20 s), and asserts stay on.
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" \
-  -DTPDNET_SANITIZE=ON >/dev/null
+  -DTPDNET_SANITIZE=ON -DTPDNET_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-asan -j2
 # Leak checking is off: MPI and hypre keep allocations until exit by design. Any other report aborts.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"

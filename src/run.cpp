@@ -232,20 +232,46 @@ Packing make_scene_packing(const Scene& scene, const MaterialLibrary& materials)
   return make_scene_bed(scene, with_scene_materials(materials, scene)).packing;
 }
 
+namespace {
+MaterialLibrary scene_library(const MaterialLibrary& materials, const Scene& scene) {
+  try {
+    return with_scene_materials(materials, scene);
+  } catch (const Error& e) {
+    throw Error(scene.source + ": [solid] material", e.what());
+  }
+}
+}  // namespace
+
 SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, const dem::SettleProgressFn& progress,
                          std::size_t expected_solves)
-    : materials_([&] {
-        try {
-          return with_scene_materials(materials, base);
-        } catch (const Error& e) {
-          throw Error(base.source + ": [solid] material", e.what());
-        }
-      }()),
-      expected_solves_(expected_solves) {
+    : materials_(scene_library(materials, base)), expected_solves_(expected_solves) {
   Stopwatch clock;
   if (base.packing.source == PackingSource::dem && !materials_.has_solid(base.material))
     resolve_solids(Packing{{}, {base.material}, {}}, materials_, base);  // throws naming [solid] material
-  SceneBed bed = make_scene_bed(base, materials_, progress);
+  set_up(base, make_scene_bed(base, materials_, progress), clock.lap());
+}
+
+SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, Packing packing,
+                         std::optional<std::vector<ContactForce>> contact_forces, std::size_t expected_solves)
+    : materials_(scene_library(materials, base)), expected_solves_(expected_solves) {
+  Stopwatch clock;
+  validate_packing(packing, base.source + ": the given packing");
+  if (contact_forces)
+    for (const ContactForce& c : *contact_forces)
+      if (c.i < 0 || c.j < 0 || c.i == c.j || static_cast<std::size_t>(std::max(c.i, c.j)) >= packing.size() ||
+          !(c.force_N >= 0.0 && std::isfinite(c.force_N)))
+        throw Error(base.source + ": the given contacts",
+                    "pair (" + std::to_string(c.i) + ", " + std::to_string(c.j) + ") with force " +
+                        detail::format_number(c.force_N, "%g") +
+                        " N: indices must be distinct rows of the packing and forces finite and >= 0");
+  SceneBed bed;
+  bed.packing = std::move(packing);
+  bed.contact_forces = std::move(contact_forces);
+  set_up(base, std::move(bed), clock.lap());
+}
+
+void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
+  Stopwatch clock;
   dem_ = bed.dem;
   dump_ = bed.dump;
   contact_file_ = std::move(bed.contact_forces);
@@ -269,7 +295,7 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
                                 " particles: there it overrides the scene's [solid] material = \"" + base.material +
                                 "\"");
     }
-  setup_.packing_s = clock.lap();
+  setup_.packing_s = bed_s + clock.lap();
 
   ForceSource forces;
   forces.uniform_force_N = base.packing.contact_force_N;

@@ -124,8 +124,13 @@ std::string to_string(SolveMode mode) {
 }
 
 Scene parse_scene(std::string_view toml_text, const std::string& source_name, const std::filesystem::path& base_dir) {
-  const toml::value root = detail::parse_toml(toml_text, source_name);
-  const TableView top(root, "", source_name);
+  return detail::parse_scene_table(detail::parse_toml(toml_text, source_name), source_name, base_dir, true);
+}
+
+Scene detail::parse_scene_table(const toml::value& root, const std::string& source_name,
+                                const std::filesystem::path& base_dir, bool located) {
+  if (!root.is_table()) throw Error(source_name, "expected a table of sections");
+  const TableView top(root, "", source_name, located);
   top.reject_unknown_keys(
       {"name", "packing", "dem", "solid", "gas", "liquid", "fluid", "conduction", "boundary", "correlations", "solve"});
 

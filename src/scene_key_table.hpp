@@ -2,6 +2,7 @@
 // reader reads each section through read_section.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,5 +29,9 @@ std::vector<std::string> section_key_names(std::string_view section);
 // Reads the keys of `section` that `table` has, in the schema's order. Any other key is an error listing
 // the section's keys, except sub-tables when `subtables_allowed` ([solid.NAME] materials).
 void read_section(const TableView& table, std::string_view section, Scene& scene, bool subtables_allowed = false);
+
+// parse_scene on TOML already parsed, or built in memory (`located` false: places name `source_name`).
+Scene parse_scene_table(const toml::value& root, const std::string& source_name, const std::filesystem::path& base_dir,
+                        bool located);
 
 }  // namespace tpdnet::detail

@@ -58,7 +58,7 @@ class TableView {
     if (!has(key)) return std::nullopt;
     const auto& v = raw(key);
     if (!v.is_table()) throw Error(place(key), "expected a table");
-    return TableView(v, name_.empty() ? key : name_ + "." + key, file_);
+    return TableView(v, name_.empty() ? key : name_ + "." + key, file_, located_);
   }
 
   std::optional<double> number(const std::string& key) const {

@@ -1,6 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Under TPDNET_SANITIZE the library and the executable are instrumented; the tests' own code is not
+# (compiling the gtest-heavy test files with the sanitizers took two thirds of the sanitizer build's
+# 990 s of compile time). The sanitizers' run time is linked in, so every library call a test makes is
+# checked.
+if(TPDNET_SANITIZE)
+  set_property(DIRECTORY PROPERTY COMPILE_OPTIONS "")
+endif()
+
 set(TPDNET_TESTS
   test_materials
   test_hertz
@@ -75,4 +83,24 @@ if(Python3_Interpreter_FOUND)
                    --cases 200 --seed 1 --timeout 60)
 else()
   message(WARNING "python3 not found: the fuzzing test is skipped (scripts/install-deps.sh installs python3)")
+endif()
+
+# The Python module's tests (pytest) and the examples as smoke tests, when the module is built.
+if(TARGET tpdnet_python)
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE TPDNET_NO_PYTEST OUTPUT_QUIET
+                  ERROR_QUIET)
+  set(TPDNET_PYTHON_ENV "PYTHONPATH=${TPDNET_PYTHON_DIR}" "TPDNET_EXE=$<TARGET_FILE:tpdnet>"
+                        "TPDNET_SOURCE_DIR=${PROJECT_SOURCE_DIR}" "OMP_NUM_THREADS=1" "MPLBACKEND=Agg")
+  if(TPDNET_NO_PYTEST)
+    message(WARNING "tpdnet: python3-pytest not found: the Python tests are not run")
+  else()
+    add_test(NAME Python.pytest COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                        "${CMAKE_CURRENT_SOURCE_DIR}/python")
+    set_tests_properties(Python.pytest PROPERTIES ENVIRONMENT "${TPDNET_PYTHON_ENV}")
+  endif()
+  foreach(example pressure_sweep liggghts_dump load_study)
+    add_test(NAME Python.example.${example} COMMAND ${Python_EXECUTABLE} "${PROJECT_SOURCE_DIR}/examples/${example}.py"
+                                                    "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties(Python.example.${example} PROPERTIES ENVIRONMENT "${TPDNET_PYTHON_ENV}")
+  endforeach()
 endif()

@@ -24,6 +24,8 @@
 
 namespace tpdnet {
 
+struct SceneBed;  // src/scene_bed.hpp
+
 struct StageTimes {
   double packing_s = 0.0;     // build or read the packing
   double contacts_s = 0.0;    // neighbour search and forces
@@ -123,6 +125,11 @@ class SceneRunner {
   // `expected_solves` (sweep points) informs the solver rule.
   SceneRunner(const Scene& base, const MaterialLibrary& materials, const dem::SettleProgressFn& progress = {},
               std::size_t expected_solves = 1);
+  // The same for a bed given in memory (the scene's [packing] source is not read; its contact_force_N,
+  // contact_tolerance, renumber and dem_* keys apply): `contact_forces` pairs (0-based rows) with their
+  // normal forces, or none to search the contacts.
+  SceneRunner(const Scene& base, const MaterialLibrary& materials, Packing packing,
+              std::optional<std::vector<ContactForce>> contact_forces, std::size_t expected_solves = 1);
   // Runs `scene`, which must describe the same bed as `base` (only sweepable numbers may differ).
   // A numerical failure comes back as steady.status with a message.
   RunResult run(const Scene& scene);
@@ -130,6 +137,7 @@ class SceneRunner {
   int analyses() const { return analyses_; }
 
  private:
+  void set_up(const Scene& base, SceneBed bed, double bed_s);
   std::shared_ptr<const std::vector<Contact>> contacts_for(const Scene& scene);
   double vacuum_keff(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts);
   RunResult solve(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts, bool with_fluid);

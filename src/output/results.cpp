@@ -367,51 +367,75 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
   return os.str();
 }
 
+ParticleTable particle_table(const RunResult& r) {
+  // Rows in input order, `particle` the input row (the run may have renumbered the bed).
+  std::vector<std::pair<int, std::size_t>> rows;
+  for (std::size_t v = 0; v < r.network.node_count(); ++v) rows.emplace_back(r.input_row(r.network.particle[v]), v);
+  std::sort(rows.begin(), rows.end());
+  ParticleTable t;
+  for (const auto& [row, v] : rows) {
+    const Particle& p = r.packing->particles[static_cast<std::size_t>(r.network.particle[v])];
+    t.particle.push_back(row);
+    t.position_m.push_back(p.position_m);
+    t.radius_m.push_back(p.radius_m);
+    t.role.emplace_back(role_name(r.network.role[v]));
+    t.temperature_K.push_back(r.network.cold_K + r.final_rise_K()[v]);
+  }
+  return t;
+}
+
+PairTable pair_table(const RunResult& r) {
+  // Pairs named by input rows (i < j), sorted as a contact file is: contacts, then near pairs apart
+  // (gap_m > 0, gas only), in the order of the conductances.
+  const std::size_t n_contacts = r.contacts->size();
+  const std::size_t n_near = r.near_pairs && r.conductances.per_contact.size() > n_contacts ? r.near_pairs->size() : 0;
+  auto pair_at = [&](std::size_t k) -> const Contact& {
+    return k < n_contacts ? (*r.contacts)[k] : (*r.near_pairs)[k - n_contacts];
+  };
+  std::vector<std::tuple<int, int, std::size_t>> rows;
+  for (std::size_t k = 0; k < n_contacts + n_near; ++k) {
+    const int a = r.input_row(pair_at(k).i), b = r.input_row(pair_at(k).j);
+    rows.emplace_back(std::min(a, b), std::max(a, b), k);
+  }
+  std::sort(rows.begin(), rows.end());
+  PairTable t;
+  for (const auto& [i, j, k] : rows) {
+    const Contact& c = pair_at(k);
+    const EdgeConductance& H = r.conductances.per_contact[k];
+    t.i.push_back(i), t.j.push_back(j);
+    t.force_N.push_back(c.force_N);
+    t.contact_radius_m.push_back(r.conductances.contact_radius_m[k]);
+    t.H_contact_W_per_K.push_back(H.contact_W_per_K);
+    t.H_gas_W_per_K.push_back(H.gas_W_per_K);
+    t.H_liquid_W_per_K.push_back(H.liquid_W_per_K);
+    t.gap_m.push_back(-c.overlap_m);
+  }
+  return t;
+}
+
 void write_temperatures_csv(const RunResult& r, const std::filesystem::path& path) {
+  const ParticleTable t = particle_table(r);
   write_file_atomically(path, [&](std::ostream& os) {
     os << "particle,x_m,y_m,z_m,radius_m,role,temperature_K\n";
     char buf[256];
-    // Rows in input order, `particle` the input row (the run may have renumbered the bed).
-    std::vector<std::pair<int, std::size_t>> rows;
-    for (std::size_t v = 0; v < r.network.node_count(); ++v) rows.emplace_back(r.input_row(r.network.particle[v]), v);
-    std::sort(rows.begin(), rows.end());
-    for (const auto& [row, v] : rows) {
-      const Particle& p = r.packing->particles[static_cast<std::size_t>(r.network.particle[v])];
-      std::snprintf(buf, sizeof buf, "%d,%.10g,%.10g,%.10g,%.10g,%s,%.12g\n", row, p.position_m[0], p.position_m[1],
-                    p.position_m[2], p.radius_m, role_name(r.network.role[v]), r.network.cold_K + r.final_rise_K()[v]);
+    for (std::size_t k = 0; k < t.particle.size(); ++k) {
+      const Vec3& x = t.position_m[k];
+      std::snprintf(buf, sizeof buf, "%d,%.10g,%.10g,%.10g,%.10g,%s,%.12g\n", t.particle[k], x[0], x[1], x[2],
+                    t.radius_m[k], t.role[k].c_str(), t.temperature_K[k]);
       os << buf;
     }
   });
 }
 
-}  // namespace tpdnet
-
-namespace tpdnet {
-
 void write_contacts_csv(const RunResult& r, const std::filesystem::path& path) {
+  const PairTable t = pair_table(r);
   write_file_atomically(path, [&](std::ostream& os) {
     os << "i,j,force_N,contact_radius_m,H_contact_W_per_K,H_gas_W_per_K,H_liquid_W_per_K,gap_m\n";
     char buf[320];
-    // Pairs named by input rows (i < j), sorted as a contact file is: contacts, then near pairs apart
-    // (gap_m > 0, gas only), in the order of the conductances.
-    const std::size_t n_contacts = r.contacts->size();
-    const std::size_t n_near =
-        r.near_pairs && r.conductances.per_contact.size() > n_contacts ? r.near_pairs->size() : 0;
-    auto pair_at = [&](std::size_t k) -> const Contact& {
-      return k < n_contacts ? (*r.contacts)[k] : (*r.near_pairs)[k - n_contacts];
-    };
-    std::vector<std::tuple<int, int, std::size_t>> rows;
-    for (std::size_t k = 0; k < n_contacts + n_near; ++k) {
-      const int a = r.input_row(pair_at(k).i), b = r.input_row(pair_at(k).j);
-      rows.emplace_back(std::min(a, b), std::max(a, b), k);
-    }
-    std::sort(rows.begin(), rows.end());
-    for (const auto& [i, j, k] : rows) {
-      const Contact& c = pair_at(k);
-      const EdgeConductance& H = r.conductances.per_contact[k];
-      std::snprintf(buf, sizeof buf, "%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", i, j, c.force_N,
-                    r.conductances.contact_radius_m[k], H.contact_W_per_K, H.gas_W_per_K, H.liquid_W_per_K,
-                    -c.overlap_m);
+    for (std::size_t k = 0; k < t.i.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%d,%d,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n", t.i[k], t.j[k], t.force_N[k],
+                    t.contact_radius_m[k], t.H_contact_W_per_K[k], t.H_gas_W_per_K[k], t.H_liquid_W_per_K[k],
+                    t.gap_m[k]);
       os << buf;
     }
   });

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
@@ -24,9 +25,24 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& result);
 std::string summary_text(const Scene& scene, const RunResult& result);
 nlohmann::json fluid_to_json(const FluidReport& fluid);
 nlohmann::json correlations_to_json(const CorrelationReport& correlations);
-// `i,j,force_N,contact_radius_m,H_contact_W_per_K,H_gas_W_per_K,H_liquid_W_per_K` for every contact.
+// Every particle kept in the network, in input row order (`particle` is the input row).
+struct ParticleTable {
+  std::vector<int> particle;
+  std::vector<Vec3> position_m;
+  std::vector<double> radius_m;
+  std::vector<std::string> role;  // hot | cold | free
+  std::vector<double> temperature_K;
+};
+ParticleTable particle_table(const RunResult& result);
+// Every pair of the network by input rows (i < j): the contacts, then near pairs apart (gap_m > 0).
+struct PairTable {
+  std::vector<int> i, j;
+  std::vector<double> force_N, contact_radius_m, H_contact_W_per_K, H_gas_W_per_K, H_liquid_W_per_K, gap_m;
+};
+PairTable pair_table(const RunResult& result);
+// pair_table as `i,j,force_N,contact_radius_m,H_contact_W_per_K,H_gas_W_per_K,H_liquid_W_per_K,gap_m`.
 void write_contacts_csv(const RunResult& result, const std::filesystem::path& path);
-// `particle,x_m,y_m,z_m,radius_m,role,temperature_K` for every particle kept in the network.
+// particle_table as `particle,x_m,y_m,z_m,radius_m,role,temperature_K`.
 void write_temperatures_csv(const RunResult& result, const std::filesystem::path& path);
 
 }  // namespace tpdnet

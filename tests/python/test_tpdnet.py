@@ -1,0 +1,185 @@
+"""The Python module against the CLI, against fresh runs and against exact values (run by ctest)."""
+
+import json
+import math
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import tpdnet
+
+SOURCE = pathlib.Path(os.environ["TPDNET_SOURCE_DIR"])
+EXE = os.environ["TPDNET_EXE"]
+
+# Run-dependent entries of the result JSON (wall times) and the scene's origin, which differ between a
+# CLI run and a Python run of the same scene.
+VOLATILE = {"timings_s"}
+
+LATTICE = {
+    "name": "sc-steel",
+    "packing": {"source": "lattice", "lattice": "sc", "cells": [4, 4, 5], "radius_m": 2.5e-3, "contact_force_N": 3.7},
+    "solid": {"material": "ss304"},
+    "fluid": {"gas": "air", "pressure_Pa": 101325.0},
+    "boundary": {"kind": "slab", "axis": "z", "hot_K": 310.0, "cold_K": 300.0},
+}
+
+
+def strip(d):
+    return {k: v for k, v in d.items() if k not in VOLATILE}
+
+
+@pytest.mark.parametrize("scene_file", ["default.toml", "bed2d_ss304_10kg_perpendicular_air.toml",
+                                        "coaxial3d_ss304_10kg_air.toml", "seed2d_ss304_helium.toml"])
+def test_run_equals_the_cli_json(tmp_path, scene_file):
+    path = SOURCE / "data" / "scenes" / scene_file
+    out = tmp_path / "r.json"
+    args = [EXE, "run", "--json", str(out), "-q"] + ([] if scene_file == "default.toml" else [str(path)])
+    subprocess.run(args, check=True)
+    cli = json.loads(out.read_text())
+    scene = tpdnet.Scene.default() if scene_file == "default.toml" else tpdnet.Scene.from_toml(str(path))
+    py = tpdnet.run(scene).to_dict()
+    assert strip(py) == strip(cli)
+
+
+def test_scene_keys_read_and_set_through_the_schema():
+    s = tpdnet.Scene(LATTICE)
+    assert s.fluid.pressure_Pa == 101325.0
+    assert s.fluid.temperature_K == 305.0  # default (hot + cold) / 2, filled in
+    assert s.packing.cells == [4, 4, 5]
+    s.fluid.pressure_Pa = 100  # an int for a number
+    assert s.get("fluid.pressure_Pa") == 100.0
+    assert {k["key"] for k in tpdnet.keys()} >= {"fluid.pressure_Pa", "solve.mode", "packing.cells"}
+    echo = s.to_dict()
+    for k in tpdnet.keys():
+        section = echo if not k["section"] else echo[k["section"]]
+        assert k["name"] in section, k["key"]
+
+
+def test_bad_input_raises_with_the_message():
+    s = tpdnet.Scene(LATTICE)
+    with pytest.raises(tpdnet.InputError, match=r"\[fluid\] pressure_Pa: must not be negative, got -5"):
+        s.fluid.pressure_Pa = -5.0
+    assert s.fluid.pressure_Pa == 101325.0  # left as it was
+    with pytest.raises(ValueError, match=r"no such scene key \(known: fluid.gas, fluid.pressure_Pa"):
+        s.fluid.presure_Pa = 1.0
+    with pytest.raises(tpdnet.InputError, match=r"\[solve\] mode: mode \"fast\": unknown solve mode"):
+        s.solve.mode = "fast"
+    with pytest.raises(tpdnet.InputError, match=r"missing required table \[boundary\]"):
+        tpdnet.Scene({"packing": LATTICE["packing"]})
+    with pytest.raises(tpdnet.InputError, match=r"\[packing\] cells: expected 3 integers"):
+        tpdnet.Scene({**LATTICE, "packing": {**LATTICE["packing"], "cells": [4, 4]}})
+    bad = s.copy()
+    bad.solid.material = "unobtainium"
+    with pytest.raises(tpdnet.InputError, match=r"unknown solid \"unobtainium\""):
+        tpdnet.run(bad)
+    hot = s.copy()
+    hot.boundary.hot_K = 290.0
+    with pytest.raises(tpdnet.InputError, match=r"hot_K = 290 must exceed cold_K = 300"):
+        tpdnet.run(hot)
+    with pytest.raises(tpdnet.InputError, match=r"Packing radii_m"):
+        tpdnet.Packing(np.zeros((3, 3)), np.ones(2))
+    with pytest.raises(tpdnet.InputError, match=r"radius"):
+        tpdnet.Packing(np.zeros((2, 3)) + [[0, 0, 0], [1, 0, 0]], np.array([0.5, float("nan")]))
+
+
+def sc_lattice(n, r):
+    """The sc lattice make_lattice builds: spheres of radius r touching, spacing 2r, first at the origin."""
+    idx = np.array([(i, j, k) for k in range(n[2]) for j in range(n[1]) for i in range(n[0])], dtype=float)
+    return idx * 2.0 * r
+
+
+def test_a_numpy_packing_round_trips_and_solves_as_the_lattice():
+    r = 2.5e-3
+    xyz = sc_lattice((4, 4, 5), r)
+    bed = tpdnet.Packing(positions_m=xyz, radii_m=np.full(len(xyz), r))
+    assert len(bed) == 80
+    np.testing.assert_array_equal(bed.positions_m, xyz)
+    np.testing.assert_array_equal(bed.radii_m, np.full(80, r))
+    assert bed.materials is None and bed.contacts is None
+    scene = tpdnet.Scene(LATTICE)
+    lattice_k = tpdnet.run(scene).k_eff_W_per_mK
+    given_k = tpdnet.run(scene, packing=bed).k_eff_W_per_mK
+    assert given_k == pytest.approx(lattice_k, rel=1e-12)
+    # The same pairs given as contacts with their force: the same network.
+    res = tpdnet.run(scene, packing=bed)
+    pairs = np.stack([res.contacts["i"], res.contacts["j"]], axis=1)
+    with_contacts = tpdnet.Packing(xyz, np.full(80, r), materials=["ss304"] * 80,
+                                   contacts=(pairs, np.full(len(pairs), 3.7)))
+    np.testing.assert_array_equal(with_contacts.contacts[0], pairs)
+    assert with_contacts.materials == ["ss304"] * 80
+    assert tpdnet.run(scene, packing=with_contacts).k_eff_W_per_mK == pytest.approx(lattice_k, rel=1e-12)
+
+
+def test_temperatures_are_in_input_rows_and_contacts_balance():
+    r = tpdnet.run(tpdnet.Scene(LATTICE))
+    T = r.temperatures_K
+    z = sc_lattice((4, 4, 5), 2.5e-3)[:, 2]
+    assert np.all(T[z == z.min()] == 310.0) and np.all(T[z == z.max()] == 300.0)
+    # Heat into each free particle sums to zero (Kirchhoff), from the arrays alone.
+    c = r.contacts
+    H = c["H_c_W_per_K"] + c["H_g_W_per_K"] + c["H_l_W_per_K"]
+    q = H * (T[c["i"]] - T[c["j"]])
+    net = np.zeros(len(T))
+    np.add.at(net, c["i"], -q)
+    np.add.at(net, c["j"], q)
+    free = (z > z.min()) & (z < z.max())
+    assert np.max(np.abs(net[free])) < 1e-9 * np.max(np.abs(q))
+
+
+def test_model_after_changes_equals_a_fresh_run():
+    scene = tpdnet.Scene(LATTICE)
+    m = tpdnet.Model(scene)
+    for key, value in [("fluid.pressure_Pa", 1e3), ("packing.contact_force_N", 10.0), ("boundary.hot_K", 350.0),
+                       ("fluid.pressure_Pa", 5.0)]:
+        fresh = scene.copy().set(key, value)
+        assert m.k_eff(**{key.split(".")[1]: value}) == pytest.approx(tpdnet.run(fresh).k_eff_W_per_mK, rel=1e-12)
+    assert m.analyses == 1
+    with pytest.raises(tpdnet.InputError, match="not a sweepable scene key"):
+        m.k_eff(radius_m=1.0)
+
+
+def test_sweep_equals_the_model():
+    scene = tpdnet.Scene(LATTICE)
+    values = np.logspace(0, 5, 6)
+    sw = tpdnet.sweep(scene, "fluid.pressure_Pa", values)
+    m = tpdnet.Model(scene)
+    np.testing.assert_allclose(sw["k_eff_W_per_mK"], [m.k_eff(pressure_Pa=p) for p in values], rtol=1e-9)
+    assert all(sw["ok"]) and sw["analyses"] == 1
+
+
+def test_transient_and_explicit_reach_the_steady_state():
+    scene = tpdnet.Scene(LATTICE)
+    steady = tpdnet.run(scene).k_eff_W_per_mK
+    tr = tpdnet.transient(scene, t_end_s=1e5, until_steady=True, steady_tol=1e-6, output_times_s=[1.0, 10.0])
+    assert tr.k_eff_W_per_mK == pytest.approx(steady, rel=1e-4)
+    s = tr.series
+    assert len(s["t_s"]) == len(s["hot_W"]) > 10 and np.all(np.diff(s["t_s"]) > 0)
+    assert [len(x) for x in s["snapshots_K"]] == [80, 80]
+    ex = tpdnet.explicit(scene, t_end_s=1e5, until_steady=True, steady_tol=1e-6, explicit_form="linear")
+    assert ex.k_eff_W_per_mK == pytest.approx(steady, rel=1e-4)
+    assert ex.series["method"].startswith("explicit")
+
+
+def test_pack_settles_and_reports_progress():
+    scene = tpdnet.Scene.from_toml(str(SOURCE / "tests" / "data" / "scenes" / "small_bed2d.toml"))
+    seen = []
+    bed = tpdnet.pack(scene, progress=seen.append)
+    assert len(bed) > 40 and len(bed.contacts[1]) > len(bed) and seen and "kinetic_ratio" in seen[-1]
+    assert np.all(bed.contacts[1] > 0)
+
+    def stop(progress):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        tpdnet.pack(scene, progress=stop)
+
+
+def test_schema_echo_survives_json_and_back():
+    s = tpdnet.Scene(LATTICE)
+    echo = s.to_dict()
+    again = tpdnet.Scene({sec: {k: v for k, v in echo[sec].items() if v is not None}
+                          for sec in ("packing", "solid", "fluid", "boundary")} | {"name": echo["name"]})
+    assert math.isclose(tpdnet.run(again).k_eff_W_per_mK, tpdnet.run(s).k_eff_W_per_mK, rel_tol=1e-12)
