@@ -358,6 +358,27 @@ std::shared_ptr<const std::vector<Contact>> SceneRunner::contacts_for(const Scen
   return changed;
 }
 
+Network SceneRunner::network_for(const std::shared_ptr<const std::vector<Contact>>& pairs,
+                                 const ContactConductances& conductances, const Scene& scene) {
+  // The nodes, roles and edges depend only on which pairs conduct: when that set is the last network's
+  // (the points of a sweep, a model's changes), its structure is kept and only the weights are refilled.
+  std::vector<unsigned char> conducting(conductances.per_contact.size());
+  for (std::size_t k = 0; k < conducting.size(); ++k) conducting[k] = conductances.per_contact[k].total_W_per_K() > 0.0;
+  if (network_ && pairs == network_pairs_ && conducting == network_conducting_) {
+    Network net = *network_;
+    for (NetworkEdge& e : net.edges) e.H = conductances.per_contact[static_cast<std::size_t>(e.contact)];
+    net.hot_K = scene.boundary.hot_K;
+    net.cold_K = scene.boundary.cold_K;
+    return net;
+  }
+  Network net =
+      build_network(*packing_, solids_, *pairs, conductances, boundary_, scene.boundary.hot_K, scene.boundary.cold_K);
+  network_ = net;
+  network_pairs_ = pairs;
+  network_conducting_ = std::move(conducting);
+  return net;
+}
+
 RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts,
                              bool with_fluid) {
   Stopwatch clock;
@@ -404,10 +425,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     out.warnings.push_back("max Biot number H_t/(pi k_s r) = " + fmt("%.3g", out.max_biot) +
                            " exceeds 0.1 (in vacuum this is 2a/(pi r)): the network assumes each contact's resistance "
                            "dominates the particles' own, so k_eff is over-predicted there");
-  out.network = in_scene(scene, [&] {
-    return build_network(*packing_, solids_, *pairs, out.conductances, boundary_, scene.boundary.hot_K,
-                         scene.boundary.cold_K);
-  });
+  out.network = in_scene(scene, [&] { return network_for(pairs, out.conductances, scene); });
   if (out.network.pruned.zero_contacts > 0)
     out.warnings.push_back(std::to_string(out.network.pruned.zero_contacts) +
                            " touching pairs carry no force and conduct nothing; they were left out");

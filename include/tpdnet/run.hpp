@@ -139,6 +139,8 @@ class SceneRunner {
  private:
   void set_up(const Scene& base, SceneBed bed, double bed_s);
   std::shared_ptr<const std::vector<Contact>> contacts_for(const Scene& scene);
+  Network network_for(const std::shared_ptr<const std::vector<Contact>>& pairs, const ContactConductances& conductances,
+                      const Scene& scene);
   double vacuum_keff(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts);
   RunResult solve(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts, bool with_fluid);
   void integrate(const Scene& scene, RunResult& result);
@@ -161,6 +163,10 @@ class SceneRunner {
   std::pair<std::shared_ptr<const std::vector<Contact>>, std::shared_ptr<const std::vector<Contact>>> pairs_cache_;
   std::optional<double> contacts_force_N_;  // the uniform force *contacts_ carries
   BoundaryAssignment boundary_;
+  // the last network built, for the pairs it was built from and which of them conduct
+  std::optional<Network> network_;
+  std::shared_ptr<const std::vector<Contact>> network_pairs_;
+  std::vector<unsigned char> network_conducting_;
   std::unique_ptr<SteadyProblem> problem_;
   std::vector<std::pair<int, int>> problem_edges_;
   int analyses_ = 0;

@@ -259,6 +259,10 @@ PyResult run_scene_py(const Scene& scene, const GivenPacking* given) {
   return checked(scene, std::move(r));
 }
 
+// A model is built to be solved many times: the solver rule then picks as for a long sweep (CHOLMOD up
+// to its sweep limit, its factorization re-used as CG's preconditioner between nearby points).
+constexpr std::size_t model_expected_solves = 1000;
+
 // A bed, its network and the factorization's analysis built once; k_eff for changed sweepable keys.
 class Model {
  public:
@@ -266,11 +270,11 @@ class Model {
     validate_scene(base_);
     py::gil_scoped_release release;
     if (!given) {
-      runner_ = std::make_unique<SceneRunner>(base_, library(), dem::SettleProgressFn{}, 2);
+      runner_ = std::make_unique<SceneRunner>(base_, library(), dem::SettleProgressFn{}, model_expected_solves);
     } else {
       Packing p = given->packing;
       if (!given->materials_given) p.material_names = {base_.material};
-      runner_ = std::make_unique<SceneRunner>(base_, library(), std::move(p), given->contacts, 2);
+      runner_ = std::make_unique<SceneRunner>(base_, library(), std::move(p), given->contacts, model_expected_solves);
     }
   }
   PyResult run(const py::kwargs& changes) {
