@@ -440,7 +440,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     iterative.max_iterations = scene.solve.amg_max_iterations;
     iterative.strong_threshold = dimension_ == 2 ? 0.25 : 0.5;
     problem_ = std::make_unique<SteadyProblem>(out.network, choice_.solver, FactorReuse{true, 1e-14, 30}, iterative,
-                                               free_ordering_from_string(scene.solve.ordering));
+                                               scene.solve.ordering);
     problem_edges_.clear();
     for (const auto& e : out.network.edges) problem_edges_.emplace_back(e.i, e.j);
     ++analyses_;
@@ -522,12 +522,12 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
     o.rtol = scene.solve.rtol;
     o.atol_K = scene.solve.atol_K;
     o.max_steps = scene.solve.max_steps;
-    o.linear_solver = transient_linear_solver_from_string(scene.solve.linear_solver);
+    o.linear_solver = scene.solve.linear_solver;
     o.two_dimensional = dimension_ == 2;
     rep.series = in_scene(scene, [&] { return integrate_cvode(out.network, span, o); });
   } else {
     ExplicitOptions o;
-    o.form = explicit_form_from_string(scene.solve.explicit_form);
+    o.form = scene.solve.explicit_form;
     o.dt_s = scene.solve.dt_s;
     o.max_steps = scene.solve.max_steps;
     rep.series = in_scene(scene, [&] { return integrate_explicit(out.network, span, o, rep.explicit_report); });

@@ -52,18 +52,6 @@ SolveMode solve_mode_from_string(std::string_view s) {
   throw Error("mode \"" + std::string(s) + "\"", "unknown solve mode (known: steady, transient, explicit)");
 }
 
-// A string key whose value must be one of `known`.
-std::string one_of(const TableView& t, const std::string& key, std::initializer_list<const char*> known,
-                   const char* what) {
-  const std::string s = t.required_string(key);
-  std::string list;
-  for (const char* k : known) {
-    if (s == k) return s;
-    list += std::string(list.empty() ? "" : ", ") + k;
-  }
-  throw Error(t.place(key), std::string("unknown ") + what + " \"" + s + "\" (known: " + list + ")");
-}
-
 // type_materials = { 1 = "ss304", 2 = "glass" }: atom types (positive integers) to solid names (checked
 // against the library with the packing's other materials).
 TypeMaterials parse_type_materials(const TableView& t, const std::string& key) {
@@ -611,10 +599,8 @@ std::vector<SceneKey> make_table() {
        [](T t, N k, Scene& s) { s.solve.amg_max_iterations = static_cast<int>(*t.integer(k, 1, 1000000)); },
        [](const Scene& s) -> SceneValue { return static_cast<long long>(s.solve.amg_max_iterations); }},
       {{"solve", "ordering", K::string, "", "rcm", "rcm | natural", "free-node numbering"},
-       [](T t, N k, Scene& s) {
-         s.solve.ordering = one_of(t, k, {"rcm", "natural"}, "ordering");
-       },
-       [](const Scene& s) -> SceneValue { return s.solve.ordering; }},
+       [](T t, N k, Scene& s) { s.solve.ordering = enum_key(t, k, free_ordering_from_string); },
+       [](const Scene& s) -> SceneValue { return to_string(s.solve.ordering); }},
       {{"solve", "rtol", K::number, "", "1e-6", "[1e-15, 1e-2]", "transient: CVODE relative tolerance"},
        [](T t, N k, Scene& s) {
          const double x = *t.positive_number(k);
@@ -669,16 +655,12 @@ std::vector<SceneKey> make_table() {
        [](Scene& s) { s.solve.dt_s.reset(); }},
       {{"solve", "explicit_form", K::string, "", "exponential", "exponential | linear",
         "explicit: the seed's eq. 5, or forward Euler"},
-       [](T t, N k, Scene& s) {
-         s.solve.explicit_form = one_of(t, k, {"exponential", "linear"}, "form");
-       },
-       [](const Scene& s) -> SceneValue { return s.solve.explicit_form; }},
+       [](T t, N k, Scene& s) { s.solve.explicit_form = enum_key(t, k, explicit_form_from_string); },
+       [](const Scene& s) -> SceneValue { return to_string(s.solve.explicit_form); }},
       {{"solve", "linear_solver", K::string, "", "auto", "auto | klu | gmres-cholmod | gmres-amg",
         "transient: CVODE's linear solver"},
-       [](T t, N k, Scene& s) {
-         s.solve.linear_solver = one_of(t, k, {"auto", "klu", "gmres-cholmod", "gmres-amg"}, "linear solver");
-       },
-       [](const Scene& s) -> SceneValue { return s.solve.linear_solver; }},
+       [](T t, N k, Scene& s) { s.solve.linear_solver = enum_key(t, k, transient_linear_solver_from_string); },
+       [](const Scene& s) -> SceneValue { return to_string(s.solve.linear_solver); }},
       {{"solve", "max_steps", K::integer, "", "20000000", "[1, 1e12]", "transient and explicit: step limit"},
        [](T t, N k, Scene& s) { s.solve.max_steps = static_cast<long>(*t.integer(k, 1, 1'000'000'000'000LL)); },
        [](const Scene& s) -> SceneValue { return static_cast<long long>(s.solve.max_steps); }},

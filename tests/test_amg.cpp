@@ -100,8 +100,8 @@ TEST(Renumbering, LeavesKeffUnchangedToRounding) {
     Scene natural = load_scene(scene), rcm = natural;
     natural.solve.solver = rcm.solve.solver = solver;
     natural.solve.amg_tolerance = rcm.solve.amg_tolerance = 1e-13;
-    natural.solve.ordering = "natural";
-    rcm.solve.ordering = "rcm";
+    natural.solve.ordering = FreeOrdering::natural;
+    rcm.solve.ordering = FreeOrdering::rcm;
     const RunResult a = run_scene(natural, MaterialLibrary::builtin()), b = run_scene(rcm, MaterialLibrary::builtin());
     ASSERT_TRUE(a.ok() && b.ok());
     EXPECT_NEAR(b.keff.k_eff_W_per_mK / a.keff.k_eff_W_per_mK, 1.0, std::string(solver) == "cholmod" ? 1e-12 : 1e-9)

@@ -35,7 +35,7 @@ TEST(Scene, ParsesWithDefaults) {
   EXPECT_EQ(s.fluid.gas, "vacuum");
   EXPECT_EQ(s.models.hertz_radius, HertzRadius::textbook);
   EXPECT_EQ(s.solve.solver, "auto");
-  EXPECT_EQ(s.solve.ordering, "rcm");
+  EXPECT_EQ(s.solve.ordering, FreeOrdering::rcm);
 }
 
 TEST(Scene, DefaultSceneParses) {

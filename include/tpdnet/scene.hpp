@@ -18,6 +18,9 @@
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/physics/gas_models.hpp"
 #include "tpdnet/physics/hertz.hpp"
+#include "tpdnet/solvers/explicit.hpp"
+#include "tpdnet/solvers/steady.hpp"
+#include "tpdnet/solvers/transient.hpp"
 
 namespace tpdnet {
 
@@ -86,19 +89,19 @@ struct SolveOptions {
   std::string solver = "auto";   // steady back end: auto (by rule) | cholmod | amg
   double amg_tolerance = 1e-12;  // AMG-PCG relative residual (set-up dominates; PCG iterations are cheap)
   int amg_max_iterations = 1000;
-  std::string ordering = "rcm";  // free-node numbering: rcm | natural
+  FreeOrdering ordering = FreeOrdering::rcm;  // free-node numbering
   // transient and explicit modes
   double rtol = 1e-6;    // CVODE relative tolerance
   double atol_K = 1e-6;  // CVODE absolute tolerance ([solve] atol, in K)
   double t_end_s = 0.0;  // stop time (with until_steady: the limit)
   bool until_steady = false;
   double steady_tol = 1e-4;
-  std::vector<double> output_times_s;         // temperature snapshots (CSV layers, VTK)
-  std::optional<double> initial_K;            // uniform start; default cold_K
-  std::optional<double> dt_s;                 // explicit step; absent: 0.9 of the stability bound
-  std::string explicit_form = "exponential";  // exponential (the seed's eq. 5) | linear
-  std::string linear_solver = "auto";         // CVODE: auto | klu | gmres-cholmod
-  long max_steps = 20000000;
+  std::vector<double> output_times_s;                      // temperature snapshots (CSV layers, VTK)
+  std::optional<double> initial_K;                         // uniform start; default cold_K
+  std::optional<double> dt_s;                              // explicit step; absent: 0.9 of the stability bound
+  ExplicitForm explicit_form = ExplicitForm::exponential;  // the seed's eq. 5, or forward Euler
+  TransientLinearSolver linear_solver = TransientLinearSolver::automatic;  // CVODE's
+  long max_steps = default_max_steps;
   std::vector<int> probes;  // particle indices whose temperature is recorded in time
 };
 

@@ -199,7 +199,7 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
                          {"preconditioner_factorizations", s.preconditioner_factorizations}};
     if (scene.solve.mode == SolveMode::explicit_tpd)
       tj["explicit"] = {
-          {"form", scene.solve.explicit_form},
+          {"form", to_string(scene.solve.explicit_form)},
           {"dt_s", t.explicit_report.dt_s},
           // infinite when no free particle has two neighbours: the exponential update is then
           // stable at any step (JSON null)

@@ -25,8 +25,8 @@ struct ExplicitOptions {
   ExplicitForm form = ExplicitForm::exponential;
   std::optional<double> dt_s;  // absent: safety * bound
   double safety = 0.9;
-  long max_steps = 20000000;  // refuse up front when the run would need more
-  long record_every = 0;      // 0: about 2000 samples over the run
+  long max_steps = default_max_steps;  // refuse up front when the run would need more
+  long record_every = 0;               // 0: about 2000 samples over the run
 };
 
 struct ExplicitReport {

@@ -58,10 +58,13 @@ struct TransientResult {
   bool ok() const { return status == SolveStatus::ok; }
 };
 
+// The step limit of a transient or explicit run, CVODE's and the explicit update's ([solve] max_steps).
+inline constexpr long default_max_steps = 20000000;
+
 struct CvodeOptions {
   double rtol = 1e-6;
   double atol_K = 1e-6;  // absolute tolerance on temperature
-  long max_steps = 1000000;
+  long max_steps = default_max_steps;
   TransientLinearSolver linear_solver = TransientLinearSolver::automatic;
   bool two_dimensional = false;  // picks klu under automatic
   // gmres-*: keep the factorization of C + gamma_f L while gamma / gamma_f stays within this ratio
