@@ -241,14 +241,29 @@ PyResult checked(Scene scene, RunResult r) {
   return {std::move(scene), std::move(r)};
 }
 
+// A DEM settle's progress hook that stops it on Ctrl-C (or on an exception raised by `callback`).
+// It holds the callback as a borrowed handle (the caller's object outlives the call), so that copies of
+// the hook made while the GIL is released touch no reference count.
+dem::SettleProgressFn interruptible(const py::handle& callback = py::none()) {
+  return [callback](const dem::SettleProgress& s) {
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (!callback.is_none())
+      callback(py::dict(py::arg("step") = s.step, py::arg("time_s") = s.time_s,
+                        py::arg("kinetic_ratio") = s.kinetic_ratio, py::arg("force_ratio") = s.force_ratio,
+                        py::arg("piston_force_N") = s.piston_force_N, py::arg("load_N") = s.load_N));
+  };
+}
+
 // Runs under a released GIL; input errors and numerical failures raise.
 PyResult run_scene_py(const Scene& scene, const GivenPacking* given) {
   validate_scene(scene);
   RunResult r;
+  const dem::SettleProgressFn progress = interruptible();
   {
     py::gil_scoped_release release;
     if (!given) {
-      r = run_scene(scene, library());
+      r = run_scene(scene, library(), progress);
     } else {
       Packing p = given->packing;
       if (!given->materials_given) p.material_names = {scene.material};
@@ -268,9 +283,10 @@ class Model {
  public:
   Model(const Scene& scene, const GivenPacking* given) : base_(scene) {
     validate_scene(base_);
+    const dem::SettleProgressFn progress = interruptible();
     py::gil_scoped_release release;
     if (!given) {
-      runner_ = std::make_unique<SceneRunner>(base_, library(), dem::SettleProgressFn{}, model_expected_solves);
+      runner_ = std::make_unique<SceneRunner>(base_, library(), progress, model_expected_solves);
     } else {
       Packing p = given->packing;
       if (!given->materials_given) p.material_names = {base_.material};
@@ -469,14 +485,7 @@ PYBIND11_MODULE(_tpdnet, m) {
         validate_scene(scene);
         if (scene.packing.source != PackingSource::dem)
           throw Error(scene.source + ": [packing] source", "pack needs source = \"dem\"");
-        dem::SettleProgressFn fn = [&progress](const dem::SettleProgress& s) {
-          py::gil_scoped_acquire acquire;
-          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-          if (!progress.is_none())
-            progress(py::dict(py::arg("step") = s.step, py::arg("time_s") = s.time_s,
-                              py::arg("kinetic_ratio") = s.kinetic_ratio, py::arg("force_ratio") = s.force_ratio,
-                              py::arg("piston_force_N") = s.piston_force_N, py::arg("load_N") = s.load_N));
-        };
+        const dem::SettleProgressFn fn = interruptible(progress);
         dem::GeneratedBed bed;
         {
           py::gil_scoped_release release;

@@ -183,3 +183,22 @@ def test_schema_echo_survives_json_and_back():
     again = tpdnet.Scene({sec: {k: v for k, v in echo[sec].items() if v is not None}
                           for sec in ("packing", "solid", "fluid", "boundary")} | {"name": echo["name"]})
     assert math.isclose(tpdnet.run(again).k_eff_W_per_mK, tpdnet.run(s).k_eff_W_per_mK, rel_tol=1e-12)
+
+
+def test_ctrl_c_stops_a_dem_run():
+    """SIGINT reaches a run that is settling a DEM bed (the GIL is released; the settle checks signals)."""
+    import signal
+    import sys
+    import time
+
+    script = ("import tpdnet, sys; print('started', flush=True); "
+              f"tpdnet.run(tpdnet.Scene.from_toml({str(SOURCE / 'data' / 'scenes' / 'bed2d_ss304_10kg_parallel.dem.toml')!r}))")
+    p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                         env=os.environ)
+    assert p.stdout.readline().strip() == "started"
+    time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    t0 = time.perf_counter()
+    _, err = p.communicate(timeout=30)
+    assert p.returncode != 0 and "KeyboardInterrupt" in err
+    assert time.perf_counter() - t0 < 2.0  # stopped at the next check, not at the end of the settle
