@@ -10,4 +10,8 @@ cmake --build build-asan -j2
 # Leak checking is off: MPI and hypre keep allocations until exit by design. Any other report aborts.
 export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir build-asan --output-on-failure -j2 --timeout 600
+# DemSettle.TargetPorosityIsReachedInTheCore (several 3-D settles: 21 s in Release, 102 s here, half of this
+# stage's wall time) runs in README's suite only. The coaxial settle it repeats is checked here by
+# DemSettle.ThreeDimensionalBedIsPlausible (a coaxial3d bed of 1200); the friction bisection around it
+# (scene_bed's target_porosity search) then goes without the sanitizers.
+ctest --test-dir build-asan --output-on-failure -j2 --timeout 600 -E '^DemSettle\.TargetPorosityIsReachedInTheCore$'
