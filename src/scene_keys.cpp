@@ -748,7 +748,9 @@ void read_section(const TableView& table, std::string_view section, Scene& scene
   for (const auto& [key, value] : table.table().as_table()) {
     if (subtables_allowed && value.is_table()) continue;
     if (std::find(known.begin(), known.end(), key) == known.end()) {
-      throw Error(table.place(key), "unknown key (known keys: " + join(known) + ")");
+      throw Error(table.place(key), "unknown key (known keys: " + join(known) +
+                                        (subtables_allowed ? "; or a [" + std::string(section) + ".NAME] table" : "") +
+                                        ")");
     }
   }
   for (const SceneKey& k : scene_key_table()) {
