@@ -487,7 +487,7 @@ double SceneRunner::vacuum_keff(const Scene& scene, const std::shared_ptr<const 
   return vac.keff.k_eff_W_per_mK;
 }
 
-void SceneRunner::integrate(const Scene& scene, RunResult& out) {
+void SceneRunner::integrate(const Scene& scene, RunResult& out, const TimeProgressFn& progress) {
   TransientReport rep;
   rep.steady_k_eff_W_per_mK = out.keff.k_eff_W_per_mK;
   rep.steady_heat_flow_W = out.keff.heat_flow_W;
@@ -496,6 +496,7 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
   span.until_steady = scene.solve.until_steady;
   span.steady_tol = scene.solve.steady_tol;
   span.output_times_s = scene.solve.output_times_s;
+  span.progress = progress;
   span.initial_rise_K = scene.solve.initial_K.value_or(scene.boundary.cold_K) - scene.boundary.cold_K;
   for (int particle : scene.solve.probes) {
     // Probes name input rows; the network numbers particles after renumbering.
@@ -559,11 +560,11 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out) {
   out.transient = std::move(rep);
 }
 
-RunResult SceneRunner::run(const Scene& scene) {
+RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
   const auto start = std::chrono::steady_clock::now();
   const auto contacts = contacts_for(scene);
   RunResult out = solve(scene, contacts, true);
-  if (out.ok() && scene.solve.mode != SolveMode::steady) integrate(scene, out);
+  if (out.ok() && scene.solve.mode != SolveMode::steady) integrate(scene, out, progress);
   if (!setup_reported_) {
     out.times.packing_s = setup_.packing_s;
     out.times.contacts_s = setup_.contacts_s;
@@ -649,9 +650,10 @@ RunResult SceneRunner::run(const Scene& scene) {
   return out;
 }
 
-RunResult run_scene(const Scene& scene, const MaterialLibrary& materials, const dem::SettleProgressFn& progress) {
+RunResult run_scene(const Scene& scene, const MaterialLibrary& materials, const dem::SettleProgressFn& progress,
+                    const TimeProgressFn& time_progress) {
   SceneRunner runner(scene, materials, progress);
-  return runner.run(scene);
+  return runner.run(scene, time_progress);
 }
 
 }  // namespace tpdnet

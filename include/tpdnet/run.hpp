@@ -3,6 +3,7 @@
 // that differ only in numbers (a sweep). What the CLI (and later bindings) call; no output here.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,9 @@
 namespace tpdnet {
 
 struct SceneBed;  // src/scene_bed.hpp
+
+// Sees the time a transient or explicit run has reached (see TimeSpan::progress).
+using TimeProgressFn = std::function<void(double t_s)>;
 
 struct StageTimes {
   double packing_s = 0.0;     // build or read the packing
@@ -132,7 +136,8 @@ class SceneRunner {
               std::optional<std::vector<ContactForce>> contact_forces, std::size_t expected_solves = 1);
   // Runs `scene`, which must describe the same bed as `base` (only sweepable numbers may differ).
   // A numerical failure comes back as steady.status with a message.
-  RunResult run(const Scene& scene);
+  // `progress` sees a transient or explicit run's time (TimeSpan::progress; it may throw to stop it).
+  RunResult run(const Scene& scene, const TimeProgressFn& progress = {});
   // Symbolic analyses done so far (one while the network's topology stays the same).
   int analyses() const { return analyses_; }
 
@@ -143,7 +148,7 @@ class SceneRunner {
                       const Scene& scene);
   double vacuum_keff(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts);
   RunResult solve(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts, bool with_fluid);
-  void integrate(const Scene& scene, RunResult& result);
+  void integrate(const Scene& scene, RunResult& result, const TimeProgressFn& progress);
 
   MaterialLibrary materials_;  // the library with the scene's own materials and overrides
   std::shared_ptr<const Packing> packing_;
@@ -178,7 +183,8 @@ class SceneRunner {
 
 // Throws tpdnet::Error for bad input (unknown material, unreadable or invalid packing, disconnected bed);
 // a numerical failure comes back as steady.status with a message.
-RunResult run_scene(const Scene& scene, const MaterialLibrary& materials, const dem::SettleProgressFn& progress = {});
+RunResult run_scene(const Scene& scene, const MaterialLibrary& materials, const dem::SettleProgressFn& progress = {},
+                    const TimeProgressFn& time_progress = {});
 
 // The packing a scene describes (lattice, file or DEM), validated.
 Packing make_scene_packing(const Scene& scene, const MaterialLibrary& materials);

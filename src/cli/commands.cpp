@@ -50,6 +50,25 @@ dem::SettleProgressFn settle_progress() {
   };
 }
 
+// A progress line for a transient or explicit run on a terminal: the time reached of t_end_s (with
+// until_steady, its limit); nothing when stderr is not a terminal or the run is steady.
+TimeProgressFn time_progress(const Scene& scene) {
+  if (::isatty(STDERR_FILENO) == 0 || scene.solve.mode == SolveMode::steady) return {};
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  const double t_end_s = scene.solve.t_end_s;
+  const char* what = scene.solve.mode == SolveMode::transient ? "transient" : "explicit";
+  return [last, t_end_s, what](double t_s) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::milliseconds(250)) return;
+    *last = now;
+    if (t_end_s > 0.0)
+      std::fprintf(stderr, "\r%s  t %.4g s of %.4g s (%.1f%%)   ", what, t_s, t_end_s, 100.0 * t_s / t_end_s);
+    else
+      std::fprintf(stderr, "\r%s  t %.4g s (until steady)   ", what, t_s);
+    std::fflush(stderr);
+  };
+}
+
 void end_progress_line() {
   if (::isatty(STDERR_FILENO) != 0) std::fprintf(stderr, "\r\033[K");
 }
@@ -104,7 +123,8 @@ int run_command(const RunArgs& args) {
     if (args.out_dir) out_tmp = outputs.add_folder(*args.out_dir);
     if (args.vtk_path) vtk_tmp = outputs.add(*args.vtk_path);
   }
-  const RunResult result = run_scene(scene, materials, root ? settle_progress() : dem::SettleProgressFn{});
+  const RunResult result = run_scene(scene, materials, root ? settle_progress() : dem::SettleProgressFn{},
+                                     root ? time_progress(scene) : TimeProgressFn{});
   end_progress_line();
   if (!root) return result.ok() ? exit_ok : exit_numerical_error;
 

@@ -255,6 +255,14 @@ dem::SettleProgressFn interruptible(const py::handle& callback = py::none()) {
   };
 }
 
+// A transient or explicit run's progress hook that stops it on Ctrl-C.
+TimeProgressFn interruptible_time() {
+  return [](double) {
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
+}
+
 // Runs under a released GIL; input errors and numerical failures raise.
 PyResult run_scene_py(const Scene& scene, const GivenPacking* given) {
   validate_scene(scene);
@@ -263,12 +271,12 @@ PyResult run_scene_py(const Scene& scene, const GivenPacking* given) {
   {
     py::gil_scoped_release release;
     if (!given) {
-      r = run_scene(scene, library(), progress);
+      r = run_scene(scene, library(), progress, interruptible_time());
     } else {
       Packing p = given->packing;
       if (!given->materials_given) p.material_names = {scene.material};
       SceneRunner runner(scene, library(), std::move(p), given->contacts);
-      r = runner.run(scene);
+      r = runner.run(scene, interruptible_time());
     }
   }
   return checked(scene, std::move(r));
@@ -303,7 +311,7 @@ class Model {
     RunResult r;
     {
       py::gil_scoped_release release;
-      r = runner_->run(scene);
+      r = runner_->run(scene, interruptible_time());
     }
     return checked(scene, std::move(r));
   }

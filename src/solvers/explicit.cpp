@@ -198,6 +198,7 @@ TransientResult integrate_explicit(const Network& net, const TimeSpan& span, con
     if ((step + 1) % every == 0) {
       const double t_next = static_cast<double>(step + 1) * dt;
       recorder.record(t_next, theta, moved_flows(t_next));
+      if (span.progress) span.progress(t_next);
       if (!std::isfinite(out.history.back().hot_W)) {
         out.status = SolveStatus::failed;
         out.message = "temperatures became non-finite at step " + std::to_string(step + 1);

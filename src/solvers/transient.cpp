@@ -264,6 +264,7 @@ TransientResult integrate_cvode(const Network& network, const TimeSpan& span, co
     const double* yd = N_VGetArrayPointer(s.y);
     current.assign(yd, yd + n);
     recorder.record(t, current);
+    if (span.progress) span.progress(t);
     if (recorder.steady()) {
       out.reached_steady = true;
       break;

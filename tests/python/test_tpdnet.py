@@ -185,20 +185,27 @@ def test_schema_echo_survives_json_and_back():
     assert math.isclose(tpdnet.run(again).k_eff_W_per_mK, tpdnet.run(s).k_eff_W_per_mK, rel_tol=1e-12)
 
 
-def test_ctrl_c_stops_a_dem_run():
-    """SIGINT reaches a run that is settling a DEM bed (the GIL is released; the settle checks signals)."""
+EXPLICIT_LONG = ("tpdnet.explicit(tpdnet.Scene({'packing': {'source': 'lattice', 'lattice': 'sc', 'cells': [20, 20, 20], "
+                 "'radius_m': 1e-3, 'contact_force_N': 1.0}, 'boundary': {'kind': 'slab'}}), t_end_s=1e7)")
+
+
+@pytest.mark.parametrize("work", ["dem", "explicit"])
+def test_ctrl_c_stops_long_work(work):
+    """SIGINT reaches a run that is settling a DEM bed or stepping the explicit update (the GIL is
+    released; both check signals as they go)."""
     import signal
     import sys
     import time
 
-    script = ("import tpdnet, sys; print('started', flush=True); "
-              f"tpdnet.run(tpdnet.Scene.from_toml({str(SOURCE / 'data' / 'scenes' / 'bed2d_ss304_10kg_parallel.dem.toml')!r}))")
+    dem_scene = str(SOURCE / "data" / "scenes" / "bed2d_ss304_10kg_parallel.dem.toml")
+    call = f"tpdnet.run(tpdnet.Scene.from_toml({dem_scene!r}))" if work == "dem" else EXPLICIT_LONG
+    script = f"import tpdnet; print('started', flush=True); {call}"
     p = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
                          env=os.environ)
     assert p.stdout.readline().strip() == "started"
     time.sleep(0.5)
     p.send_signal(signal.SIGINT)
     t0 = time.perf_counter()
-    _, err = p.communicate(timeout=30)
-    assert p.returncode != 0 and "KeyboardInterrupt" in err
-    assert time.perf_counter() - t0 < 2.0  # stopped at the next check, not at the end of the settle
+    _, err = p.communicate(timeout=60)
+    assert p.returncode != 0 and "KeyboardInterrupt" in err, err
+    assert time.perf_counter() - t0 < 2.0  # stopped at the next check, not at the end of the work

@@ -2,6 +2,7 @@
 // CVODE BDF method (SUNDIALS) with a sparse linear solver, and shared types for time-dependent results.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,6 +32,9 @@ struct TimeSpan {
   std::vector<double> output_times_s;  // temperature snapshots (sorted, within the run)
   double initial_rise_K = 0.0;         // uniform start, as T - T_cold
   std::vector<int> probe_nodes;        // network nodes whose temperature is recorded with every sample
+  // Called with the time reached after every recorded step (a terminal's progress line, a Python
+  // Ctrl-C check); it may throw to stop the run, and the exception leaves the integrator.
+  std::function<void(double t_s)> progress;
 };
 
 struct TimeSample {
