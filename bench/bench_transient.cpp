@@ -1,8 +1,8 @@
 // Work-precision of the transient modes: wall time against error at a fixed end time for CVODE
 // (rtol 1e-3 .. 1e-10), the explicit TPD update (both forms, several dt), and the steady solve against
 // explicit stepping to steady state. Beds: the seed-sized 2-D hex bed, a 3-D simple cubic lattice of
-// 10 648 spheres (mild: one conductance), and the same lattice with 10% of its contacts made 1000x more
-// conductive (a stand-in for liquid bridges on part of the contacts: stiff).
+// 10 648 spheres (mild: one conductance), and the same lattice with 10% of its contacts made 1000x and
+// 1e6 x more conductive (stand-ins for liquid bridges on part of the contacts: stiff, stiffer).
 //   ./build/bench/bench_transient [OUT_PREFIX]   -> OUT_PREFIX.csv, OUT_PREFIX_<bed>.png (default out/work_precision)
 #include <algorithm>
 #include <chrono>
@@ -79,6 +79,13 @@ int main(int argc, char** argv) {
   for (auto& e : stiff.edges)
     if (u(rng) < 0.1) e.H.liquid_W_per_K = 999.0 * e.H.total_W_per_K();
   beds.push_back({"sc3d-10648-bridged", stiff, false});
+  // Conductances spanning 1e6 (issue 17; the seed's fig. 7 puts liquid bridges of H_l >> H_c on part of a
+  // steel bed): 10% of the contacts 1e6 times more conductive.
+  Network stiffer = network_of(sc);
+  std::mt19937 rng6(1);
+  for (auto& e : stiffer.edges)
+    if (u(rng6) < 0.1) e.H.liquid_W_per_K = (1e6 - 1.0) * e.H.total_W_per_K();
+  beds.push_back({"sc3d-10648-bridged-1e6", stiffer, false});
 
   std::vector<Row> rows;
   for (const Bed& bed : beds) {
@@ -210,7 +217,20 @@ int main(int argc, char** argv) {
         if (x.error <= r.error && (!cheapest || x.wall_s < cheapest->wall_s)) cheapest = &x;
         if (!most_accurate || x.error < most_accurate->error) most_accurate = &x;
       }
-      if (!most_accurate) continue;
+      if (!most_accurate) {
+        // No explicit run was short enough to measure its error: the cheapest explicit run that is
+        // stable at all (extrapolated from a timed stretch) bounds its cost at any error from below.
+        const Row* fastest = nullptr;
+        for (const Row& x : rows)
+          if (x.bed == bed.name && x.method.find("estimated") != std::string::npos &&
+              x.method.find("steady") == std::string::npos && (!fastest || x.wall_s < fastest->wall_s))
+            fastest = &x;
+        if (fastest)
+          std::printf("  %s rtol %.0e: error %.2e in %.3g s; %s %.3g s (%ld steps, at any error): >= %.0fx\n",
+                      bed.name.c_str(), r.parameter, r.error, r.wall_s, fastest->method.c_str(), fastest->wall_s,
+                      fastest->steps, fastest->wall_s / r.wall_s);
+        continue;
+      }
       const bool measured = cheapest != nullptr;
       const Row& x = measured ? *cheapest : *most_accurate;
       const double explicit_time = measured ? x.wall_s : x.wall_s * x.error / r.error;
