@@ -3,7 +3,8 @@
 // explicit stepping to steady state. Beds: the seed-sized 2-D hex bed, a 3-D simple cubic lattice of
 // 10 648 spheres (mild: one conductance), and the same lattice with 10% of its contacts made 1000x and
 // 1e6 x more conductive (stand-ins for liquid bridges on part of the contacts: stiff, stiffer).
-//   ./build/bench/bench_transient [OUT_PREFIX]   -> OUT_PREFIX.csv, OUT_PREFIX_<bed>.png (default out/work_precision)
+//   ./build/bench/bench_transient [OUT_PREFIX [BED]]   -> OUT_PREFIX.csv, OUT_PREFIX_<bed>.png (default
+//   out/work_precision)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -87,13 +88,17 @@ int main(int argc, char** argv) {
     if (u(rng6) < 0.1) e.H.liquid_W_per_K = (1e6 - 1.0) * e.H.total_W_per_K();
   beds.push_back({"sc3d-10648-bridged-1e6", stiffer, false});
 
+  // A second argument runs that bed only.
+  if (argc > 2) std::erase_if(beds, [&](const Bed& b) { return b.name != argv[2]; });
   std::vector<Row> rows;
   for (const Bed& bed : beds) {
     const Network& net = bed.network;
     const double dT = net.hot_K - net.cold_K;
     // End time: when a tight reference run takes in 90% of the steady heat flow at the cold set.
     auto t0 = std::chrono::steady_clock::now();
-    const SteadySolution steady = solve_steady(net);
+    // The steady back end a run of this bed gets (the solver rule), analysis and factorization included.
+    const std::string solver = choose_steady_solver("auto", bed.two_d ? 2 : 3, net.free_count(), 1).solver;
+    const SteadySolution steady = solve_steady(net, solver);
     const double steady_s = seconds(t0);
     double q_ss = 0.0;
     for (const auto& e : net.edges)
@@ -168,7 +173,7 @@ int main(int argc, char** argv) {
     to_steady.steady_tol = 1e-6;
     to_steady.t_end_s = 1e12;
     ExplicitReport rep;
-    rows.push_back({bed.name, "steady-cholmod", 0.0, steady_s, 0.0, 1});
+    rows.push_back({bed.name, "steady-" + solver, 0.0, steady_s, 0.0, 1});
     // Steps to steady state scale like t_steady / dt; run them when affordable, else extrapolate from
     // the time per step (the same per-step cost as above).
     const double dt_lin = 0.9 * explicit_stable_dt_s(net, ExplicitForm::linear);
