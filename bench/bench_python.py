@@ -1,9 +1,12 @@
-"""Model.k_eff after a pressure change against one fresh `tpdnet run` process, on the 3-D bed of 1e4
-spheres (22 x 22 x 21 simple cubic steel, r = 2.5 mm, 3.7 N per contact, air), as a ratio in one run.
+"""Model.k_eff after a pressure change against one fresh `tpdnet run` process, as ratios in one run, on
+two 3-D beds of 1e4 spheres: the 22 x 22 x 21 simple cubic steel lattice (r = 2.5 mm, 3.7 N per contact,
+air) and the shipped DEM bed data/scenes/coaxial3d_ss304_10kg_air.toml. On the lattice every contact is
+alike, so a pressure change scales all conductances and leaves the temperatures as they were (CG on the
+kept factor needs no iteration); the DEM bed is the honest case.
 
     PYTHONPATH=build/python python3 bench/bench_python.py [build/tpdnet] [repeats]
 
-Prints the medians in ms and the ratio (issue 16's target: Model.k_eff >= 20x faster than a process).
+Prints the medians in ms and the ratios (issue 16's target: Model.k_eff >= 20x faster than a process).
 """
 import pathlib
 import statistics
@@ -15,6 +18,7 @@ import time
 import tpdnet
 
 exe = sys.argv[1] if len(sys.argv) > 1 else "build/tpdnet"
+repo = pathlib.Path(__file__).resolve().parent.parent
 repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 15
 toml = """name = "sc22-steel-air"
 [packing]
@@ -32,16 +36,17 @@ pressure_Pa = 101325.0
 kind = "slab"
 axis = "z"
 """
-with tempfile.TemporaryDirectory() as d:
-    path = pathlib.Path(d) / "sc22.toml"
-    path.write_text(toml)
+
+
+def measure(name, path):
+    """Alternating a fresh process and a Model.k_eff, so that machine noise falls on both alike."""
     process_s, model_s = [], []
     scene = tpdnet.Scene.from_toml(str(path))
     t0 = time.perf_counter()
     model = tpdnet.Model(scene)
     build_s = time.perf_counter() - t0
     pressures = [1e2, 1e3, 1e4, 1e5]
-    for k in range(repeats):  # alternating, so that machine noise falls on both alike
+    for k in range(repeats):
         t0 = time.perf_counter()
         subprocess.run([exe, "run", str(path), "-q"], check=True, stdout=subprocess.DEVNULL)
         process_s.append(time.perf_counter() - t0)
@@ -49,6 +54,13 @@ with tempfile.TemporaryDirectory() as d:
         model.k_eff(pressure_Pa=pressures[k % len(pressures)])
         model_s.append(time.perf_counter() - t0)
     p, m = statistics.median(process_s), statistics.median(model_s)
-    print(f"1e4 sc bed ({repeats} each, medians): fresh `tpdnet run` process {1e3 * p:.1f} ms; "
+    print(f"{name} ({repeats} each, medians): fresh `tpdnet run` process {1e3 * p:.1f} ms; "
           f"Model.k_eff after a pressure change {1e3 * m:.2f} ms (Model built once in {1e3 * build_s:.1f} ms); "
           f"ratio {p / m:.1f}x")
+
+
+with tempfile.TemporaryDirectory() as d:
+    path = pathlib.Path(d) / "sc22.toml"
+    path.write_text(toml)
+    measure("1e4 sc lattice", path)
+measure("1e4 DEM bed (coaxial3d_ss304_10kg_air)", repo / "data" / "scenes" / "coaxial3d_ss304_10kg_air.toml")
