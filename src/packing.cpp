@@ -8,6 +8,7 @@
 
 #include "atomic_file.hpp"
 #include "csv.hpp"
+#include "format.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -111,6 +112,20 @@ Packing read_packing_csv(const std::filesystem::path& path, const std::string& d
 Packing read_packing_csv_text(std::string text, const std::string& source_name, const std::string& default_material) {
   detail::CsvReader csv(std::move(text), source_name);
   return read_packing(csv, source_name, default_material);
+}
+
+void validate_contact_forces(const std::vector<ContactForce>& contacts, std::size_t particle_count,
+                             const std::string& source) {
+  const auto n = static_cast<long long>(particle_count);
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const ContactForce& c = contacts[k];
+    const std::string where = source + " row " + std::to_string(k);
+    if (c.i < 0 || c.j < 0 || c.i >= n || c.j >= n || c.i == c.j)
+      throw Error(where, "pair (" + std::to_string(c.i) + ", " + std::to_string(c.j) +
+                             ") must name two different rows in [0, " + std::to_string(n) + ")");
+    if (!(c.force_N >= 0.0 && std::isfinite(c.force_N)))
+      throw Error(where, "force must be finite and >= 0 N, got " + detail::format_number(c.force_N, "%g"));
+  }
 }
 
 std::vector<ContactForce> read_contact_forces_csv(const std::filesystem::path& path, std::size_t particle_count) {

@@ -256,14 +256,7 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, Pa
     : materials_(scene_library(materials, base)), expected_solves_(expected_solves) {
   Stopwatch clock;
   validate_packing(packing, base.source + ": the given packing");
-  if (contact_forces)
-    for (const ContactForce& c : *contact_forces)
-      if (c.i < 0 || c.j < 0 || c.i == c.j || static_cast<std::size_t>(std::max(c.i, c.j)) >= packing.size() ||
-          !(c.force_N >= 0.0 && std::isfinite(c.force_N)))
-        throw Error(base.source + ": the given contacts",
-                    "pair (" + std::to_string(c.i) + ", " + std::to_string(c.j) + ") with force " +
-                        detail::format_number(c.force_N, "%g") +
-                        " N: indices must be distinct rows of the packing and forces finite and >= 0");
+  if (contact_forces) validate_contact_forces(*contact_forces, packing.size(), base.source + ": the given contacts");
   SceneBed bed;
   bed.packing = std::move(packing);
   bed.contact_forces = std::move(contact_forces);

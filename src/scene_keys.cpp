@@ -789,20 +789,26 @@ const SceneKey& key_or_throw(std::string_view dotted) {
                               "correlations, solve; tpdnet keys lists them)"
                             : "no such scene key (known: " + known + ")");
 }
+// scene_keys() holds the table's infos in the table's order.
+const SceneKeyInfo& info_of(const SceneKey& key) {
+  return scene_keys()[static_cast<std::size_t>(&key - detail::scene_key_table().data())];
+}
 }  // namespace
 
 const SceneKeyInfo* find_scene_key(std::string_view dotted) {
-  for (const SceneKeyInfo& k : scene_keys())
-    if (k.dotted() == dotted) return &k;
-  return nullptr;
+  const SceneKey* k = find_key(dotted);
+  return k ? &info_of(*k) : nullptr;
 }
 
-const SceneKeyInfo& scene_key(std::string_view dotted) {
-  key_or_throw(dotted);
-  return *find_scene_key(dotted);
-}
+const SceneKeyInfo& scene_key(std::string_view dotted) { return info_of(key_or_throw(dotted)); }
 
 SceneValue scene_value(const Scene& scene, std::string_view dotted) { return key_or_throw(dotted).get(scene); }
+
+std::vector<SceneValue> scene_values(const Scene& scene) {
+  std::vector<SceneValue> values;
+  for (const SceneKey& k : detail::scene_key_table()) values.push_back(k.get(scene));
+  return values;
+}
 
 void set_scene_value(Scene& scene, std::string_view dotted, const SceneValue& value, const std::string& origin) {
   const SceneKey& key = key_or_throw(dotted);

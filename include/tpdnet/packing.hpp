@@ -63,6 +63,10 @@ inline constexpr double default_flat_tolerance_radii = 0.5;
 int bed_dimension(const Packing& packing, double flat_tolerance_radii = default_flat_tolerance_radii);
 
 void validate_packing(const Packing& packing, const std::string& source);
+// Throws tpdnet::Error naming "`source` row k" when a pair does not name two different rows in
+// [0, particle_count) or its force is not finite and >= 0 (contact forces given in memory).
+void validate_contact_forces(const std::vector<ContactForce>& contacts, std::size_t particle_count,
+                             const std::string& source);
 
 // Reads `x_m,y_m,z_m,radius_m[,material]` (header required, columns in any order, '#' comments).
 // Rows without a material column get `default_material`.

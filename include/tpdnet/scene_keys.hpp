@@ -44,6 +44,8 @@ const SceneKeyInfo& scene_key(std::string_view dotted);
 // The key's value in `scene`, defaults filled in (a default that depends on other keys, such as the
 // fluid temperature, is computed); none for an optional key with no default that is left out.
 SceneValue scene_value(const Scene& scene, std::string_view dotted);
+// Every key's value, in the order of scene_keys().
+std::vector<SceneValue> scene_values(const Scene& scene);
 // Sets one key with the checks the TOML reader makes of its value; none clears an optional key. Errors
 // name "`origin`: [section] name", and leave `scene` unchanged. Relations between keys (hot above cold,
 // a liquid needs an amount) are validate_scene's: call it once the keys are set. Saturation and filling

@@ -122,9 +122,11 @@ nlohmann::json scene_to_json(const Scene& s) {
   // Every key of the schema (null: an optional key left out, or one of another packing source), then
   // what is not a key: where the scene came from and the materials it defines.
   nlohmann::json j;
-  for (const SceneKeyInfo& key : scene_keys()) {
+  const std::vector<SceneValue> values = scene_values(s);
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    const SceneKeyInfo& key = scene_keys()[k];
     nlohmann::json& section = key.section.empty() ? j : j[std::string(key.section)];
-    section[std::string(key.name)] = scene_value_to_json(scene_value(s, key.dotted()));
+    section[std::string(key.name)] = scene_value_to_json(values[k]);
   }
   j["source"] = s.source;
   if (s.packing.embedded) j["packing"]["embedded"] = true;

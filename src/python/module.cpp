@@ -147,17 +147,11 @@ GivenPacking make_packing(
       throw Error("Packing contacts", "expected one force per pair");
     auto ij = pairs->unchecked<2>();
     auto f = force_N->unchecked<1>();
+    // Rows outside int's range become -1, which validate_contact_forces refuses with the others.
+    auto row = [](long long v) { return v < 0 || v > std::numeric_limits<int>::max() ? -1 : static_cast<int>(v); };
     std::vector<ContactForce> c;
-    for (py::ssize_t k = 0; k < pairs->shape(0); ++k) {
-      if (ij(k, 0) < 0 || ij(k, 1) < 0 || ij(k, 0) >= static_cast<long long>(n) ||
-          ij(k, 1) >= static_cast<long long>(n) || ij(k, 0) == ij(k, 1))
-        throw Error("Packing contacts row " + std::to_string(k),
-                    "pair (" + std::to_string(ij(k, 0)) + ", " + std::to_string(ij(k, 1)) +
-                        ") must name two different rows in [0, " + std::to_string(n) + ")");
-      if (!(f(k) >= 0.0 && std::isfinite(f(k))))
-        throw Error("Packing contacts row " + std::to_string(k), "force must be finite and >= 0 N");
-      c.push_back({static_cast<int>(ij(k, 0)), static_cast<int>(ij(k, 1)), f(k), 0});
-    }
+    for (py::ssize_t k = 0; k < pairs->shape(0); ++k) c.push_back({row(ij(k, 0)), row(ij(k, 1)), f(k), 0});
+    validate_contact_forces(c, n, "Packing contacts");
     g.contacts = std::move(c);
   }
   return g;
@@ -169,6 +163,14 @@ py::array_t<double> array_of(const std::vector<double>& v) {
 py::array_t<long long> array_of(const std::vector<int>& v) {
   std::vector<long long> w(v.begin(), v.end());
   return py::array_t<long long>(py::ssize_t(w.size()), w.data());
+}
+
+// The given bed as the runner takes it: without materials of its own, every particle is the scene's
+// [solid] material.
+Packing packing_for(const GivenPacking& given, const Scene& scene) {
+  Packing p = given.packing;
+  if (!given.materials_given) p.material_names = {scene.material};
+  return p;
 }
 
 // A finished run with the scene it ran.
@@ -273,9 +275,7 @@ PyResult run_scene_py(const Scene& scene, const GivenPacking* given) {
     if (!given) {
       r = run_scene(scene, library(), progress, interruptible_time());
     } else {
-      Packing p = given->packing;
-      if (!given->materials_given) p.material_names = {scene.material};
-      SceneRunner runner(scene, library(), std::move(p), given->contacts);
+      SceneRunner runner(scene, library(), packing_for(*given, scene), given->contacts);
       r = runner.run(scene, interruptible_time());
     }
   }
@@ -296,9 +296,8 @@ class Model {
     if (!given) {
       runner_ = std::make_unique<SceneRunner>(base_, library(), progress, model_expected_solves);
     } else {
-      Packing p = given->packing;
-      if (!given->materials_given) p.material_names = {base_.material};
-      runner_ = std::make_unique<SceneRunner>(base_, library(), std::move(p), given->contacts, model_expected_solves);
+      runner_ = std::make_unique<SceneRunner>(base_, library(), packing_for(*given, base_), given->contacts,
+                                              model_expected_solves);
     }
   }
   PyResult run(const py::kwargs& changes) {
