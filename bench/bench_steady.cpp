@@ -79,6 +79,20 @@ void FactorizeSolve(benchmark::State& state) {
   state.counters["residual"] = residual;
 }
 
+// One steady solve by IC(0)-preconditioned CG (factorize + solve), the 3-D single-run back end.
+void PcgIcSolve(benchmark::State& state) {
+  const Prepared p(static_cast<int>(state.range(0)));
+  const Network net = p.network();
+  SteadyProblem problem(net, "pcg-ic", {}, {}, FreeOrdering::rcm);
+  int iterations = 0;
+  for (auto _ : state) {
+    const SteadySolution s = problem.solve(net);
+    iterations = s.cg_iterations;
+    benchmark::DoNotOptimize(s.rise_K.data());
+  }
+  state.counters["iterations"] = iterations;
+}
+
 void EndToEnd(benchmark::State& state) {
   const Scene scene = lattice_scene(static_cast<int>(state.range(0)));
   const MaterialLibrary materials = MaterialLibrary::builtin();
@@ -116,6 +130,7 @@ BENCHMARK(SweepAir25)->Arg(22)->Unit(benchmark::kMillisecond);
 BENCHMARK(Contacts)->Arg(22)->Arg(46)->Unit(benchmark::kMillisecond);
 BENCHMARK(Assemble)->Arg(22)->Arg(46)->Unit(benchmark::kMillisecond);
 BENCHMARK(FactorizeSolve)->Arg(22)->Arg(46)->Unit(benchmark::kMillisecond);
+BENCHMARK(PcgIcSolve)->Arg(22)->Arg(46)->Unit(benchmark::kMillisecond);
 BENCHMARK(EndToEnd)->Arg(22)->Arg(46)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -122,6 +122,57 @@ TEST(PcgIc, ZeroFillFactorIsExactOnATree) {
   for (int i = 0; i < n; ++i) EXPECT_NEAR(x[static_cast<std::size_t>(i)] / ref(i), 1.0, 1e-10);
 }
 
+TEST(PcgIc, ModifiedFactorKeepsRowSums) {
+  // MIC(0) (relaxation 1) moves every dropped fill-in onto the diagonal, so L L^T has A's row sums:
+  // (L L^T) 1 = A 1. With b = A 1, the first preconditioned direction is then exactly 1 and CG ends in
+  // one iteration at x = 1 (Gustafsson 1978). A 12 x 12 grid Laplacian grounded at one corner fills in,
+  // so plain IC(0) (relaxation 0) needs more: the test sees whether the compensation is right.
+  const int side = 12, n = side * side;
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+  auto join = [&](int a, int b, double h) { dense(a, a) += h, dense(b, b) += h, dense(a, b) -= h, dense(b, a) -= h; };
+  for (int y = 0; y < side; ++y)
+    for (int x = 0; x < side; ++x) {
+      const int i = y * side + x;
+      if (x + 1 < side) join(i, i + 1, 1.0 + 0.1 * (i % 7));
+      if (y + 1 < side) join(i, i + side, 1.0 + 0.1 * (i % 5));
+    }
+  dense(0, 0) += 2.0;
+  const SymmetricCsc m = lower_csc(dense);
+  const Eigen::VectorXd b = dense * Eigen::VectorXd::Ones(n);
+  const std::vector<double> rhs(b.data(), b.data() + n);
+  auto iterations_at = [&](double relaxation, std::vector<double>& x) {
+    IterativeOptions options{1e-10, 500, 0.5};
+    options.ic_relaxation = relaxation;
+    auto solver = make_sparse_spd_solver("pcg-ic", options);
+    EXPECT_TRUE(solver->analyze(m).ok());
+    EXPECT_TRUE(solver->factorize(m).ok());
+    EXPECT_TRUE(solver->solve(rhs, x).ok());
+    return solver->last_iterations();
+  };
+  std::vector<double> x;
+  EXPECT_EQ(iterations_at(1.0, x), 1);
+  for (double v : x) EXPECT_NEAR(v, 1.0, 1e-9);
+  EXPECT_GT(iterations_at(0.0, x), 1);
+}
+
+TEST(PcgIc, BrokenRelaxedFactorFallsBackToPlainIc) {
+  // A star whose hub is eliminated first: every fill-in among the three leaves is dropped. Its entries of
+  // 0.6 make it indefinite (smallest eigenvalue -0.039); the relaxed factor's pivots fail there while
+  // plain IC(0) completes, so factorize falls back and succeeds (CG then meets the indefiniteness).
+  Eigen::MatrixXd dense = Eigen::MatrixXd::Identity(4, 4);
+  for (int i = 1; i < 4; ++i) dense(0, i) = dense(i, 0) = 0.6;
+  const SymmetricCsc m = lower_csc(dense);
+  auto solver = make_sparse_spd_solver("pcg-ic");
+  ASSERT_TRUE(solver->analyze(m).ok());
+  EXPECT_TRUE(solver->factorize(m).ok());
+  IterativeOptions options;
+  options.ic_relaxation = 0.0;
+  // Plain IC(0) alone completes too: the fallback's factor.
+  auto plain = make_sparse_spd_solver("pcg-ic", options);
+  ASSERT_TRUE(plain->analyze(m).ok());
+  EXPECT_TRUE(plain->factorize(m).ok());
+}
+
 TEST(SolverFactory, UnknownNameIsAnError) { EXPECT_THROW(make_sparse_spd_solver("mumps"), Error); }
 
 }  // namespace

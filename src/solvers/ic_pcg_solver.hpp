@@ -1,8 +1,8 @@
-// Conjugate gradients preconditioned by the zero-fill incomplete Cholesky factor IC(0) of the matrix's
-// own pattern, behind SparseSpdSolver: an iterative back end for 3-D beds that needs neither MPI nor
-// hypre. The free-node systems are grounded graph Laplacians, symmetric M-matrices, for which IC(0)
-// exists without breakdown (Meijerink & van der Vorst, Math. Comp. 31 (1977) 148); the rows keep the
-// network's (RCM) order.
+// Conjugate gradients preconditioned by a zero-fill incomplete Cholesky factor of the matrix's own
+// pattern (IterativeOptions::ic_relaxation; plain IC(0) if the relaxed factor breaks down), behind
+// SparseSpdSolver: an iterative back end for 3-D beds that needs neither MPI nor hypre. The free-node
+// systems are grounded graph Laplacians, symmetric M-matrices, for which IC(0) exists without breakdown
+// (Meijerink & van der Vorst, Math. Comp. 31 (1977) 148); the rows keep the network's (RCM) order.
 #pragma once
 
 #include <vector>
@@ -24,9 +24,12 @@ class IcPcgSolver final : public SparseSpdSolver {
  private:
   // z = (L L^T)^-1 r with the factor in factor_ (the pattern of matrix_, diagonal first in a column).
   void precondition(const std::vector<double>& r, std::vector<double>& z) const;
+  // The factor of matrix_ with relaxation `omega` into factor_: -1, or the column whose pivot failed.
+  int incomplete_cholesky(double omega);
   IterativeOptions options_;
-  SymmetricCsc matrix_;         // the analysed pattern with the factorized values (its product drives CG)
-  std::vector<double> factor_;  // L on matrix_'s lower pattern
+  SymmetricCsc matrix_;                   // the analysed pattern with the factorized values (its product drives CG)
+  std::vector<double> factor_;            // L on matrix_'s lower pattern
+  std::vector<double> inverse_diagonal_;  // 1 / L_jj: the solves multiply
   bool ready_ = false;
   int iterations_ = 0;
 };

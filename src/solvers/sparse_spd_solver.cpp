@@ -17,14 +17,21 @@ void SymmetricCsc::multiply(const std::vector<double>& x, std::vector<double>& y
 }
 
 void SymmetricCsc::multiply(const double* x, double* y) const {
+  // The diagonal comes first in every column: it and the column's lower entries in one pass, the
+  // upper triangle's contribution to y[c] gathered in a register.
+  const int* cp = col_ptr.data();
+  const int* ri = row_index.data();
+  const double* v = values.data();
   std::fill(y, y + n, 0.0);
   for (int c = 0; c < n; ++c) {
-    for (int k = col_ptr[c]; k < col_ptr[c + 1]; ++k) {
-      const int r = row_index[k];
-      const double v = values[k];
-      y[r] += v * x[c];
-      if (r != c) y[c] += v * x[r];
+    const double xc = x[c];
+    double yc = y[c] + v[cp[c]] * xc;
+    for (int k = cp[c] + 1; k < cp[c + 1]; ++k) {
+      const int r = ri[k];
+      y[r] += v[k] * xc;
+      yc += v[k] * x[r];
     }
+    y[c] = yc;
   }
 }
 
