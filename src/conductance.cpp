@@ -23,6 +23,7 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
            " (0-based input rows)";
   };
   const GasPath* gas = options.gas ? &*options.gas : nullptr;
+  const bool known_radii = options.contact_radius_m && options.contact_radius_m->size() == pairs.size();
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Contact& c = pairs[k];
     const bool touching = k < options.touching_pairs;
@@ -31,7 +32,9 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     const Solid& si = *solids[static_cast<std::size_t>(pi.material)];
     const Solid& sj = *solids[static_cast<std::size_t>(pj.material)];
     double a = 0.0;
-    if (touching) {
+    if (known_radii) {
+      a = (*options.contact_radius_m)[k];
+    } else if (touching) {
       const double E =
           hertz::effective_modulus_Pa(si.youngs_modulus_Pa, si.poisson_ratio, sj.youngs_modulus_Pa, sj.poisson_ratio);
       const double R = hertz::contact_law_radius_m(options.hertz_radius, pi.radius_m, pj.radius_m);

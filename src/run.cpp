@@ -412,7 +412,14 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
         model_->validity_warning(solids_.front()->conductivity_W_per_mK / options.gas->conductivity_W_per_mK);
     if (!note.empty()) out.warnings.push_back(note);
   }
+  const bool same_radii = pairs == radii_pairs_ && options.hertz_radius == radii_law_;
+  if (same_radii) options.contact_radius_m = &radii_m_;
   out.conductances = in_scene(scene, [&] { return compute_conductances(*packing_, solids_, *pairs, options); });
+  if (!same_radii) {
+    radii_pairs_ = pairs;
+    radii_law_ = options.hertz_radius;
+    radii_m_ = out.conductances.contact_radius_m;
+  }
   out.max_biot = out.conductances.max_biot;
   if (out.max_biot > 0.1 && options.interior == InteriorModel::none && !model_->info().resolves_interior)
     out.warnings.push_back("max Biot number H_t/(pi k_s r) = " + fmt("%.3g", out.max_biot) +

@@ -94,6 +94,7 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     row.refactorized = r.steady.refactorized;
     row.cg_iterations = r.steady.cg_iterations;
     out.factorizations += r.steady.refactorized;
+    out.solver = r.steady.solver;
     out.particles = r.packing->size();
     out.contacts = r.contacts->size();
     for (const auto& w : r.warnings) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 #include <random>
 
 #include "tpdnet/error.hpp"
@@ -76,6 +77,30 @@ TEST_P(SolverConformance, RefactorizesNewValuesWithTheSameAnalysis) {
     ASSERT_TRUE(solver->solve(rhs, x).ok());
     const Eigen::VectorXd ref = (scale * dense).llt().solve(Eigen::VectorXd::Ones(200));
     for (int i = 0; i < 200; ++i) EXPECT_NEAR(x[static_cast<std::size_t>(i)] / ref(i), 1.0, 1e-10);
+  }
+}
+
+TEST_P(SolverConformance, SolveFromAGuessReachesTheSameAnswer) {
+  // A back end that warm-starts iterates from the guess to the same tolerance; a direct one ignores it.
+  Eigen::MatrixXd dense;
+  const SymmetricCsc m = random_grounded_laplacian(300, 5, dense);
+  auto solver = make_sparse_spd_solver(GetParam(), tight);
+  ASSERT_TRUE(solver->analyze(m).ok());
+  ASSERT_TRUE(solver->factorize(m).ok());
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(300, 1.0, 2.0);
+  const std::vector<double> rhs(b.data(), b.data() + b.size());
+  const Eigen::VectorXd ref = dense.llt().solve(b);
+  std::vector<double> x(300);
+  for (int i = 0; i < 300; ++i) x[static_cast<std::size_t>(i)] = ref(i) * (1.0 + 0.01 * std::sin(i));
+  ASSERT_TRUE(solver->solve_from(rhs, x).ok());
+  for (int i = 0; i < 300; ++i) EXPECT_NEAR(x[static_cast<std::size_t>(i)] / ref(i), 1.0, 1e-10);
+  if (solver->warm_starts()) {
+    std::vector<double> cold;
+    ASSERT_TRUE(solver->solve(rhs, cold).ok());
+    const int cold_iterations = solver->last_iterations();
+    std::vector<double> near(ref.data(), ref.data() + ref.size());
+    ASSERT_TRUE(solver->solve_from(rhs, near).ok());
+    EXPECT_LT(solver->last_iterations(), cold_iterations) << "a guess at the answer must save iterations";
   }
 }
 

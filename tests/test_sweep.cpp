@@ -1,6 +1,7 @@
 // Sweeps: every point equals the same scene run alone, and the symbolic analysis runs once.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "test_support.hpp"
@@ -14,12 +15,12 @@ namespace {
 const std::string base_text =
     lattice_scene("hex2d", "[12, 14]", 3e-3, 3.0, "y") + "[fluid]\ngas = \"co2\"\npressure_Pa = 100\n";
 
-void expect_sweep_matches_single_runs(const std::string& text, const std::string& key,
-                                      const std::vector<double>& values) {
-  const Scene base = parse_scene(text, "t.toml", ".");
+// `sweep` receives the sweep's result.
+void expect_sweep_matches_single_runs(const Scene& base, const std::string& key, const std::vector<double>& values,
+                                      SweepResult& sweep, double tolerance = 1e-12) {
   const MaterialLibrary lib = MaterialLibrary::builtin();
   SweepSpec spec{key, SweepSpacing::values, values};
-  const SweepResult sweep = run_sweep(base, lib, spec);
+  sweep = run_sweep(base, lib, spec);
   ASSERT_EQ(sweep.rows.size(), values.size());
   EXPECT_EQ(sweep.analyses, 1) << "the symbolic factorization must be re-used across points";
   for (std::size_t k = 0; k < values.size(); ++k) {
@@ -27,10 +28,16 @@ void expect_sweep_matches_single_runs(const std::string& text, const std::string
     set_scene_number(s, key, values[k]);
     const RunResult single = run_scene(s, lib);
     ASSERT_TRUE(single.ok() && sweep.rows[k].ok);
-    EXPECT_NEAR(sweep.rows[k].keff.k_eff_W_per_mK / single.keff.k_eff_W_per_mK, 1.0, 1e-12)
+    EXPECT_NEAR(sweep.rows[k].keff.k_eff_W_per_mK / single.keff.k_eff_W_per_mK, 1.0, tolerance)
         << key << " = " << values[k];
-    EXPECT_NEAR(sweep.rows[k].keff.breakdown.gas, single.keff.breakdown.gas, 1e-12);
+    EXPECT_NEAR(sweep.rows[k].keff.breakdown.gas, single.keff.breakdown.gas, tolerance);
   }
+}
+
+void expect_sweep_matches_single_runs(const std::string& text, const std::string& key,
+                                      const std::vector<double>& values) {
+  SweepResult sweep;
+  expect_sweep_matches_single_runs(parse_scene(text, "t.toml", "."), key, values, sweep);
 }
 
 TEST(Sweep, PressurePointsEqualSingleRuns) {
@@ -45,6 +52,28 @@ TEST(Sweep, SaturationPointsEqualSingleRuns) {
   const std::string wet =
       lattice_scene("sc", "[5, 5, 5]", 3e-3, 3.0, "z") + "[fluid]\nliquid = \"water\"\nsaturation = 0.01\n";
   expect_sweep_matches_single_runs(wet, "fluid.saturation", {0.005, 0.02, 0.05});
+}
+
+// 3-D beds of more than 1 000 free nodes sweep with pcg-ic: each point refactorizes and starts CG from
+// the previous point's solution, converged to the same relative residual (1e-12) as a cold start.
+TEST(Sweep, ThreeDimensionalDemBedWarmStartsEqualSingleRuns) {
+  // The shipped DEM bed: conductances differ pair by pair, so a new pressure moves the temperatures and
+  // the warm-started CG has real work to do.
+  const Scene base = load_scene(std::filesystem::path(TPDNET_SOURCE_DIR) / "data/scenes/coaxial3d_ss304_10kg_air.toml");
+  SweepResult sweep;
+  expect_sweep_matches_single_runs(base, "fluid.pressure_Pa", {10.0, 1000.0, 101325.0}, sweep, 1e-10);
+  EXPECT_EQ(sweep.solver, "pcg-ic");
+}
+
+TEST(Sweep, ThreeDimensionalForcePointsRecomputeContactRadii) {
+  // A pressure sweep keeps the Hertz contact radii; a force sweep must not (each point equals a fresh run).
+  const std::string text =
+      lattice_scene("sc", "[12, 12, 12]", 3e-3, 3.0, "z") + "[fluid]\ngas = \"air\"\npressure_Pa = 1000\n";
+  const Scene base = parse_scene(text, "t.toml", ".");
+  SweepResult sweep;
+  expect_sweep_matches_single_runs(base, "packing.contact_force_N", {0.5, 3.0, 30.0}, sweep);
+  EXPECT_EQ(sweep.solver, "pcg-ic");
+  expect_sweep_matches_single_runs(base, "fluid.pressure_Pa", {10.0, 1e4, 1e5}, sweep);
 }
 
 TEST(Sweep, RangesAndBadKeys) {

@@ -25,6 +25,10 @@ struct ConductanceOptions {
   // Pairs from this index on are near neighbours apart (gas only, no bridge); before it, contacts.
   std::size_t touching_pairs = static_cast<std::size_t>(-1);
   const std::vector<int>* input_row = nullptr;  // names particles in messages by input row
+  // The Hertz contact radius of each pair from an earlier call with the same pairs (forces), particles,
+  // solids and hertz_radius: re-used instead of computed (a re-solve at a new pressure skips its cube
+  // roots). Ignored unless it has one entry per pair.
+  const std::vector<double>* contact_radius_m = nullptr;
 };
 
 struct ContactConductances {

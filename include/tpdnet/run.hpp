@@ -172,6 +172,11 @@ class SceneRunner {
   std::optional<Network> network_;
   std::shared_ptr<const std::vector<Contact>> network_pairs_;
   std::vector<unsigned char> network_conducting_;
+  // the Hertz contact radii of the last pairs conductances were computed for (by the law in radii_law_):
+  // a sweep over a fluid key or the hot and cold temperatures keeps them
+  std::shared_ptr<const std::vector<Contact>> radii_pairs_;
+  HertzRadius radii_law_ = HertzRadius::textbook;
+  std::vector<double> radii_m_;
   std::unique_ptr<SteadyProblem> problem_;
   std::vector<std::pair<int, int>> problem_edges_;
   int analyses_ = 0;

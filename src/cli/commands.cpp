@@ -193,10 +193,12 @@ int sweep_command(const SweepArgs& args) {
   std::printf("sweep        %s over %zu points (%zu particles, %zu contacts)\n", spec.key.c_str(), sweep.rows.size(),
               sweep.particles, sweep.contacts);
   std::printf("k_eff        %.6g .. %.6g W/(m K)%s\n", k_min, k_max, failed ? " (over the points that solved)" : "");
+  const char* reuse = sweep.solver == "cholmod"  ? "the rest by CG preconditioned with the previous factor"
+                      : sweep.solver == "pcg-ic" ? "each CG starts from the previous point's solution"
+                                                 : "each point solved afresh";
   std::printf(
-      "solver       %d symbolic analysis(es) and %d numeric factorization(s) for %zu points (the rest by CG "
-      "preconditioned with the previous factor); %.3g s in all\n",
-      sweep.analyses, sweep.factorizations, sweep.rows.size(), sweep.total_s);
+      "solver       %s: %d symbolic analysis(es) and %d numeric factorization(s) for %zu points (%s); %.3g s in all\n",
+      sweep.solver.c_str(), sweep.analyses, sweep.factorizations, sweep.rows.size(), reuse, sweep.total_s);
   std::printf("wrote        %s%s\n", csv.c_str(), args.no_plot ? "" : (", " + png).c_str());
   for (const auto& w : sweep.warnings) std::printf("warning: %s\n", w.c_str());
   if (failed > 0) {

@@ -116,17 +116,29 @@ void IcPcgSolver::precondition(const std::vector<double>& r, std::vector<double>
 }
 
 LinearSolveSummary IcPcgSolver::solve(const std::vector<double>& rhs, std::vector<double>& x) {
+  x.assign(static_cast<std::size_t>(matrix_.n), 0.0);
+  return solve_from(rhs, x);
+}
+
+LinearSolveSummary IcPcgSolver::solve_from(const std::vector<double>& rhs, std::vector<double>& x) {
   iterations_ = 0;
   if (!ready_) return {SolveStatus::failed, "pcg-ic: solve before a successful factorize"};
   const auto n = static_cast<std::size_t>(matrix_.n);
+  if (x.size() != n) return {SolveStatus::failed, "pcg-ic: the starting guess has the wrong size"};
   const double b_norm = std::sqrt(dot(rhs, rhs));
-  x.assign(n, 0.0);
-  if (b_norm == 0.0) return {};
-  std::vector<double> r = rhs, z, p, q(n);
+  if (b_norm == 0.0) {
+    x.assign(n, 0.0);
+    return {};
+  }
+  std::vector<double> r(n), z, p, q(n);
+  matrix_.multiply(x.data(), q.data());
+  for (std::size_t v = 0; v < n; ++v) r[v] = rhs[v] - q[v];
+  double r_norm = std::sqrt(dot(r, r));
+  const double target = options_.tolerance * b_norm;
+  if (r_norm <= target) return {};
   precondition(r, z);
   p = z;
-  double rz = dot(r, z), r_norm = b_norm;
-  const double target = options_.tolerance * b_norm;
+  double rz = dot(r, z);
   for (int k = 0; k < options_.max_iterations; ++k) {
     matrix_.multiply(p.data(), q.data());
     const double pq = dot(p, q);

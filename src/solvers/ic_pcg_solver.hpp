@@ -19,6 +19,8 @@ class IcPcgSolver final : public SparseSpdSolver {
   LinearSolveSummary analyze(const SymmetricCsc& matrix) override;
   LinearSolveSummary factorize(const SymmetricCsc& matrix) override;
   LinearSolveSummary solve(const std::vector<double>& rhs, std::vector<double>& x) override;
+  LinearSolveSummary solve_from(const std::vector<double>& rhs, std::vector<double>& x) override;
+  bool warm_starts() const override { return true; }
   int last_iterations() const override { return iterations_; }
 
  private:

@@ -30,12 +30,12 @@ SolverChoice choose_steady_solver(std::string_view requested, int dimension, std
   if (free_nodes <= rule.cholmod_max_3d)
     return {"cholmod", "3-D bed of " + n + " free nodes: up to " + std::to_string(rule.cholmod_max_3d) +
                            " the exact factorization takes a few milliseconds"};
-  if (solves >= rule.sweep_points && free_nodes <= rule.cholmod_max_3d_sweep)
-    return {"cholmod", "3-D bed of " + n + " free nodes swept over " + std::to_string(solves) +
-                           " points: one analysis, and the factor preconditions the later points"};
   if (free_nodes <= rule.pcg_max_3d)
-    return {"pcg-ic", "3-D bed of " + n + " free nodes: up to " + std::to_string(rule.pcg_max_3d) +
-                          " IC(0)-preconditioned CG is faster than a factorization or an AMG setup (and needs no MPI)"};
+    return {"pcg-ic",
+            "3-D bed of " + n + " free nodes: up to " + std::to_string(rule.pcg_max_3d) +
+                " IC(0)-preconditioned CG is faster than a factorization or an AMG setup (and needs no MPI)" +
+                (solves > 1 ? "; over " + std::to_string(solves) + " solves each CG starts from the previous solution"
+                            : "")};
   return {"amg", "3-D bed of " + n + " free nodes: beyond " + std::to_string(rule.pcg_max_3d) +
                      " AMG-PCG's iterations stay flat while IC(0)'s grow"};
 }

@@ -1,6 +1,6 @@
-// Private: the rule that picks the steady solver back end from the bed: CHOLMOD where factorization is cheap or
-// re-used across many right-hand sides, incomplete-Cholesky PCG for mid-sized 3-D beds, AMG-PCG for large
-// 3-D beds where Cholesky fill explodes.
+// Private: the rule that picks the steady solver back end from the bed: CHOLMOD where factorization is cheap
+// (2-D beds, small 3-D beds), incomplete-Cholesky PCG for mid-sized 3-D beds, AMG-PCG for large 3-D beds
+// where Cholesky fill explodes.
 #pragma once
 
 #include <cstddef>
@@ -17,11 +17,14 @@ struct SolverRule {
   // up to here, exact and a few ms; IC(0)-PCG beat CHOLMOD from 4 913 nodes (solver stages 2.8 vs 46 ms)
   // and AMG up to 1e6 on lattices (1e4: 7.3 vs 25 ms; 1e5: 0.15 vs 0.21 s; 1e6: 3.7 vs 3.8 s). Beyond
   // 2e5 AMG is kept: its iterations stay flat (19 vs 223 at 1e6) where irregular beds are unmeasured.
+  // Sweeps (several solves of one bed) follow the same thresholds: pcg-ic refactorizes each point and
+  // starts CG from the previous point's solution, which beat keeping one CHOLMOD factor as CG's
+  // preconditioner at every length measured (25 and 100 air-pressure points, 1 Pa .. 1 atm, in-process:
+  // 1e4 sc lattice 0.062 / 0.27 s against 0.27 / 0.52 s; shipped DEM bed 0.20 / 0.68 s against
+  // 0.55 / 2.3 s): the first 3-D factorization alone costs 130-170 ms at 1e4 nodes.
   std::size_t cholmod_max_3d = 1000;
   std::size_t pcg_max_3d = 200000;
-  std::size_t cholmod_max_3d_sweep = 150000;  // a sweep of many points keeps one symbolic analysis and factor
-  std::size_t sweep_points = 8;               // "many points"
-  std::size_t cholmod_max_2d = 2000000;       // 2-D fill stays near N log N
+  std::size_t cholmod_max_2d = 2000000;  // 2-D fill stays near N log N
 };
 
 // Why `requested` is not a steady solver name ("auto" or one of sparse_spd_solver_names()), or empty when
@@ -29,7 +32,7 @@ struct SolverRule {
 std::string unknown_steady_solver(std::string_view requested);
 
 // `requested` is "auto" or a name of sparse_spd_solver_names(); `dimension` 2 or 3; `solves` the number of
-// sweep points.
+// sweep points (named in the reason).
 SolverChoice choose_steady_solver(std::string_view requested, int dimension, std::size_t free_nodes, std::size_t solves,
                                   const SolverRule& rule = {});
 

@@ -27,7 +27,9 @@ SteadyProblem::SteadyProblem(const Network& network, std::string_view solver_nam
     : system_(std::make_unique<FreeSystem>(network, ordering)),
       solver_(make_sparse_spd_solver(solver_name, iterative)),
       reuse_(reuse) {
-  // Re-using a factorization as a CG preconditioner is for direct solvers; AMG rebuilds its hierarchy.
+  // Re-using a factorization as a CG preconditioner is for direct solvers; AMG rebuilds its hierarchy;
+  // pcg-ic refactorizes (IC(0) costs about six CG iterations) and starts CG from the last solution.
+  warm_start_ = reuse_.enabled && solver_->warm_starts();
   if (solver_name != "cholmod") reuse_.enabled = false;
   const auto t0 = std::chrono::steady_clock::now();
   if (system_->size() > 0) analysis_ = solver_->analyze(system_->matrix());
@@ -108,7 +110,12 @@ SteadySolution SteadyProblem::solve(const Network& network) {
       has_factor_ = s.ok();
       if (s.ok()) {
         t0 = std::chrono::steady_clock::now();
-        s = solver_->solve(rhs, theta_free);
+        if (warm_start_ && last_solution_.size() == rhs.size()) {
+          theta_free = last_solution_;
+          s = solver_->solve_from(rhs, theta_free);
+        } else {
+          s = solver_->solve(rhs, theta_free);
+        }
         out.solve_s = seconds_since(t0);
         out.cg_iterations = solver_->last_iterations();
       }

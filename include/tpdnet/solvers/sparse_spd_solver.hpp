@@ -58,6 +58,13 @@ class SparseSpdSolver {
   virtual LinearSolveSummary factorize(const SymmetricCsc& matrix) = 0;
   // x = A^-1 rhs with the current factorization.
   virtual LinearSolveSummary solve(const std::vector<double>& rhs, std::vector<double>& x) = 0;
+  // The same, starting from the guess in x (of n entries) where the back end iterates: the tolerance
+  // stays relative to rhs, so a close guess only saves iterations. A direct back end ignores the guess.
+  virtual LinearSolveSummary solve_from(const std::vector<double>& rhs, std::vector<double>& x) {
+    return solve(rhs, x);
+  }
+  // Whether solve_from uses the guess.
+  virtual bool warm_starts() const { return false; }
   // Iterations of the last solve (0 for a direct solver).
   virtual int last_iterations() const { return 0; }
 };

@@ -43,6 +43,8 @@ struct SteadySolution {
 
 // Re-use of a previous factorization for a matrix with new values (sweeps): CG preconditioned by it
 // must reach `tolerance` (relative residual) within `max_iterations`, else the matrix is refactorized.
+// For a back end that warm-starts (pcg-ic), `enabled` means that each solve refactorizes and starts
+// from the previous solution instead.
 struct FactorReuse {
   bool enabled = false;
   double tolerance = 1e-14;
@@ -73,6 +75,7 @@ class SteadyProblem {
   LinearSolveSummary analysis_;
   double analyze_s_ = 0.0;
   FactorReuse reuse_;
+  bool warm_start_ = false;  // an iterative back end starts each solve from the last solution
   bool has_factor_ = false;
   std::vector<double> last_solution_;
 };
