@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <tuple>
 
 #include "format.hpp"
@@ -65,14 +64,20 @@ class CrossSection {
     hu_ = wu / nu_, hv_ = wv / nv_;
     std::vector<unsigned char> all(packing.size(), 1);
     footprint_cells_ = rasterize(all);
-    column_.reserve(packing.size());
-    std::map<std::pair<long long, long long>, int> index;
-    for (const auto& p : packing.particles) {
-      const std::pair key{static_cast<long long>(std::floor((p.position_m[u_] - lo_u_) / column_m)),
-                          static_cast<long long>(std::floor((p.position_m[v_] - lo_v_) / column_m))};
-      column_.push_back(index.emplace(key, static_cast<int>(index.size())).first->second);
+    // Each particle's column square, numbered in order of the squares' (u, v) keys.
+    std::vector<std::pair<std::pair<long long, long long>, int>> keyed;
+    keyed.reserve(packing.size());
+    for (const auto& p : packing.particles)
+      keyed.push_back({{static_cast<long long>(std::floor((p.position_m[u_] - lo_u_) / column_m)),
+                        static_cast<long long>(std::floor((p.position_m[v_] - lo_v_) / column_m))},
+                       static_cast<int>(keyed.size())});
+    std::sort(keyed.begin(), keyed.end());
+    column_.resize(packing.size());
+    for (std::size_t k = 0; k < keyed.size(); ++k) {
+      if (k > 0 && keyed[k].first != keyed[k - 1].first) ++columns_;
+      column_[static_cast<std::size_t>(keyed[k].second)] = static_cast<int>(columns_);
     }
-    columns_ = index.size();
+    columns_ = keyed.empty() ? 0 : columns_ + 1;
   }
 
   // The fraction of the footprint that the spheres of the particles with in[i] cover.
@@ -97,26 +102,29 @@ class CrossSection {
   std::size_t columns() const { return columns_; }
 
  private:
-  // The number of grid cells whose centre lies inside the disc of a particle with in[i].
+  // The number of grid cells whose centre lies inside the disc of a particle with in[i]: each disc marks
+  // the run of cells its chord covers in every grid row it crosses, then the marked cells are counted.
   std::size_t rasterize(const std::vector<unsigned char>& in) const {
     std::vector<unsigned char> covered(static_cast<std::size_t>(nu_) * static_cast<std::size_t>(nv_), 0);
-    std::size_t count = 0;
     for (std::size_t i = 0; i < packing_.size(); ++i) {
       if (!in[i]) continue;
       const Particle& p = packing_.particles[i];
       const double cu = p.position_m[u_] - lo_u_, cv = p.position_m[v_] - lo_v_, r = p.radius_m;
-      const int a0 = std::max(0, static_cast<int>((cu - r) / hu_)),
-                a1 = std::min(nu_ - 1, static_cast<int>((cu + r) / hu_));
       const int b0 = std::max(0, static_cast<int>((cv - r) / hv_)),
                 b1 = std::min(nv_ - 1, static_cast<int>((cv + r) / hv_));
-      for (int b = b0; b <= b1; ++b)
-        for (int a = a0; a <= a1; ++a) {
-          const double du = (a + 0.5) * hu_ - cu, dv = (b + 0.5) * hv_ - cv;
-          auto& cell = covered[static_cast<std::size_t>(b) * static_cast<std::size_t>(nu_) + a];
-          if (!cell && du * du + dv * dv <= r * r) cell = 1, ++count;
-        }
+      for (int b = b0; b <= b1; ++b) {
+        const double dv = (b + 0.5) * hv_ - cv, chord2 = r * r - dv * dv;
+        if (chord2 < 0.0) continue;
+        // Cells a whose centre (a + 0.5) hu lies within the half chord of cu.
+        const double half = std::sqrt(chord2);
+        const int a0 = std::max(0, static_cast<int>(std::ceil((cu - half) / hu_ - 0.5))),
+                  a1 = std::min(nu_ - 1, static_cast<int>(std::floor((cu + half) / hu_ - 0.5)));
+        if (a0 <= a1)
+          std::fill_n(covered.begin() + static_cast<std::ptrdiff_t>(b) * nu_ + a0, a1 - a0 + 1,
+                      static_cast<unsigned char>(1));
+      }
     }
-    return count;
+    return static_cast<std::size_t>(std::count(covered.begin(), covered.end(), static_cast<unsigned char>(1)));
   }
 
   const Packing& packing_;

@@ -35,8 +35,11 @@ std::vector<Vec3> centres_of(const std::vector<Particle>& ps, double& r_max) {
 }
 
 bool touching(const PeriodicBox& box, const Particle& a, const Particle& b, double tol, double& d) {
-  d = distance(box, a.position_m, b.position_m);
-  return d <= (a.radius_m + b.radius_m) * (1.0 + tol);
+  const Vec3 v = box.displacement(a.position_m, b.position_m);
+  const double d2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2], reach = (a.radius_m + b.radius_m) * (1.0 + tol);
+  if (!(d2 <= reach * reach)) return false;  // most candidates, without a square root
+  d = std::sqrt(d2);
+  return d <= reach;
 }
 
 }  // namespace
