@@ -36,10 +36,7 @@ set(TPDNET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-con
 set(TPDNET_EMBEDDED_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_data.cpp")
 # The default scene's packing (regenerate with scripts/make-packings.sh).
 set(TPDNET_EMBEDDED_PACKINGS bed2d_ss304_10kg_parallel.csv bed2d_ss304_10kg_parallel.contacts.csv)
-set(TPDNET_EMBEDDED_FILES
-  "${CMAKE_CURRENT_SOURCE_DIR}/data/materials.toml"
-  "${CMAKE_CURRENT_SOURCE_DIR}/data/fluids.toml"
-  "${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/default.toml")
+set(TPDNET_EMBEDDED_FILES "${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/default.toml")
 foreach(name ${TPDNET_EMBEDDED_PACKINGS})
   list(APPEND TPDNET_EMBEDDED_FILES "${CMAKE_CURRENT_SOURCE_DIR}/data/packings/${name}")
 endforeach()
@@ -47,15 +44,30 @@ string(REPLACE ";" "," TPDNET_EMBEDDED_PACKINGS_ARG "${TPDNET_EMBEDDED_PACKINGS}
 add_custom_command(
   OUTPUT "${TPDNET_EMBEDDED_CPP}"
   COMMAND ${CMAKE_COMMAND}
-    -DMATERIALS=${CMAKE_CURRENT_SOURCE_DIR}/data/materials.toml
-    -DFLUIDS=${CMAKE_CURRENT_SOURCE_DIR}/data/fluids.toml
     -DDEFAULT_SCENE=${CMAKE_CURRENT_SOURCE_DIR}/data/scenes/default.toml
     -DDATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data
     "-DPACKINGS=${TPDNET_EMBEDDED_PACKINGS_ARG}"
     -DOUTPUT=${TPDNET_EMBEDDED_CPP}
     -P "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cmake/embed_data.cmake"
   DEPENDS ${TPDNET_EMBEDDED_FILES} "${CMAKE_CURRENT_SOURCE_DIR}/scripts/cmake/embed_data.cmake"
-  COMMENT "Embedding the material and fluid tables, the default scene and its packing")
+  COMMENT "Embedding the default scene and its packing")
+
+# The material and fluid tables as literal C++ tables, written by a build-time tool that reads the data
+# files through the library's own readers (src/materials.cpp): no TOML is parsed for them at run time.
+set(TPDNET_MATERIALS_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_materials.cpp")
+add_executable(tpdnet_embed_materials src/tools/embed_materials.cpp src/materials.cpp)
+target_include_directories(tpdnet_embed_materials PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/include"
+                                                          "${CMAKE_CURRENT_SOURCE_DIR}/src")
+target_compile_options(tpdnet_embed_materials PRIVATE ${TPDNET_WARNINGS})
+target_link_libraries(tpdnet_embed_materials PRIVATE toml11::toml11)
+add_custom_command(
+  OUTPUT "${TPDNET_MATERIALS_CPP}"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${CMAKE_CURRENT_BINARY_DIR}/generated"
+  COMMAND tpdnet_embed_materials "${CMAKE_CURRENT_SOURCE_DIR}/data/materials.toml"
+          "${CMAKE_CURRENT_SOURCE_DIR}/data/fluids.toml" "${TPDNET_MATERIALS_CPP}"
+  DEPENDS tpdnet_embed_materials "${CMAKE_CURRENT_SOURCE_DIR}/data/materials.toml"
+          "${CMAKE_CURRENT_SOURCE_DIR}/data/fluids.toml"
+  COMMENT "Compiling the material and fluid tables")
 
 # The library core, by layer (README's Layout; tests/check_layers.py enforces that includes only run
 # down): base, bed data and physics, readers, the bed (contacts, conductances, network, DEM), solvers,
@@ -112,7 +124,8 @@ add_library(tpdnet_lib SHARED
   src/output/sweep_output.cpp
   src/output/transient_output.cpp
   src/output/vtk_output.cpp
-  "${TPDNET_EMBEDDED_CPP}")
+  "${TPDNET_EMBEDDED_CPP}"
+  "${TPDNET_MATERIALS_CPP}")
 target_include_directories(tpdnet_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
                                       PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_lib PRIVATE ${TPDNET_WARNINGS})

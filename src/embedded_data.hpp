@@ -1,11 +1,10 @@
-// Data files compiled into the library (see scripts/cmake/embed_data.cmake): the material and fluid
-// tables and the default scene, so that the tpdnet executable runs without a data directory.
+// Data files compiled into the library (see scripts/cmake/embed_data.cmake): the default scene and its
+// packing, so that the tpdnet executable runs without a data directory (the material and fluid tables are
+// compiled as literal tables: src/tools/embed_materials.cpp).
 #pragma once
 
 namespace tpdnet::embedded {
 
-extern const char* const materials_toml;      // data/materials.toml
-extern const char* const fluids_toml;         // data/fluids.toml
 extern const char* const default_scene_toml;  // data/scenes/default.toml
 
 // Other data files (the default scene's packing), by their path under data/; ends with {nullptr, nullptr}.

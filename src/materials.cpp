@@ -3,7 +3,6 @@
 
 #include <algorithm>
 
-#include "embedded_data.hpp"
 #include "material_tables.hpp"
 #include "toml_access.hpp"
 
@@ -131,12 +130,6 @@ double TemperatureTable::at(double T, const std::string& what) const {
   const std::size_t k = std::min(hi, T_K.size() - 1);
   const double w = (T - T_K[k - 1]) / (T_K[k] - T_K[k - 1]);
   return value[k - 1] + w * (value[k] - value[k - 1]);
-}
-
-MaterialLibrary MaterialLibrary::builtin() {
-  MaterialLibrary lib = from_toml(embedded::materials_toml, "data/materials.toml");
-  lib.add_toml(embedded::fluids_toml, "data/fluids.toml");
-  return lib;
 }
 
 MaterialLibrary MaterialLibrary::from_toml(std::string_view text, const std::string& source_name) {

@@ -21,7 +21,7 @@ LAYERS = [
     ("the scene", ["scene", "scene_keys", "scene_key_table", "scene_bed"]),
     ("runs", ["run", "sweep"]),
     ("writers", ["output/"]),
-    ("applications", ["apps/", "cli/", "python/"]),
+    ("applications", ["apps/", "cli/", "python/", "tools/"]),
 ]
 
 

@@ -2,6 +2,9 @@
 // materials and overrides a scene defines.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/materials.hpp"
@@ -27,6 +30,54 @@ TEST(Materials, BuiltinHoldsSeedTableOne) {
   // Steel's diffusivity in Table 1 is consistent with its k, rho, c to the printed digits.
   EXPECT_NEAR(steel.conductivity_W_per_mK / (steel.density_kg_per_m3 * steel.heat_capacity_J_per_kgK), 3.95e-6,
               0.01e-6);
+}
+
+TEST(Materials, CompiledTablesEqualTheDataFilesRead) {
+  // The built-in tables are written at build time by src/tools/embed_materials.cpp; reading the data
+  // files here with the TOML readers must give every entry and every value back, bit for bit.
+  auto read = [](const std::string& name) {
+    std::ifstream in(std::string(TPDNET_SOURCE_DIR) + "/data/" + name);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  MaterialLibrary files = MaterialLibrary::from_toml(read("materials.toml"), "materials.toml");
+  files.add_toml(read("fluids.toml"), "fluids.toml");
+  const MaterialLibrary built = MaterialLibrary::builtin();
+  ASSERT_EQ(built.solid_names(), files.solid_names());
+  ASSERT_EQ(built.gas_names(), files.gas_names());
+  ASSERT_EQ(built.liquid_names(), files.liquid_names());
+  for (const auto& name : files.solid_names()) {
+    const Solid &a = built.solid(name), &b = files.solid(name);
+    EXPECT_EQ(a.description, b.description);
+    EXPECT_EQ(a.density_kg_per_m3, b.density_kg_per_m3) << name;
+    EXPECT_EQ(a.poisson_ratio, b.poisson_ratio) << name;
+    EXPECT_EQ(a.youngs_modulus_Pa, b.youngs_modulus_Pa) << name;
+    EXPECT_EQ(a.conductivity_W_per_mK, b.conductivity_W_per_mK) << name;
+    EXPECT_EQ(a.heat_capacity_J_per_kgK, b.heat_capacity_J_per_kgK) << name;
+    EXPECT_EQ(a.friction_coefficient, b.friction_coefficient) << name;
+    EXPECT_EQ(a.sources, b.sources) << name;
+  }
+  for (const auto& name : files.gas_names()) {
+    const Gas &a = built.gas(name), &b = files.gas(name);
+    EXPECT_EQ(a.molar_mass_kg_per_mol, b.molar_mass_kg_per_mol) << name;
+    EXPECT_EQ(a.molecular_diameter_m, b.molecular_diameter_m) << name;
+    EXPECT_EQ(a.prandtl, b.prandtl) << name;
+    EXPECT_EQ(a.heat_capacity_ratio, b.heat_capacity_ratio) << name;
+    EXPECT_EQ(a.heat_capacity_J_per_kgK, b.heat_capacity_J_per_kgK) << name;
+    EXPECT_EQ(a.accommodation, b.accommodation) << name;
+    EXPECT_EQ(a.conductivity_W_per_mK.T_K, b.conductivity_W_per_mK.T_K) << name;
+    EXPECT_EQ(a.conductivity_W_per_mK.value, b.conductivity_W_per_mK.value) << name;
+    EXPECT_EQ(a.sources, b.sources) << name;
+  }
+  for (const auto& name : files.liquid_names()) {
+    const Liquid &a = built.liquid(name), &b = files.liquid(name);
+    EXPECT_EQ(a.density_kg_per_m3, b.density_kg_per_m3) << name;
+    EXPECT_EQ(a.surface_tension_N_per_m, b.surface_tension_N_per_m) << name;
+    EXPECT_EQ(a.conductivity_W_per_mK.T_K, b.conductivity_W_per_mK.T_K) << name;
+    EXPECT_EQ(a.conductivity_W_per_mK.value, b.conductivity_W_per_mK.value) << name;
+    EXPECT_EQ(a.sources, b.sources) << name;
+  }
 }
 
 TEST(Materials, EveryValueNamesItsSource) {
