@@ -248,7 +248,10 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, co
   Stopwatch clock;
   if (base.packing.source == PackingSource::dem && !materials_.has_solid(base.material))
     resolve_solids(Packing{{}, {base.material}, {}}, materials_, base);  // throws naming [solid] material
-  set_up(base, make_scene_bed(base, materials_, progress), clock.lap());
+  // The bed first: as arguments of one call, the lap could be taken before the bed is read.
+  SceneBed bed = make_scene_bed(base, materials_, progress);
+  const double bed_s = clock.lap();
+  set_up(base, std::move(bed), bed_s);
 }
 
 SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, Packing packing,
