@@ -5,29 +5,40 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <string_view>
 
 #include "input_file.hpp"
 
 namespace tpdnet::detail {
 
 namespace {
-std::string trim(const std::string& s) {
+std::string_view trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
+  if (b == std::string_view::npos) return {};
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
+}
+
+// The fields of `line` into `out`, re-using its strings' storage (a file's rows allocate nothing once the
+// first row has sized them).
+void split_into(std::string_view line, std::vector<std::string>& out) {
+  std::size_t count = 0, start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    const std::string_view field =
+        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    if (count == out.size()) out.emplace_back();
+    out[count++].assign(field);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  out.resize(count);
 }
 }  // namespace
 
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
-  std::size_t start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    out.push_back(trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
+  split_into(line, out);
   return out;
 }
 
@@ -52,9 +63,9 @@ void CsvReader::read_header() {
 bool CsvReader::read_line(std::string& line) {
   while (std::getline(*in_, line)) {
     ++line_number_;
-    const std::string t = trim(line);
+    const std::string_view t = trim(line);
     if (t.empty() || t[0] == '#') continue;
-    line = t;
+    if (t.size() != line.size()) line = std::string(t);
     return true;
   }
   if (in_->bad()) throw Error(where(), "read error");
@@ -87,9 +98,8 @@ void CsvReader::reject_unknown_columns(const std::vector<std::string>& known) co
 }
 
 bool CsvReader::next() {
-  std::string line;
-  if (!read_line(line)) return false;
-  fields_ = split_csv_line(line);
+  if (!read_line(line_)) return false;
+  split_into(line_, fields_);
   if (fields_.size() != header_.size())
     throw Error(where(), "expected " + std::to_string(header_.size()) + " fields as in the header, found " +
                              std::to_string(fields_.size()));

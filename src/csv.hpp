@@ -39,6 +39,7 @@ class CsvReader {
   std::unique_ptr<std::istream> in_;
   std::vector<std::string> header_;
   std::vector<std::string> fields_;
+  std::string line_;  // the current row's text (kept: its storage is re-used)
   long long line_number_ = 0;
 };
 
