@@ -447,7 +447,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     problem_edges_.clear();
     for (const auto& e : out.network.edges) problem_edges_.emplace_back(e.i, e.j);
     ++analyses_;
-    out.times.analyze_s = problem_->analyze_s();
+    out.times.analyze_s = clock.lap();  // the free-node system and its ordering with the symbolic analysis
   }
   clock.lap();
   out.steady = problem_->solve(out.network);

@@ -35,7 +35,7 @@ struct StageTimes {
   double contacts_s = 0.0;    // neighbour search and forces
   double near_pairs_s = 0.0;  // the conduction model's near pairs apart (0 when it has none)
   double network_s = 0.0;     // fluid state, conductances, network, pruning
-  double analyze_s = 0.0;     // pattern and symbolic factorization (0 when re-used)
+  double analyze_s = 0.0;     // free-node system, its ordering and the symbolic analysis (0 when re-used)
   double factorize_s = 0.0;
   double solve_s = 0.0;
   double keff_s = 0.0;  // k_eff and correlations
