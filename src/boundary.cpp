@@ -47,6 +47,17 @@ std::string to_string(LayerRule rule) {
 
 namespace {
 
+// Exact floor and ceiling of x (|x| within int's range) without a library call: the grid loops below
+// take one of each per row of every disc.
+int floor_int(double x) {
+  const int t = static_cast<int>(x);
+  return t - (t > x);
+}
+int ceil_int(double x) {
+  const int t = static_cast<int>(x);
+  return t + (t < x);
+}
+
 // The bed seen along the slab axis, built once per assignment: its footprint (the area all its spheres
 // cover), rasterized on a grid of up to 1024 x 1024 cells over the spheres' bounding box, and its
 // columns (the cross-section cut into squares of `column_m`).
@@ -64,13 +75,19 @@ class CrossSection {
     hu_ = wu / nu_, hv_ = wv / nv_;
     std::vector<unsigned char> all(packing.size(), 1);
     footprint_cells_ = rasterize(all);
-    // Each particle's column square, numbered in order of the squares' (u, v) keys.
-    std::vector<std::pair<std::pair<long long, long long>, int>> keyed;
-    keyed.reserve(packing.size());
-    for (const auto& p : packing.particles)
-      keyed.push_back({{static_cast<long long>(std::floor((p.position_m[u_] - lo_u_) / column_m)),
-                        static_cast<long long>(std::floor((p.position_m[v_] - lo_v_) / column_m))},
-                       static_cast<int>(keyed.size())});
+    // Each particle's column square, numbered in order of the squares' (u, v) keys (centres lie at least
+    // a radius inside the box, so the quotients are positive and truncation is their floor).
+    std::vector<std::pair<long long, long long>> square(packing.size());
+    long long v_count = 1;
+    for (std::size_t i = 0; i < packing.size(); ++i) {
+      const Vec3& x = packing.particles[i].position_m;
+      square[i] = {static_cast<long long>((x[u_] - lo_u_) / column_m),
+                   static_cast<long long>((x[v_] - lo_v_) / column_m)};
+      v_count = std::max(v_count, square[i].second + 1);
+    }
+    std::vector<std::pair<long long, int>> keyed(packing.size());
+    for (std::size_t i = 0; i < packing.size(); ++i)
+      keyed[i] = {square[i].first * v_count + square[i].second, static_cast<int>(i)};
     std::sort(keyed.begin(), keyed.end());
     column_.resize(packing.size());
     for (std::size_t k = 0; k < keyed.size(); ++k) {
@@ -117,8 +134,8 @@ class CrossSection {
         if (chord2 < 0.0) continue;
         // Cells a whose centre (a + 0.5) hu lies within the half chord of cu.
         const double half = std::sqrt(chord2);
-        const int a0 = std::max(0, static_cast<int>(std::ceil((cu - half) / hu_ - 0.5))),
-                  a1 = std::min(nu_ - 1, static_cast<int>(std::floor((cu + half) / hu_ - 0.5)));
+        const int a0 = std::max(0, ceil_int((cu - half) / hu_ - 0.5)),
+                  a1 = std::min(nu_ - 1, floor_int((cu + half) / hu_ - 0.5));
         if (a0 <= a1)
           std::fill_n(covered.begin() + static_cast<std::ptrdiff_t>(b) * nu_ + a0, a1 - a0 + 1,
                       static_cast<unsigned char>(1));

@@ -84,26 +84,37 @@ FreeSystem::FreeSystem(const Network& network, FreeOrdering ordering) {
   }
   edge_count_ = network.edges.size();
 
-  // Lower-triangle pattern: column c holds c itself and every free neighbour r > c.
-  std::vector<std::vector<int>> rows(static_cast<std::size_t>(nf));
-  for (int c = 0; c < nf; ++c) rows[static_cast<std::size_t>(c)].push_back(c);
+  // Lower-triangle pattern: column c holds c itself and every free neighbour r > c. Counted, placed,
+  // then each column sorted and any repeated row dropped, in one array.
+  std::vector<int> start(static_cast<std::size_t>(nf) + 1, 0);
+  for (int c = 0; c < nf; ++c) start[static_cast<std::size_t>(c) + 1] = 1;
   for (const auto& e : network.edges) {
     const int a = free_index_[static_cast<std::size_t>(e.i)], b = free_index_[static_cast<std::size_t>(e.j)];
-    if (a >= 0 && b >= 0 && a != b) rows[static_cast<std::size_t>(std::min(a, b))].push_back(std::max(a, b));
+    if (a >= 0 && b >= 0 && a != b) ++start[static_cast<std::size_t>(std::min(a, b)) + 1];
+  }
+  for (int c = 0; c < nf; ++c) start[static_cast<std::size_t>(c) + 1] += start[static_cast<std::size_t>(c)];
+  std::vector<int> rows(static_cast<std::size_t>(start.back()));
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (int c = 0; c < nf; ++c) rows[static_cast<std::size_t>(next[static_cast<std::size_t>(c)]++)] = c;
+  for (const auto& e : network.edges) {
+    const int a = free_index_[static_cast<std::size_t>(e.i)], b = free_index_[static_cast<std::size_t>(e.j)];
+    if (a >= 0 && b >= 0 && a != b)
+      rows[static_cast<std::size_t>(next[static_cast<std::size_t>(std::min(a, b))]++)] = std::max(a, b);
   }
   matrix_.n = nf;
   matrix_.col_ptr.assign(static_cast<std::size_t>(nf) + 1, 0);
+  std::size_t kept = 0;
   for (int c = 0; c < nf; ++c) {
-    auto& col = rows[static_cast<std::size_t>(c)];
-    std::sort(col.begin() + 1, col.end());
-    col.erase(std::unique(col.begin() + 1, col.end()), col.end());
-    matrix_.col_ptr[static_cast<std::size_t>(c) + 1] =
-        matrix_.col_ptr[static_cast<std::size_t>(c)] + static_cast<int>(col.size());
+    const auto first = rows.begin() + start[static_cast<std::size_t>(c)];
+    const auto last = rows.begin() + start[static_cast<std::size_t>(c) + 1];
+    std::sort(first + 1, last);
+    const auto end = std::unique(first + 1, last);
+    for (auto it = first; it != end; ++it) rows[kept++] = *it;  // kept never passes it
+    matrix_.col_ptr[static_cast<std::size_t>(c) + 1] = static_cast<int>(kept);
   }
-  matrix_.row_index.reserve(static_cast<std::size_t>(matrix_.col_ptr.back()));
-  for (const auto& col : rows) matrix_.row_index.insert(matrix_.row_index.end(), col.begin(), col.end());
+  rows.resize(kept);
+  matrix_.row_index = std::move(rows);
   matrix_.values.assign(matrix_.row_index.size(), 0.0);
-  rows.clear();
 
   edge_slot_.assign(edge_count_, -1);
   for (std::size_t k = 0; k < edge_count_; ++k) {
