@@ -17,13 +17,6 @@ constexpr double max_cells_per_axis = 1099511627776.0;  // 2^40
 std::string num(double x) { return detail::format_number(x, "%g"); }
 }  // namespace
 
-Point3 PeriodicBox::displacement(const Point3& a, const Point3& b) const {
-  Point3 d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-  for (int k = 0; k < 3; ++k)
-    if (periodic[k]) d[k] -= length_m[k] * std::nearbyint(d[k] / length_m[k]);
-  return d;
-}
-
 CellGrid::CellGrid(const std::vector<Point3>& points, double cell_m, const PeriodicBox& box) {
   const std::size_t n = points.size();
   if (!(cell_m > 0.0) || !std::isfinite(cell_m))

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -20,8 +21,14 @@ struct PeriodicBox {
   Point3 lo_m{0.0, 0.0, 0.0};
   Point3 length_m{0.0, 0.0, 0.0};  // of the periodic axes (> 0)
   bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
-  // b - a, by the minimum image along the periodic axes.
-  Point3 displacement(const Point3& a, const Point3& b) const;
+  // b - a, by the minimum image along the periodic axes. Inline: the contact and near-pair searches call
+  // it for every candidate pair.
+  Point3 displacement(const Point3& a, const Point3& b) const {
+    Point3 d{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    for (int k = 0; k < 3; ++k)
+      if (periodic[k]) d[k] -= length_m[k] * std::nearbyint(d[k] / length_m[k]);
+    return d;
+  }
 };
 
 class CellGrid {
