@@ -1,6 +1,8 @@
 // Network assembly per conduction model, against vargas2002 in one run: the near-pair search plus the
 // pair conductances and the network (pruning included), on the 22^3 simple cubic lattice (10 648 spheres)
-// and on the shipped 3-D DEM bed (10 000), both in air at 1 atm. The target: at most 2x vargas2002.
+// and on the shipped 3-D DEM bed (10 000), both in air at 1 atm, best of 5 in one process. The issue's
+// target: at most 2x vargas2002. Both ratios are printed: of what the model adds (near pairs, conductances,
+// network) and of the whole assembly from the packing (with the contact search every model shares).
 //   ./build/bench/bench_models [data-dir]      (data-dir defaults to the source tree's data/)
 #include <algorithm>
 #include <cstdio>
@@ -28,8 +30,12 @@ std::string dem_scene(const std::string& model) {
 }
 
 struct Cost {
-  double near_s = 1e30, network_s = 1e30;
+  double contacts_s = 1e30, near_s = 1e30, network_s = 1e30;
+  // What the model adds to or changes in the assembly: its near pairs, its conductances and the network.
   double assembly_s() const { return near_s + network_s; }
+  // Everything from the packing to the network, the contact search and boundary sets (the same for
+  // every model) included.
+  double whole_s() const { return contacts_s + near_s + network_s; }
 };
 
 Cost measure(const std::string& text, const std::filesystem::path& dir, const MaterialLibrary& materials) {
@@ -38,6 +44,7 @@ Cost measure(const std::string& text, const std::filesystem::path& dir, const Ma
     const Scene scene = parse_scene(text, "bench.toml", dir);
     SceneRunner runner(scene, materials);
     const RunResult r = runner.run(scene);
+    best.contacts_s = std::min(best.contacts_s, r.times.contacts_s);
     best.near_s = std::min(best.near_s, r.times.near_pairs_s);
     best.network_s = std::min(best.network_s, r.times.network_s);
   }
@@ -49,16 +56,21 @@ Cost measure(const std::string& text, const std::filesystem::path& dir, const Ma
 int main(int argc, char** argv) {
   const std::filesystem::path data = argc > 1 ? argv[1] : std::filesystem::path(TPDNET_SOURCE_DIR) / "data";
   const MaterialLibrary materials = MaterialLibrary::builtin();
-  std::printf("%-16s %-8s %12s %12s %12s %10s\n", "model", "bed", "near_ms", "network_ms", "assembly_ms", "ratio");
+  std::printf(
+      "ratio: near + network against vargas2002's; whole: with the contact search and boundary sets that\n"
+      "every model shares (contacts_ms), against vargas2002's whole\n");
+  std::printf("%-16s %-8s %12s %10s %12s %12s %8s %8s\n", "model", "bed", "contacts_ms", "near_ms", "network_ms",
+              "assembly_ms", "ratio", "whole");
   for (const char* bed : {"sc22", "dem10k"}) {
-    double base = 0.0;
+    Cost base;
     for (const auto& model : conduction_model_names()) {
       if (!make_conduction_model(model)->info().has_gas_path) continue;
       const std::string text = std::string(bed) == "sc22" ? lattice_scene(model) : dem_scene(model);
       const Cost c = measure(text, data, materials);
-      if (model == "vargas2002") base = c.assembly_s();
-      std::printf("%-16s %-8s %12.3f %12.3f %12.3f %10.2f\n", model.c_str(), bed, 1e3 * c.near_s, 1e3 * c.network_s,
-                  1e3 * c.assembly_s(), c.assembly_s() / base);
+      if (model == "vargas2002") base = c;
+      std::printf("%-16s %-8s %12.3f %10.3f %12.3f %12.3f %8.2f %8.2f\n", model.c_str(), bed, 1e3 * c.contacts_s,
+                  1e3 * c.near_s, 1e3 * c.network_s, 1e3 * c.assembly_s(), c.assembly_s() / base.assembly_s(),
+                  c.whole_s() / base.whole_s());
     }
   }
   return 0;

@@ -89,17 +89,19 @@ std::vector<Contact> find_near_pairs(const Packing& packing, const std::vector<C
       if (partner[k] == static_cast<std::uint32_t>(j)) return true;
     return false;
   };
+  // Centres and radii in arrays of their own: the candidates visit them in cell order, not row order.
+  std::vector<double> radii(n);
+  for (std::size_t i = 0; i < n; ++i) radii[i] = ps[i].radius_m;
   const CellGrid grid(centres, 2.0 * r_max + max_cutoff_m, packing.box);
   grid.for_each_candidate_pair([&](int i, int j) {
-    const Particle& a = ps[static_cast<std::size_t>(i)];
-    const Particle& b = ps[static_cast<std::size_t>(j)];
-    const Vec3 dv = packing.box.displacement(a.position_m, b.position_m);
+    const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+    const Vec3 dv = packing.box.displacement(centres[a], centres[b]);
     const double dx = dv[0], dy = dv[1], dz = dv[2];
-    const double reach = a.radius_m + b.radius_m + max_cutoff_m, d2 = dx * dx + dy * dy + dz * dz;
+    const double reach = radii[a] + radii[b] + max_cutoff_m, d2 = dx * dx + dy * dy + dz * dz;
     if (!(d2 < reach * reach)) return;  // most candidates, without a square root
     const double d = std::sqrt(d2);
-    const double gap = d - a.radius_m - b.radius_m;
-    if (!(gap > 0.0) || !(gap < cutoff_gap_m(a.radius_m, b.radius_m)) || is_contact(i, j)) return;
+    const double gap = d - radii[a] - radii[b];
+    if (!(gap > 0.0) || !(gap < cutoff_gap_m(radii[a], radii[b])) || is_contact(i, j)) return;
     out.push_back({i, j, d, -gap, 0.0});
   });
   sort_by_pair(
