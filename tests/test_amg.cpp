@@ -76,7 +76,10 @@ TEST(SolverRule, PicksCholmodForSmallBedsAndAmgForLarge3D) {
   EXPECT_EQ(choose_steady_solver("auto", 3, 100'000, 1).solver, "pcg-ic");
   EXPECT_EQ(choose_steady_solver("auto", 3, 300'000, 1).solver, "amg");
   EXPECT_EQ(choose_steady_solver("auto", 3, 100'000, 25).solver, "pcg-ic");  // a sweep warm-starts CG
-  EXPECT_EQ(choose_steady_solver("auto", 2, 10'000, 25).solver, "cholmod");  // a 2-D sweep keeps the factor
+  EXPECT_EQ(choose_steady_solver("auto", 2, 20'000, 25).solver, "cholmod");  // a large 2-D sweep keeps the factor
+  EXPECT_EQ(choose_steady_solver("auto", 2, 5'000, 25).solver, "pcg-ic");    // a small one warm-starts CG
+  EXPECT_EQ(choose_steady_solver("auto", 2, 50'000, 1).solver, "pcg-ic");    // a single 2-D solve
+  EXPECT_EQ(choose_steady_solver("auto", 2, 500, 1).solver, "cholmod");      // a small bed: exact
   EXPECT_EQ(choose_steady_solver("auto", 2, 1'000'000, 1).solver, "cholmod");
   EXPECT_EQ(choose_steady_solver("amg", 3, 10, 1).solver, "amg");  // the override
   EXPECT_EQ(choose_steady_solver("cholmod", 3, 10'000'000, 1).solver, "cholmod");

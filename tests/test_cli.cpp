@@ -28,7 +28,7 @@ TEST(Cli, DefaultSceneJsonToStdout) {
   EXPECT_GT(j["breakdown"]["contact"].get<double>(), 0.0);
   EXPECT_GT(j["breakdown"]["gas"].get<double>(), 0.0);
   EXPECT_NEAR(j["breakdown"]["contact"].get<double>() + j["breakdown"]["gas"].get<double>(), 1.0, 1e-12);
-  EXPECT_EQ(j["solver"], "cholmod");
+  EXPECT_EQ(j["solver"], "pcg-ic");  // the rule's choice for a 2-D bed of about 1 000 free nodes
   EXPECT_EQ(j["scene"]["packing"]["source"], "file");
   EXPECT_EQ(j["particles"], 1095);
   EXPECT_EQ(j["conduction_model"], "vargas2002");  // the default stays the seed's
