@@ -23,7 +23,7 @@ SolverChoice choose_steady_solver(std::string_view requested, int dimension, std
   if (requested != "auto") return {std::string(requested), "requested by [solve] solver"};
   if (dimension == 2) {
     const std::size_t pcg_max_2d = solves > 1 ? rule.pcg_max_2d_sweep : rule.pcg_max_2d;
-    if (free_nodes > rule.cholmod_max_3d && free_nodes <= pcg_max_2d)
+    if (free_nodes > rule.cholmod_max_2d_small && free_nodes <= pcg_max_2d)
       return {"pcg-ic", "2-D bed of " + n + " free nodes: up to " + std::to_string(pcg_max_2d) +
                             (solves > 1 ? " swept, IC(0)-PCG from the previous solution" : ", IC(0)-PCG") +
                             " is faster than loading and running CHOLMOD"};

@@ -24,11 +24,14 @@ struct SolverRule {
   // 0.55 / 2.3 s): the first 3-D factorization alone costs 130-170 ms at 1e4 nodes.
   std::size_t cholmod_max_3d = 1000;
   std::size_t pcg_max_3d = 200000;
-  // 2-D beds above cholmod_max_3d nodes: IC(0)-PCG up to these (fresh processes, the 2-D default bed of
+  // 2-D beds above cholmod_max_2d_small nodes: IC(0)-PCG up to these (fresh processes, the 2-D default bed of
   // 1 095 spheres: one run 9.7 vs 26.1 ms, most of CHOLMOD's the loading of its module and OpenBLAS; a
   // 25-point sweep 28 vs 74 ms; hex2d 1e4: one run 38 vs 81 ms; hex2d 1e5: 0.78 vs 0.81 s). A sweep of a
   // larger 2-D bed keeps CHOLMOD: its factor, once made, preconditions every later point, where each
   // IC(0)-PCG point needs 70+ iterations from 1e4 nodes on.
+  // Beds this small stay direct and exact, in 2-D as in 3-D, although a fresh process then pays 10-15 ms
+  // to load CHOLMOD and OpenBLAS, which pcg-ic would avoid (not changed: unmeasured below 1 000 nodes).
+  std::size_t cholmod_max_2d_small = 1000;
   std::size_t pcg_max_2d = 100000;
   std::size_t pcg_max_2d_sweep = 10000;
   std::size_t cholmod_max_2d = 2000000;  // 2-D fill stays near N log N
