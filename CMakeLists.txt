@@ -55,7 +55,7 @@ add_custom_command(
 # The material and fluid tables as literal C++ tables, written by a build-time tool that reads the data
 # files through the library's own readers (src/materials.cpp): no TOML is parsed for them at run time.
 set(TPDNET_MATERIALS_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_materials.cpp")
-add_executable(tpdnet_embed_materials src/tools/embed_materials.cpp src/materials.cpp)
+add_executable(tpdnet_embed_materials src/tools/embed_materials.cpp src/materials.cpp src/atomic_file.cpp)
 target_include_directories(tpdnet_embed_materials PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/include"
                                                           "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_embed_materials PRIVATE ${TPDNET_WARNINGS})

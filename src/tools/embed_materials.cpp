@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "atomic_file.hpp"
+#include "input_file.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/materials.hpp"
 
@@ -18,6 +20,7 @@ namespace {
 using namespace tpdnet;
 
 std::string read_file(const char* path) {
+  detail::require_input_file(path, "material table");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path, "cannot open");
   std::ostringstream s;
@@ -108,13 +111,7 @@ int main(int argc, char** argv) {
   try {
     MaterialLibrary lib = MaterialLibrary::from_toml(read_file(argv[1]), argv[1]);
     lib.add_toml(read_file(argv[2]), argv[2]);
-    const std::string tmp = std::string(argv[3]) + ".tmp";
-    {
-      std::ofstream out(tmp, std::ios::binary);
-      out << generate(lib);
-      if (!out) throw Error(tmp, "cannot write");
-    }
-    if (std::rename(tmp.c_str(), argv[3]) != 0) throw Error(argv[3], "cannot replace");
+    write_text_atomically(argv[3], generate(lib));
   } catch (const std::exception& e) {
     std::cerr << "tpdnet_embed_materials: " << e.what() << "\n";
     return 1;
