@@ -1,5 +1,5 @@
-// Private: the rule that picks the steady solver back end from the bed: CHOLMOD where factorization is cheap
-// (2-D beds, small 3-D beds), incomplete-Cholesky PCG for mid-sized 3-D beds, AMG-PCG for large 3-D beds
+// Private: the rule that picks the steady solver back end from the bed: CHOLMOD for small beds and large
+// 2-D beds (fill stays small), incomplete-Cholesky PCG for mid-sized beds, AMG-PCG for large 3-D beds
 // where Cholesky fill explodes.
 #pragma once
 

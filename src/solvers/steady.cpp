@@ -31,9 +31,7 @@ SteadyProblem::SteadyProblem(const Network& network, std::string_view solver_nam
   // pcg-ic refactorizes (IC(0) costs about six CG iterations) and starts CG from the last solution.
   warm_start_ = reuse_.enabled && solver_->warm_starts();
   if (solver_name != "cholmod") reuse_.enabled = false;
-  const auto t0 = std::chrono::steady_clock::now();
   if (system_->size() > 0) analysis_ = solver_->analyze(system_->matrix());
-  analyze_s_ = seconds_since(t0);
 }
 
 int SteadyProblem::preconditioned_cg(const std::vector<double>& b, std::vector<double>& x) {

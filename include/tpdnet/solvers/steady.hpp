@@ -63,7 +63,6 @@ class SteadyProblem {
   SteadySolution solve(const Network& network);
 
   const SymmetricCsc& matrix() const;
-  double analyze_s() const { return analyze_s_; }
   std::size_t free_count() const;
 
  private:
@@ -73,7 +72,6 @@ class SteadyProblem {
   std::unique_ptr<FreeSystem> system_;
   std::unique_ptr<SparseSpdSolver> solver_;
   LinearSolveSummary analysis_;
-  double analyze_s_ = 0.0;
   FactorReuse reuse_;
   bool warm_start_ = false;  // an iterative back end starts each solve from the last solution
   bool has_factor_ = false;
