@@ -7,8 +7,12 @@
 //   tpdnet figures --out figs       the seed's figures and a report from the shipped packings
 //   tpdnet materials                the material table with sources
 #include <malloc.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 
@@ -16,14 +20,35 @@
 #include "solvers/parallel.hpp"
 #include "tpdnet/error.hpp"
 
-int main(int argc, char** argv) {
-  using namespace tpdnet::cli;
-  // A run allocates and frees many large arrays (contacts, edges, matrices) stage after stage. By default
-  // glibc maps each one afresh and unmaps it when freed, so every stage pays page faults for new zeroed
-  // pages (expensive in a VM); keeping freed memory in the heap lets the next stage reuse it. Measured on
-  // the 1e4 lattice: 2 479 -> 1 962 page faults, system time 50-52 -> 39-42 ms per fresh process.
+namespace {
+
+// A run allocates and frees many large arrays (contacts, edges, matrices) stage after stage.
+void tune_heap_for_one_run() {
+  // By default glibc maps each large array afresh and unmaps it when freed, so every stage pays page
+  // faults for new zeroed pages (expensive in a VM); keeping freed memory in the heap lets the next stage
+  // reuse it. Measured on the 1e4 lattice: 2 479 -> 1 962 page faults, system time 50-52 -> 39-42 ms per
+  // fresh process.
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // The first touch of each 4 KiB page still faults: grow the heap by 128 MiB of address space at once
+  // (nothing is touched) and ask for transparent huge pages there, so a 2 MiB page faults in at a time.
+  // Measured on the 1e4 lattice (perf stat -r 30, alternated): 2 155 -> 577-630 page faults, 37.9-38.8
+  // -> 30.2-30.3 ms per fresh process. A hint only: without THP (or under a sanitizer's allocator, whose
+  // heap is not the brk heap) nothing changes.
+  constexpr std::size_t pad = std::size_t{64} << 20, huge_page = std::size_t{2} << 20;
+  mallopt(M_TOP_PAD, static_cast<int>(pad));
+  void* probe = std::malloc(pad);  // moves the break up by about two pads, kept by M_TRIM_THRESHOLD
+  const auto lo = (reinterpret_cast<std::uintptr_t>(probe) + huge_page - 1) & ~(huge_page - 1);
+  const auto hi = reinterpret_cast<std::uintptr_t>(sbrk(0)) & ~(huge_page - 1);
+  if (probe != nullptr && hi > lo && hi - lo <= 3 * pad) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+  std::free(probe);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace tpdnet::cli;
+  tune_heap_for_one_run();
   CLI::App app{"tpdnet " TPDNET_VERSION
                ": effective thermal conductivity of granular beds (thermal particle dynamics, contact-conductance "
                "networks)"};
