@@ -24,6 +24,13 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
   };
   const GasPath* gas = options.gas ? &*options.gas : nullptr;
   const bool known_radii = options.contact_radius_m && options.contact_radius_m->size() == pairs.size();
+  // The last Hertz radius and what it came from: a lattice or a monodisperse bed under one force repeats
+  // them contact after contact, and the cube root was the loop's largest cost there (same value, bit for bit).
+  struct {
+    const Solid* si = nullptr;
+    const Solid* sj = nullptr;
+    double r_i_m = 0.0, r_j_m = 0.0, force_N = 0.0, a_m = 0.0;
+  } last;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Contact& c = pairs[k];
     const bool touching = k < options.touching_pairs;
@@ -34,11 +41,15 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     double a = 0.0;
     if (known_radii) {
       a = (*options.contact_radius_m)[k];
+    } else if (touching && &si == last.si && &sj == last.sj && pi.radius_m == last.r_i_m && pj.radius_m == last.r_j_m &&
+               c.force_N == last.force_N) {
+      a = last.a_m;
     } else if (touching) {
       const double E =
           hertz::effective_modulus_Pa(si.youngs_modulus_Pa, si.poisson_ratio, sj.youngs_modulus_Pa, sj.poisson_ratio);
       const double R = hertz::contact_law_radius_m(options.hertz_radius, pi.radius_m, pj.radius_m);
       a = hertz::contact_radius_m(c.force_N, R, E);
+      last = {&si, &sj, pi.radius_m, pj.radius_m, c.force_N, a};
     }
     const double r = std::min(pi.radius_m, pj.radius_m);
     if (!(a < r))
