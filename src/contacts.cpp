@@ -52,11 +52,17 @@ std::vector<Contact> find_touching_pairs(const Packing& packing, double relative
   const std::vector<Vec3> centres = centres_of(ps, r_max);
   // A cell at least as wide as the largest contact distance: touching pairs lie in adjacent cells.
   const CellGrid grid(centres, 2.0 * r_max * (1.0 + relative_tolerance), packing.box);
+  // Centres and radii in arrays of their own, read in cell order; the test is touching()'s.
+  std::vector<double> radii(ps.size());
+  for (std::size_t i = 0; i < ps.size(); ++i) radii[i] = ps[i].radius_m;
+  const double scale = 1.0 + relative_tolerance;
   grid.for_each_candidate_pair([&](int i, int j) {
-    double d = 0.0;
-    if (touching(packing.box, ps[static_cast<std::size_t>(i)], ps[static_cast<std::size_t>(j)], relative_tolerance, d))
-      out.push_back(
-          {i, j, d, ps[static_cast<std::size_t>(i)].radius_m + ps[static_cast<std::size_t>(j)].radius_m - d, 0.0});
+    const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
+    const Vec3 v = packing.box.displacement(centres[a], centres[b]);
+    const double d2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2], reach = (radii[a] + radii[b]) * scale;
+    if (!(d2 <= reach * reach)) return;  // most candidates, without a square root
+    const double d = std::sqrt(d2);
+    if (d <= reach) out.push_back({i, j, d, radii[a] + radii[b] - d, 0.0});
   });
   sort_by_pair(
       out, ps.size(), [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });

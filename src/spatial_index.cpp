@@ -94,6 +94,7 @@ CellGrid::CellGrid(const std::vector<Point3>& points, double cell_m, const Perio
     cells_.back().end = k + 1;
   }
   if (dense_) {
+    direct_ = !wrap_[0] && !wrap_[1] && !wrap_[2];
     table_.assign(static_cast<std::size_t>(total), -1);
     for (std::size_t c = 0; c < cells_.size(); ++c)
       table_[static_cast<std::size_t>(flat(cells_[c].key))] = static_cast<std::int64_t>(c);

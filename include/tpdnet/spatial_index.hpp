@@ -49,7 +49,7 @@ class CellGrid {
       for (std::uint32_t a = home.begin; a < home.end; ++a)
         for (std::uint32_t b = a + 1; b < home.end; ++b) emit(order_[a], order_[b], f);
       for (const auto& offset : forward_offsets_) {
-        const std::int64_t other = find(shifted(home.key, offset));
+        const std::int64_t other = neighbour(home.key, offset);
         if (other < 0) continue;
         const Cell& nb = cells_[static_cast<std::size_t>(other)];
         for (std::uint32_t a = home.begin; a < home.end; ++a)
@@ -95,6 +95,15 @@ class CellGrid {
   Key shifted(const Key& k, const Key& offset) const;  // wraps along periodic axes
   static std::uint64_t hash(const Key& k);
   std::int64_t find(const Key& k) const;  // index into cells_, or -1
+  // The occupied cell at k + offset, or -1. Inline for a dense grid without wrapping axes (the common
+  // case: a walled bed), where it is a bounds test and one table read.
+  std::int64_t neighbour(const Key& k, const Key& offset) const {
+    if (!direct_) return find(shifted(k, offset));
+    const Key s{k[0] + offset[0], k[1] + offset[1], k[2] + offset[2]};
+    for (int d = 0; d < 3; ++d)
+      if (s[d] < 0 || s[d] >= dims_[d]) return -1;
+    return table_[static_cast<std::size_t>(flat(s))];
+  }
   void build_hash_table();
   std::int64_t flat(const Key& k) const { return (k[2] * dims_[1] + k[1]) * dims_[0] + k[0]; }
 
@@ -109,7 +118,8 @@ class CellGrid {
   std::vector<Cell> cells_;                        // occupied cells
   std::vector<std::int64_t> table_;                // cell index or -1: direct (dense) or open-addressing hash table
   std::uint64_t mask_ = 0;
-  bool dense_ = false;  // the occupied cells' bounding grid is small: index it directly
+  bool dense_ = false;   // the occupied cells' bounding grid is small: index it directly
+  bool direct_ = false;  // dense_ and no axis wraps: neighbour() needs no call
   Key dims_{};
 };
 
