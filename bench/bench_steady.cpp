@@ -79,7 +79,7 @@ void FactorizeSolve(benchmark::State& state) {
   state.counters["residual"] = residual;
 }
 
-// One steady solve by IC(0)-preconditioned CG (factorize + solve), the 3-D single-run back end.
+// One steady solve by DIC-preconditioned CG (factorize + solve), the 3-D single-run back end.
 void PcgIcSolve(benchmark::State& state) {
   const Prepared p(static_cast<int>(state.range(0)));
   const Network net = p.network();

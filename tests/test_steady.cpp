@@ -120,8 +120,9 @@ INSTANTIATE_TEST_SUITE_P(Backends, SolverConformance, ::testing::Values("cholmod
 
 TEST(PcgIc, ZeroFillFactorIsExactOnATree) {
   // A weighted random tree (each node joined to one earlier node) plus grounding: Cholesky of a tree in
-  // this order makes no fill, so IC(0) is the exact factor and CG converges in one iteration (Meijerink &
-  // van der Vorst 1977). Any error in the factorization shows as more iterations.
+  // this order makes no fill, so the diagonal incomplete factor (DIC) is the exact one and CG converges in
+  // one iteration (Meijerink & van der Vorst 1977). Any error in the pivots or in Eisenstat's splitting
+  // shows as more iterations.
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> w(0.1, 10.0);
   const int n = 200;
@@ -147,12 +148,10 @@ TEST(PcgIc, ZeroFillFactorIsExactOnATree) {
   for (int i = 0; i < n; ++i) EXPECT_NEAR(x[static_cast<std::size_t>(i)] / ref(i), 1.0, 1e-10);
 }
 
-TEST(PcgIc, ModifiedFactorKeepsRowSums) {
-  // MIC(0) (relaxation 1) moves every dropped fill-in onto the diagonal, so L L^T has A's row sums:
-  // (L L^T) 1 = A 1. With b = A 1, the first preconditioned direction is then exactly 1 and CG ends in
-  // one iteration at x = 1 (Gustafsson 1978). A 12 x 12 grid Laplacian grounded at one corner fills in,
-  // so plain IC(0) (relaxation 0) needs more: the test sees whether the compensation is right.
-  const int side = 12, n = side * side;
+// A side x side grid Laplacian with varied weights, grounded at one corner; with `triangulated`, each
+// square also gets a diagonal (a triangular lattice, as a hexagonal 2-D bed's contacts form).
+Eigen::MatrixXd grid_laplacian(int side, bool triangulated) {
+  const int n = side * side;
   Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
   auto join = [&](int a, int b, double h) { dense(a, a) += h, dense(b, b) += h, dense(a, b) -= h, dense(b, a) -= h; };
   for (int y = 0; y < side; ++y)
@@ -160,30 +159,66 @@ TEST(PcgIc, ModifiedFactorKeepsRowSums) {
       const int i = y * side + x;
       if (x + 1 < side) join(i, i + 1, 1.0 + 0.1 * (i % 7));
       if (y + 1 < side) join(i, i + side, 1.0 + 0.1 * (i % 5));
+      if (triangulated && x + 1 < side && y + 1 < side) join(i, i + side + 1, 0.5 + 0.1 * (i % 3));
     }
   dense(0, 0) += 2.0;
+  return dense;
+}
+
+TEST(PcgIc, ModifiedFactorKeepsRowSums) {
+  // Modified DIC (relaxation 1) moves every dropped fill-in onto the pivots, so L D^-1 L^T has A's row
+  // sums: (L D^-1 L^T) 1 = A 1. With b = A 1, the first preconditioned direction is then exactly 1 and CG
+  // ends in one iteration at x = 1 (Gustafsson 1978). A 12 x 12 grid Laplacian grounded at one corner
+  // fills in, so plain DIC (relaxation 0) needs more: the test sees whether the compensation is right. The
+  // triangulated grid also has fill onto entries the pattern holds, which DIC drops as well (its
+  // off-diagonals stay A's) and must compensate the same way.
+  for (const bool triangulated : {false, true}) {
+    SCOPED_TRACE(triangulated ? "triangulated grid" : "square grid");
+    const Eigen::MatrixXd dense = grid_laplacian(12, triangulated);
+    const SymmetricCsc m = lower_csc(dense);
+    const Eigen::VectorXd b = dense * Eigen::VectorXd::Ones(dense.rows());
+    const std::vector<double> rhs(b.data(), b.data() + b.size());
+    auto iterations_at = [&](double relaxation, std::vector<double>& x) {
+      IterativeOptions options{1e-10, 500, 0.5};
+      options.ic_relaxation = relaxation;
+      auto solver = make_sparse_spd_solver("pcg-ic", options);
+      EXPECT_TRUE(solver->analyze(m).ok());
+      EXPECT_TRUE(solver->factorize(m).ok());
+      EXPECT_TRUE(solver->solve(rhs, x).ok());
+      return solver->last_iterations();
+    };
+    std::vector<double> x;
+    EXPECT_EQ(iterations_at(1.0, x), 1);
+    for (double v : x) EXPECT_NEAR(v, 1.0, 1e-9);
+    EXPECT_GT(iterations_at(0.0, x), 1);
+  }
+}
+
+TEST(PcgIc, EisenstatSplittingSolvesTheSystem) {
+  // CG on the split-preconditioned matrix never forms A x: the answer comes back through the triangular
+  // solves. On the triangulated grid (fill onto held entries) with a non-trivial right-hand side it must
+  // still reach the dense solution, with the true residual ||b - A x|| / ||b|| at the tolerance.
+  const Eigen::MatrixXd dense = grid_laplacian(12, true);
   const SymmetricCsc m = lower_csc(dense);
-  const Eigen::VectorXd b = dense * Eigen::VectorXd::Ones(n);
-  const std::vector<double> rhs(b.data(), b.data() + n);
-  auto iterations_at = [&](double relaxation, std::vector<double>& x) {
-    IterativeOptions options{1e-10, 500, 0.5};
-    options.ic_relaxation = relaxation;
-    auto solver = make_sparse_spd_solver("pcg-ic", options);
-    EXPECT_TRUE(solver->analyze(m).ok());
-    EXPECT_TRUE(solver->factorize(m).ok());
-    EXPECT_TRUE(solver->solve(rhs, x).ok());
-    return solver->last_iterations();
-  };
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(dense.rows(), -1.0, 3.0);
+  const std::vector<double> rhs(b.data(), b.data() + b.size());
+  IterativeOptions options{1e-12, 500, 0.5};
+  auto solver = make_sparse_spd_solver("pcg-ic", options);
+  ASSERT_TRUE(solver->analyze(m).ok());
+  ASSERT_TRUE(solver->factorize(m).ok());
   std::vector<double> x;
-  EXPECT_EQ(iterations_at(1.0, x), 1);
-  for (double v : x) EXPECT_NEAR(v, 1.0, 1e-9);
-  EXPECT_GT(iterations_at(0.0, x), 1);
+  ASSERT_TRUE(solver->solve(rhs, x).ok());
+  EXPECT_GT(solver->last_iterations(), 1);
+  const Eigen::Map<const Eigen::VectorXd> xv(x.data(), static_cast<Eigen::Index>(x.size()));
+  EXPECT_LE((b - dense * xv).norm() / b.norm(), 1e-12);
+  const Eigen::VectorXd ref = dense.ldlt().solve(b);
+  EXPECT_LE((xv - ref).norm() / ref.norm(), 1e-9);
 }
 
 TEST(PcgIc, BrokenRelaxedFactorFallsBackToPlainIc) {
   // A star whose hub is eliminated first: every fill-in among the three leaves is dropped. Its entries of
   // 0.6 make it indefinite (smallest eigenvalue -0.039); the relaxed factor's pivots fail there while
-  // plain IC(0) completes, so factorize falls back and succeeds (CG then meets the indefiniteness).
+  // plain DIC completes, so factorize falls back and succeeds (CG then meets the indefiniteness).
   Eigen::MatrixXd dense = Eigen::MatrixXd::Identity(4, 4);
   for (int i = 1; i < 4; ++i) dense(0, i) = dense(i, 0) = 0.6;
   const SymmetricCsc m = lower_csc(dense);
@@ -192,7 +227,7 @@ TEST(PcgIc, BrokenRelaxedFactorFallsBackToPlainIc) {
   EXPECT_TRUE(solver->factorize(m).ok());
   IterativeOptions options;
   options.ic_relaxation = 0.0;
-  // Plain IC(0) alone completes too: the fallback's factor.
+  // Plain DIC alone completes too: the fallback's factor.
   auto plain = make_sparse_spd_solver("pcg-ic", options);
   ASSERT_TRUE(plain->analyze(m).ok());
   EXPECT_TRUE(plain->factorize(m).ok());

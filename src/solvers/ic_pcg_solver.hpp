@@ -1,8 +1,11 @@
-// Conjugate gradients preconditioned by a zero-fill incomplete Cholesky factor of the matrix's own
-// pattern (IterativeOptions::ic_relaxation; plain IC(0) if the relaxed factor breaks down), behind
-// SparseSpdSolver: an iterative back end for 3-D beds that needs neither MPI nor hypre. The free-node
-// systems are grounded graph Laplacians, symmetric M-matrices, for which IC(0) exists without breakdown
-// (Meijerink & van der Vorst, Math. Comp. 31 (1977) 148); the rows keep the network's (RCM) order.
+// Conjugate gradients preconditioned by a diagonal-modified incomplete Cholesky factor (DIC: L's
+// off-diagonal entries are the matrix's own, only the pivots are computed; IterativeOptions::ic_relaxation
+// moves that fraction of the dropped fill onto them, plain DIC if the relaxed pivots fail), behind
+// SparseSpdSolver: an iterative back end for 3-D beds that needs neither MPI nor hypre. Because the factor
+// shares A's off-diagonals, CG runs on the split-preconditioned matrix by Eisenstat's trick (SIAM J. Sci.
+// Stat. Comput. 2 (1981) 1): one forward and one backward triangular solve an iteration and no product
+// with A. The free-node systems are grounded graph Laplacians, diagonally dominant M-matrices; the rows
+// keep the network's (RCM) order.
 #pragma once
 
 #include <vector>
@@ -24,14 +27,21 @@ class IcPcgSolver final : public SparseSpdSolver {
   int last_iterations() const override { return iterations_; }
 
  private:
-  // z = (L L^T)^-1 r with the factor in factor_ (the pattern of matrix_, diagonal first in a column).
-  void precondition(const std::vector<double>& r, std::vector<double>& z) const;
-  // The factor of matrix_ with relaxation `omega` into factor_: -1, or the column whose pivot failed.
-  int incomplete_cholesky(double omega);
+  // The pivots of matrix_ with relaxation `omega` into pivot_: -1, or the column whose pivot failed.
+  int diagonal_pivots(double omega);
+  // y = P^-1 y and y = P^-T y in place, P = D + L (D the pivots, L matrix_'s strictly lower part).
+  void forward_solve(double* y) const;
+  void backward_solve(double* y) const;
+  // q = S P^-1 A P^-T S v (S = D^1/2), the preconditioned matrix, by Eisenstat's splitting
+  // A = P + P^T + (diag(A) - 2 D); t and w are work arrays.
+  void apply_preconditioned(const double* v, double* q, double* t, double* w) const;
+  // y = P S^-1 v (the true residual from the preconditioned one).
+  void unscale_residual(const double* v, double* y) const;
   IterativeOptions options_;
-  SymmetricCsc matrix_;                   // the analysed pattern with the factorized values (its product drives CG)
-  std::vector<double> factor_;            // L on matrix_'s lower pattern
-  std::vector<double> inverse_diagonal_;  // 1 / L_jj: the solves multiply
+  SymmetricCsc matrix_;                 // the analysed pattern with the factorized values
+  std::vector<double> inverse_pivot_;   // 1 / D_jj
+  std::vector<double> sqrt_pivot_;      // S_jj = D_jj^1/2
+  std::vector<double> splitting_diag_;  // A_jj - 2 D_jj
   bool ready_ = false;
   int iterations_ = 0;
 };

@@ -11,7 +11,9 @@
 
 namespace tpdnet {
 
-// Thresholds of the rule (free nodes), set from the measurements in bench/bench_scaling.
+// Thresholds of the rule (free nodes), set from the measurements in bench/bench_scaling. The pcg-ic
+// figures below were taken with its earlier IC(0) preconditioner; its DIC one by Eisenstat's trick costs
+// 30-40% less a solve on 3-D beds and as much on 2-D hex lattices (more iterations, each cheaper).
 struct SolverRule {
   // A single 3-D solve (fresh processes on sc lattices and the shipped DEM bed, issue 17's note): CHOLMOD
   // up to here, exact and a few ms; IC(0)-PCG beat CHOLMOD from 4 913 nodes (solver stages 2.8 vs 46 ms)

@@ -28,7 +28,7 @@ SteadyProblem::SteadyProblem(const Network& network, std::string_view solver_nam
       solver_(make_sparse_spd_solver(solver_name, iterative)),
       reuse_(reuse) {
   // Re-using a factorization as a CG preconditioner is for direct solvers; AMG rebuilds its hierarchy;
-  // pcg-ic refactorizes (IC(0) costs about six CG iterations) and starts CG from the last solution.
+  // pcg-ic refactorizes (its pivots cost less than one CG iteration) and starts CG from the last solution.
   warm_start_ = reuse_.enabled && solver_->warm_starts();
   if (solver_name != "cholmod") reuse_.enabled = false;
   if (system_->size() > 0) analysis_ = solver_->analyze(system_->matrix());

@@ -41,9 +41,10 @@ struct IterativeOptions {
   double tolerance = 1e-12;  // relative residual ||b - A x|| / ||b|| to reach
   int max_iterations = 1000;
   double strong_threshold = 0.5;  // BoomerAMG strength threshold (0.25 suits 2-D, 0.5 3-D)
-  // pcg-ic: the fraction of each dropped fill-in moved onto the diagonal (relaxed modified IC: 0 is plain
-  // IC(0), 1 the row-sum-preserving MIC(0) of Gustafsson, BIT 18 (1978) 142). Measured: CG iterations on
-  // the 1e4 sc lattice 52 at 0, 36 at 0.9, 47 at 1; on the shipped 3-D DEM bed 38 at 0, 35 at 0.9.
+  // pcg-ic: the fraction of each dropped fill-in moved onto the pivots (relaxed modified incomplete
+  // Cholesky: 0 is plain DIC, 1 the row-sum-preserving modified factor of Gustafsson, BIT 18 (1978) 142).
+  // Measured: CG iterations on the 1e4 sc lattice 52 at 0, 36 at 0.9, 47 at 1 (with IC(0), which equals
+  // DIC on a graph without triangles); on the shipped 3-D DEM bed 35 at 0.9.
   double ic_relaxation = 0.9;
 };
 
@@ -70,7 +71,7 @@ class SparseSpdSolver {
 };
 
 // The back ends by name: "cholmod" (CHOLMOD supernodal Cholesky), "amg" (hypre BoomerAMG-PCG, loaded
-// on first use with MPI), "pcg-ic" (CG with an incomplete Cholesky preconditioner, single process).
+// on first use with MPI), "pcg-ic" (CG with a diagonal-modified incomplete Cholesky preconditioner, single process).
 const std::vector<std::string>& sparse_spd_solver_names();
 // The back end `name` with `options` (iterative ones). Throws tpdnet::Error listing the known names otherwise.
 std::unique_ptr<SparseSpdSolver> make_sparse_spd_solver(std::string_view name, const IterativeOptions& options = {});
