@@ -31,34 +31,38 @@ std::vector<int> rcm_order(const Network& network, const std::vector<int>& natur
     const int a = natural_index[static_cast<std::size_t>(e.i)], b = natural_index[static_cast<std::size_t>(e.j)];
     if (a >= 0 && b >= 0 && a != b) adj[fill[a]++] = b, adj[fill[b]++] = a;
   }
+  // Each list by (degree, index): a few entries, so by insertion.
+  auto before = [&](int x, int y) { return degree[x] != degree[y] ? degree[x] < degree[y] : x < y; };
   for (int v = 0; v < nf; ++v)
-    std::sort(adj.begin() + start[v], adj.begin() + start[v + 1],
-              [&](int x, int y) { return degree[x] != degree[y] ? degree[x] < degree[y] : x < y; });
-  std::vector<int> order;
-  order.reserve(static_cast<std::size_t>(nf));
+    for (int k = start[v] + 1; k < start[v + 1]; ++k) {
+      const int x = adj[k];
+      int m = k;
+      for (; m > start[v] && before(x, adj[m - 1]); --m) adj[m] = adj[m - 1];
+      adj[m] = x;
+    }
+  // Breadth-first searches over preallocated queues: the order itself for the recorded one.
+  std::vector<int> order(static_cast<std::size_t>(nf)), probe(static_cast<std::size_t>(nf));
   std::vector<char> seen(static_cast<std::size_t>(nf), 0);
   std::vector<int> level(static_cast<std::size_t>(nf), -1);
-  auto bfs = [&](int root, bool record) {  // returns the last node reached (a far node)
-    std::vector<int> queue{root};
-    std::vector<int> visited{root};
+  std::size_t placed = 0;
+  auto bfs = [&](int root, int* queue) {  // fills queue from its start; returns the count reached
+    std::size_t tail = 0;
+    queue[tail++] = root;
     level[root] = 0;
-    int last = root;
-    for (std::size_t q = 0; q < queue.size(); ++q) {
+    for (std::size_t q = 0; q < tail; ++q) {
       const int v = queue[q];
-      last = v;
-      if (record) order.push_back(v);
       for (int k = start[v]; k < start[v + 1]; ++k)
-        if (level[adj[k]] < 0) level[adj[k]] = level[v] + 1, queue.push_back(adj[k]), visited.push_back(adj[k]);
+        if (level[adj[k]] < 0) level[adj[k]] = level[v] + 1, queue[tail++] = adj[k];
     }
-    for (int v : visited) level[v] = -1;
-    if (record)
-      for (int v : visited) seen[v] = 1;
-    return last;
+    for (std::size_t q = 0; q < tail; ++q) level[queue[q]] = -1;
+    return tail;
   };
   for (int v = 0; v < nf; ++v) {
     if (seen[v]) continue;
-    const int far = bfs(v, false);  // one sweep towards the periphery
-    bfs(far, true);
+    const std::size_t reached = bfs(v, probe.data());  // one sweep towards the periphery: its last node
+    const std::size_t count = bfs(probe[reached - 1], order.data() + placed);
+    for (std::size_t q = placed; q < placed + count; ++q) seen[order[q]] = 1;
+    placed += count;
   }
   std::reverse(order.begin(), order.end());
   return order;
