@@ -165,8 +165,8 @@ std::vector<Contact> make_contacts(const Packing& packing, const std::vector<con
       }
       contacts.push_back({i, j, d, reach - d, cf.force_N});
     }
-    std::sort(contacts.begin(), contacts.end(),
-              [](const Contact& a, const Contact& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+    sort_by_pair(
+        contacts, ps.size(), [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });
     for (std::size_t k = 1; k < contacts.size(); ++k)
       if (contacts[k].i == contacts[k - 1].i && contacts[k].j == contacts[k - 1].j)
         throw Error(forces.file_name, "the pair of particles " + std::to_string(contacts[k].i) + " and " +

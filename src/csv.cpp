@@ -12,11 +12,14 @@
 namespace tpdnet::detail {
 
 namespace {
+// Without spaces, tabs and carriage returns at either end (a loop: find_first_not_of searches the set
+// for every character, the largest cost of reading a packing file).
 std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
+  auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+  std::size_t b = 0, e = s.size();
+  while (b < e && blank(s[b])) ++b;
+  while (e > b && blank(s[e - 1])) --e;
+  return s.substr(b, e - b);
 }
 
 // The fields of `line` into `out`, re-using its strings' storage (a file's rows allocate nothing once the

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <numeric>
 
+#include "tpdnet/spatial_index.hpp"
+
 namespace tpdnet {
 
 namespace {
@@ -63,7 +65,8 @@ std::vector<Pair> reorder_pairs(const std::vector<Pair>& pairs, const std::vecto
     c.j = position[static_cast<std::size_t>(c.j)];
     if (c.i > c.j) std::swap(c.i, c.j);
   }
-  std::sort(out.begin(), out.end(), [](const Pair& a, const Pair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  sort_by_pair(
+      out, order.size(), [](const Pair& c) { return c.i; }, [](const Pair& c) { return c.j; });
   return out;
 }
 }  // namespace
