@@ -22,27 +22,23 @@ std::string_view trim(std::string_view s) {
   return s.substr(b, e - b);
 }
 
-// The fields of `line` into `out`, re-using its strings' storage (a file's rows allocate nothing once the
-// first row has sized them).
-void split_into(std::string_view line, std::vector<std::string>& out) {
-  std::size_t count = 0, start = 0;
+// The fields of `line` into `out`, as views into it (a file's rows copy nothing).
+void split_into(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
+  std::size_t start = 0;
   while (true) {
     const auto comma = line.find(',', start);
-    const std::string_view field =
-        trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
-    if (count == out.size()) out.emplace_back();
-    out[count++].assign(field);
+    out.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
-  out.resize(count);
 }
 }  // namespace
 
 std::vector<std::string> split_csv_line(const std::string& line) {
-  std::vector<std::string> out;
-  split_into(line, out);
-  return out;
+  std::vector<std::string_view> views;
+  split_into(line, views);
+  return {views.begin(), views.end()};
 }
 
 CsvReader::CsvReader(const std::filesystem::path& path)
@@ -110,22 +106,22 @@ bool CsvReader::next() {
 }
 
 double CsvReader::number(int column, const std::string& name) const {
-  const std::string& f = fields_.at(static_cast<std::size_t>(column));
+  const std::string_view f = fields_.at(static_cast<std::size_t>(column));
   double x = 0.0;
   const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), x);
   if (ec != std::errc() || ptr != f.data() + f.size() || f.empty()) {
     // from_chars rejects "nan"/"inf" spellings only in some forms; name the field either way.
-    throw Error(where(), name + " = \"" + f + "\" is not a number");
+    throw Error(where(), name + " = \"" + std::string(f) + "\" is not a number");
   }
   return x;
 }
 
 long long CsvReader::integer(int column, const std::string& name) const {
-  const std::string& f = fields_.at(static_cast<std::size_t>(column));
+  const std::string_view f = fields_.at(static_cast<std::size_t>(column));
   long long x = 0;
   const auto [ptr, ec] = std::from_chars(f.data(), f.data() + f.size(), x);
   if (ec != std::errc() || ptr != f.data() + f.size() || f.empty())
-    throw Error(where(), name + " = \"" + f + "\" is not an integer");
+    throw Error(where(), name + " = \"" + std::string(f) + "\" is not an integer");
   return x;
 }
 

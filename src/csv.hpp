@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tpdnet/error.hpp"
@@ -27,7 +28,8 @@ class CsvReader {
 
   // Reads the next data row into fields(); false at end of file. Blank lines and '#' lines are skipped.
   bool next();
-  const std::vector<std::string>& fields() const { return fields_; }
+  // The current row's fields, views into its text (valid until the next call of next()).
+  const std::vector<std::string_view>& fields() const { return fields_; }
   double number(int column, const std::string& name) const;
   long long integer(int column, const std::string& name) const;
   std::string where() const { return source_ + ":" + std::to_string(line_number_); }
@@ -38,8 +40,8 @@ class CsvReader {
   std::string source_;
   std::unique_ptr<std::istream> in_;
   std::vector<std::string> header_;
-  std::vector<std::string> fields_;
-  std::string line_;  // the current row's text (kept: its storage is re-used)
+  std::vector<std::string_view> fields_;  // into line_
+  std::string line_;                      // the current row's text (kept: its storage is re-used)
   long long line_number_ = 0;
 };
 

@@ -87,13 +87,13 @@ Packing read_packing(detail::CsvReader& csv, const std::string& source, const st
     p.position_m = {csv.number(cx, "x_m"), csv.number(cy, "y_m"), csv.number(cz, "z_m")};
     p.radius_m = csv.number(cr, "radius_m");
     if (!(std::isfinite(p.radius_m) && p.radius_m > 0.0))
-      throw Error(csv.where(), "radius_m = " + csv.fields()[cr] + " must be a positive finite number");
+      throw Error(csv.where(), "radius_m = " + std::string(csv.fields()[cr]) + " must be a positive finite number");
     for (int d = 0; d < 3; ++d)
       if (!std::isfinite(p.position_m[d])) throw Error(csv.where(), std::string(1, "xyz"[d]) + "_m is not finite");
     if (cm >= 0) {
-      const std::string& name = csv.fields()[cm];
+      const std::string_view name = csv.fields()[cm];
       if (name.empty()) throw Error(csv.where(), "empty material name");
-      p.material = packing.material_index(name);
+      p.material = packing.material_index(std::string(name));
     }
     packing.particles.push_back(p);
   }
@@ -179,7 +179,7 @@ std::vector<ContactForce> read_contact_forces(detail::CsvReader& csv, std::size_
       throw Error(csv.where(), "particle index out of range [0, " + std::to_string(n) + ")");
     if (i == j) throw Error(csv.where(), "a particle cannot touch itself (i = j = " + std::to_string(i) + ")");
     if (!(std::isfinite(f) && f >= 0.0))
-      throw Error(csv.where(), "force_N = " + csv.fields()[cf] + " must be a non-negative finite number");
+      throw Error(csv.where(), "force_N = " + std::string(csv.fields()[cf]) + " must be a non-negative finite number");
     out.push_back({static_cast<int>(i), static_cast<int>(j), f});
   }
   return out;

@@ -60,7 +60,7 @@ TEST(Validate, OneRowEndToEnd) {
             meas = csv.required_column("k_eff_measured_W_per_mK");
   std::map<std::string, double> predicted;
   while (csv.next()) {
-    models.push_back(csv.fields()[static_cast<std::size_t>(model)]);
+    models.emplace_back(csv.fields()[static_cast<std::size_t>(model)]);
     predicted[models.back()] = csv.number(pred, "predicted");
     EXPECT_EQ(csv.number(meas, "measured"), 0.1572);
   }

@@ -32,14 +32,14 @@ std::vector<Measurement> read_measurements(const std::filesystem::path& path) {
   csv.reject_unknown_columns(columns);
   std::vector<int> col;
   for (std::size_t k = 0; k + 1 < columns.size(); ++k) col.push_back(csv.required_column(columns[k]));
-  auto at = [&](int c) -> const std::string& {
+  auto at = [&](int c) -> std::string_view {
     const auto& f = csv.fields();
     if (static_cast<std::size_t>(c) >= f.size())
       throw Error(csv.where(), "the row has " + std::to_string(f.size()) + " fields, fewer than the header");
     return f[static_cast<std::size_t>(c)];
   };
   auto text = [&](std::size_t k, bool required) {
-    const std::string& s = at(col[k]);
+    const std::string s(at(col[k]));
     if (required && s.empty()) throw Error(csv.where(), columns[k] + " is empty");
     return s;
   };
