@@ -2,8 +2,8 @@
 // the 1e4 simple cubic steel lattice with every steady back end, the shipped 3-D DEM bed and the
 // embedded 2-D default; median wall time of N runs, and each as a ratio to the 1e4 lattice's automatic
 // choice, all in one run. Where LIGGGHTS was found at configure time, the same lattice is also stepped
-// to steady state by LIGGGHTS' explicit heat/gran/conduction (median of M runs; its heat flow is checked
-// against tpdnet's).
+// to steady state by LIGGGHTS' explicit heat/gran/conduction (M runs, each between N tpdnet runs of the
+// lattice for the speed-up; its heat flow is checked against tpdnet's).
 //   bench_start [N = 10] [M = 1]
 #include <fcntl.h>
 #include <spawn.h>
@@ -179,13 +179,29 @@ int main(int argc, char** argv) {
           var("c", std::to_string(steel.heat_capacity_J_per_kgK)), var("E", std::to_string(steel.youngs_modulus_Pa)),
           var("nu", std::to_string(steel.poisson_ratio))})
       args.insert(args.end(), v.begin(), v.end());
-    const double s = median_s(args, liggghts_runs, false);
+    // The machine's speed drifts by tens of percent over minutes: every LIGGGHTS run is bracketed by N
+    // tpdnet runs of the lattice (before and after), and the speed-up is LIGGGHTS over that median.
+    const std::vector<std::string> tpdnet_run = cases.front().args;
+    std::vector<double> liggghts_s, speedups;
+    for (int k = 0; k < liggghts_runs; ++k) {
+      std::vector<double> around;
+      for (int m = 0; m < runs; ++m) around.push_back(run_once(tpdnet_run));
+      const double s = run_once(args);
+      for (int m = 0; m < runs; ++m) around.push_back(run_once(tpdnet_run));
+      if (s < 0.0 || *std::min_element(around.begin(), around.end()) < 0.0) break;
+      std::sort(around.begin(), around.end());
+      liggghts_s.push_back(s);
+      speedups.push_back(s / around[around.size() / 2]);
+    }
     const std::string text = read_text(screen);
     const auto steps = number_after(text, "TPDNET_STEADY steps");
     const auto hot_W = number_after(text, "hot_W");
-    if (s < 0.0 || !steps || !hot_W) {
+    if (static_cast<int>(liggghts_s.size()) < liggghts_runs || !steps || !hot_W) {
       std::printf("LIGGGHTS to steady state,failed,\n");
     } else {
+      std::sort(liggghts_s.begin(), liggghts_s.end());
+      std::sort(speedups.begin(), speedups.end());
+      const double s = liggghts_s[liggghts_s.size() / 2];
       std::printf("LIGGGHTS 3.8 to steady state (%.0f steps of %.4g s),%.1f,%.2f\n", *steps, bed.dt_s, 1e3 * s,
                   s / first);
       // tpdnet's heat flow on the same bed, for the cross-check.
@@ -193,8 +209,12 @@ int main(int argc, char** argv) {
       run_once({exe, "run", "-q", "--json", json.string(), (dir / "auto.toml").string()});
       const auto tpdnet_W = number_after(read_text(json), "\"heat_flow_W\":");
       if (tpdnet_W)
-        std::printf("# heat flow: LIGGGHTS %.7g W, tpdnet %.7g W (relative difference %.2g); tpdnet %.0fx faster\n",
-                    -*hot_W, *tpdnet_W, std::abs(-*hot_W - *tpdnet_W) / *tpdnet_W, s / first);
+        std::printf("# heat flow: LIGGGHTS %.7g W, tpdnet %.7g W (relative difference %.2g)\n", -*hot_W, *tpdnet_W,
+                    std::abs(-*hot_W - *tpdnet_W) / *tpdnet_W);
+      std::printf(
+          "# tpdnet on the 1e4 lattice against LIGGGHTS, each LIGGGHTS run over the median of the %d tpdnet "
+          "runs around it: %.0fx faster (median of %d; %.0fx to %.0fx)\n",
+          2 * runs, speedups[speedups.size() / 2], liggghts_runs, speedups.front(), speedups.back());
     }
   }
   std::filesystem::remove_all(dir);
