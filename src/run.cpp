@@ -451,6 +451,15 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   }
   clock.lap();
   out.steady = problem_->solve(out.network);
+  if (out.steady.status == SolveStatus::failed && scene.solve.solver == "auto" && choice_.solver == "pcg-ic") {
+    // CG that did not converge (conductances spanning many decades, as partial liquid bridges give, or a
+    // tight [solve] amg_max_iterations): the bed is solved again by CHOLMOD, exactly, and keeps it.
+    out.warnings.push_back("pcg-ic did not converge (" + out.steady.message + "); CHOLMOD solved the bed instead");
+    choice_ = {"cholmod", choice_.reason + "; pcg-ic did not converge, so CHOLMOD solved it"};
+    problem_ = std::make_unique<SteadyProblem>(out.network, "cholmod", FactorReuse{true, 1e-14, 30}, IterativeOptions{},
+                                               scene.solve.ordering);
+    out.steady = problem_->solve(out.network);
+  }
   out.solver_reason = choice_.reason;
   out.times.factorize_s = out.steady.factorize_s;
   out.times.solve_s = out.steady.solve_s;

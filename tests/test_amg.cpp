@@ -68,8 +68,9 @@ TEST(Amg, AgreesWithCholmodOnTheSettledThreeDimensionalBed) {
   EXPECT_NEAR(b.keff.k_eff_W_per_mK / a.keff.k_eff_W_per_mK, 1.0, 1e-8);
 }
 
-TEST(SolverRule, PicksCholmodForSmallBedsAndAmgForLarge3D) {
-  EXPECT_EQ(choose_steady_solver("auto", 3, 1000, 1).solver, "cholmod");
+TEST(SolverRule, PicksPcgIcUpToMidSizeAndAmgForLarge3D) {
+  EXPECT_EQ(choose_steady_solver("auto", 3, 100, 1).solver, "pcg-ic");  // small beds too: no CHOLMOD to load
+  EXPECT_EQ(choose_steady_solver("auto", 3, 1000, 1).solver, "pcg-ic");
   EXPECT_EQ(choose_steady_solver("auto", 3, 10'000, 1).solver, "pcg-ic");
   EXPECT_EQ(choose_steady_solver("pcg-ic", 3, 10, 1).solver, "pcg-ic");
   EXPECT_EQ(choose_steady_solver("auto", 3, 1'000'000, 1).solver, "amg");
@@ -79,7 +80,7 @@ TEST(SolverRule, PicksCholmodForSmallBedsAndAmgForLarge3D) {
   EXPECT_EQ(choose_steady_solver("auto", 2, 20'000, 25).solver, "cholmod");  // a large 2-D sweep keeps the factor
   EXPECT_EQ(choose_steady_solver("auto", 2, 5'000, 25).solver, "pcg-ic");    // a small one warm-starts CG
   EXPECT_EQ(choose_steady_solver("auto", 2, 50'000, 1).solver, "pcg-ic");    // a single 2-D solve
-  EXPECT_EQ(choose_steady_solver("auto", 2, 500, 1).solver, "cholmod");      // a small bed: exact
+  EXPECT_EQ(choose_steady_solver("auto", 2, 500, 1).solver, "pcg-ic");       // a small bed as well
   EXPECT_EQ(choose_steady_solver("auto", 2, 1'000'000, 1).solver, "cholmod");
   EXPECT_EQ(choose_steady_solver("amg", 3, 10, 1).solver, "amg");  // the override
   EXPECT_EQ(choose_steady_solver("cholmod", 3, 10'000'000, 1).solver, "cholmod");
@@ -87,9 +88,27 @@ TEST(SolverRule, PicksCholmodForSmallBedsAndAmgForLarge3D) {
   EXPECT_THROW(choose_steady_solver("mumps", 3, 10, 1), Error);
 }
 
+TEST(SolverRule, AutomaticPcgIcThatDoesNotConvergeFallsBackToCholmod) {
+  // Two CG iterations cannot reach 1e-12 on a 12^3 lattice: the automatic choice is solved again by
+  // CHOLMOD, says so, and gives CHOLMOD's k_eff; a requested pcg-ic fails as a status instead.
+  const std::string base = lattice_scene("sc", "[12, 12, 12]", 1e-3, 2.0, "z");
+  const RunResult fallback = run_text(with_solve(base, "amg_max_iterations = 2"));
+  ASSERT_TRUE(fallback.ok()) << fallback.failure();
+  EXPECT_EQ(fallback.steady.solver, "cholmod");
+  EXPECT_NE(fallback.solver_reason.find("did not converge"), std::string::npos) << fallback.solver_reason;
+  bool warned = false;
+  for (const auto& w : fallback.warnings) warned = warned || w.find("pcg-ic did not converge") != std::string::npos;
+  EXPECT_TRUE(warned);
+  const RunResult chol = run_text(with_solve(base, "solver = \"cholmod\""));
+  ASSERT_TRUE(chol.ok());
+  EXPECT_NEAR(fallback.keff.k_eff_W_per_mK / chol.keff.k_eff_W_per_mK, 1.0, 1e-12);
+  const RunResult forced = run_text(with_solve(base, "solver = \"pcg-ic\"\namg_max_iterations = 2"));
+  EXPECT_FALSE(forced.ok());
+}
+
 TEST(SolverRule, RunRecordsTheChoiceAndItsReason) {
   const RunResult small = run_text(lattice_scene("sc", "[6, 6, 6]", 1e-3, 2.0, "z"));
-  EXPECT_EQ(small.steady.solver, "cholmod");
+  EXPECT_EQ(small.steady.solver, "pcg-ic");
   EXPECT_NE(small.solver_reason.find("3-D"), std::string::npos) << small.solver_reason;
   const RunResult forced = run_text(with_solve(lattice_scene("sc", "[6, 6, 6]", 1e-3, 2.0, "z"), "solver = \"amg\""));
   EXPECT_EQ(forced.steady.solver, "amg");
