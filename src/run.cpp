@@ -456,9 +456,13 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     // tight [solve] amg_max_iterations): the bed is solved again by CHOLMOD, exactly, and keeps it.
     out.warnings.push_back("pcg-ic did not converge (" + out.steady.message + "); CHOLMOD solved the bed instead");
     choice_ = {"cholmod", choice_.reason + "; pcg-ic did not converge, so CHOLMOD solved it"};
+    const double failed_s = out.steady.factorize_s + out.steady.solve_s;  // counted in the solve stage
+    Stopwatch rebuild;
     problem_ = std::make_unique<SteadyProblem>(out.network, "cholmod", FactorReuse{true, 1e-14, 30}, IterativeOptions{},
                                                scene.solve.ordering);
+    out.times.analyze_s += rebuild.lap();
     out.steady = problem_->solve(out.network);
+    out.steady.solve_s += failed_s;
   }
   out.solver_reason = choice_.reason;
   out.times.factorize_s = out.steady.factorize_s;
