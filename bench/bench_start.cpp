@@ -171,13 +171,15 @@ int main(int argc, char** argv) {
         liggghts,       "-in",  std::string(TPDNET_SOURCE_DIR) + "/bench/liggghts/lattice_to_steady.in",
         "-log",         "none", "-screen",
         screen.string()};
-    char dt[32];
-    std::snprintf(dt, sizeof dt, "%.9g", bed.dt_s);
-    for (const auto& v :
-         {var("bed", (dir / "lattice.data").string()), var("dt", dt), var("tol", "1e-4"), var("chunk", "50"),
-          var("k", std::to_string(steel.conductivity_W_per_mK)),
-          var("c", std::to_string(steel.heat_capacity_J_per_kgK)), var("E", std::to_string(steel.youngs_modulus_Pa)),
-          var("nu", std::to_string(steel.poisson_ratio))})
+    auto digits = [](double x) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", x);
+      return std::string(text);
+    };
+    for (const auto& v : {var("bed", (dir / "lattice.data").string()), var("dt", digits(bed.dt_s)), var("tol", "1e-4"),
+                          var("chunk", "50"), var("k", digits(steel.conductivity_W_per_mK)),
+                          var("c", digits(steel.heat_capacity_J_per_kgK)), var("E", digits(steel.youngs_modulus_Pa)),
+                          var("nu", digits(steel.poisson_ratio))})
       args.insert(args.end(), v.begin(), v.end());
     // The machine's speed drifts by tens of percent over minutes: every LIGGGHTS run is bracketed by N
     // tpdnet runs of the lattice (before and after), and the speed-up is LIGGGHTS over that median.
