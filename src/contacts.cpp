@@ -22,21 +22,29 @@ double distance(const PeriodicBox& box, const Vec3& a, const Vec3& b) {
 
 std::string num(double x) { return detail::format_number(x, "%g"); }
 
-// The particles' centres, and their largest radius.
-std::vector<Vec3> centres_of(const std::vector<Particle>& ps, double& r_max) {
-  r_max = 0.0;
+// The particles' centres and radii in arrays of their own (the searches visit them in cell order, not
+// row order), and the largest radius.
+struct PointArrays {
   std::vector<Vec3> centres;
-  centres.reserve(ps.size());
+  std::vector<double> radii;
+  double r_max = 0.0;
+};
+PointArrays arrays_of(const std::vector<Particle>& ps) {
+  PointArrays out;
+  out.centres.reserve(ps.size());
+  out.radii.reserve(ps.size());
   for (const auto& p : ps) {
-    r_max = std::max(r_max, p.radius_m);
-    centres.push_back(p.position_m);
+    out.r_max = std::max(out.r_max, p.radius_m);
+    out.centres.push_back(p.position_m);
+    out.radii.push_back(p.radius_m);
   }
-  return centres;
+  return out;
 }
 
-bool touching(const PeriodicBox& box, const Particle& a, const Particle& b, double tol, double& d) {
-  const Vec3 v = box.displacement(a.position_m, b.position_m);
-  const double d2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2], reach = (a.radius_m + b.radius_m) * (1.0 + tol);
+// Centres a and b within `reach` ((r_a + r_b)(1 + tolerance)); d their distance when they are.
+bool touching(const PeriodicBox& box, const Vec3& a, const Vec3& b, double reach, double& d) {
+  const Vec3 v = box.displacement(a, b);
+  const double d2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
   if (!(d2 <= reach * reach)) return false;  // most candidates, without a square root
   d = std::sqrt(d2);
   return d <= reach;
@@ -48,21 +56,15 @@ std::vector<Contact> find_touching_pairs(const Packing& packing, double relative
   const auto& ps = packing.particles;
   std::vector<Contact> out;
   if (ps.size() < 2) return out;
-  double r_max = 0.0;
-  const std::vector<Vec3> centres = centres_of(ps, r_max);
+  const PointArrays at = arrays_of(ps);
   // A cell at least as wide as the largest contact distance: touching pairs lie in adjacent cells.
-  const CellGrid grid(centres, 2.0 * r_max * (1.0 + relative_tolerance), packing.box);
-  // Centres and radii in arrays of their own, read in cell order; the test is touching()'s.
-  std::vector<double> radii(ps.size());
-  for (std::size_t i = 0; i < ps.size(); ++i) radii[i] = ps[i].radius_m;
-  const double scale = 1.0 + relative_tolerance;
+  const CellGrid grid(at.centres, 2.0 * at.r_max * (1.0 + relative_tolerance), packing.box);
   grid.for_each_candidate_pair([&](int i, int j) {
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
-    const Vec3 v = packing.box.displacement(centres[a], centres[b]);
-    const double d2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2], reach = (radii[a] + radii[b]) * scale;
-    if (!(d2 <= reach * reach)) return;  // most candidates, without a square root
-    const double d = std::sqrt(d2);
-    if (d <= reach) out.push_back({i, j, d, radii[a] + radii[b] - d, 0.0});
+    const double sum = at.radii[a] + at.radii[b];
+    double d = 0.0;
+    if (touching(packing.box, at.centres[a], at.centres[b], sum * (1.0 + relative_tolerance), d))
+      out.push_back({i, j, d, sum - d, 0.0});
   });
   sort_by_pair(
       out, ps.size(), [](const Contact& c) { return c.i; }, [](const Contact& c) { return c.j; });
@@ -75,9 +77,10 @@ std::vector<Contact> find_near_pairs(const Packing& packing, const std::vector<C
   const std::size_t n = ps.size();
   std::vector<Contact> out;
   if (n < 2) return out;
-  double r_max = 0.0;
-  const std::vector<Vec3> centres = centres_of(ps, r_max);
-  const double max_cutoff_m = cutoff_gap_m(r_max, r_max);
+  const PointArrays at = arrays_of(ps);
+  const std::vector<Vec3>& centres = at.centres;
+  const std::vector<double>& radii = at.radii;
+  const double max_cutoff_m = cutoff_gap_m(at.r_max, at.r_max);
   if (!(max_cutoff_m > 0.0)) return out;
   // The contacts' partners of each particle (compressed rows), to leave the contacts out in O(1).
   std::vector<std::uint32_t> row(n + 1, 0), partner(2 * contacts.size());
@@ -95,10 +98,7 @@ std::vector<Contact> find_near_pairs(const Packing& packing, const std::vector<C
       if (partner[k] == static_cast<std::uint32_t>(j)) return true;
     return false;
   };
-  // Centres and radii in arrays of their own: the candidates visit them in cell order, not row order.
-  std::vector<double> radii(n);
-  for (std::size_t i = 0; i < n; ++i) radii[i] = ps[i].radius_m;
-  const CellGrid grid(centres, 2.0 * r_max + max_cutoff_m, packing.box);
+  const CellGrid grid(centres, 2.0 * at.r_max + max_cutoff_m, packing.box);
   grid.for_each_candidate_pair([&](int i, int j) {
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
     const Vec3 dv = packing.box.displacement(centres[a], centres[b]);
@@ -120,9 +120,10 @@ std::vector<Contact> find_touching_pairs_brute_force(const Packing& packing, dou
   const auto& ps = packing.particles;
   for (std::size_t i = 0; i < ps.size(); ++i)
     for (std::size_t j = i + 1; j < ps.size(); ++j) {
+      const double sum = ps[i].radius_m + ps[j].radius_m;
       double d = 0.0;
-      if (touching(packing.box, ps[i], ps[j], relative_tolerance, d))
-        out.push_back({static_cast<int>(i), static_cast<int>(j), d, ps[i].radius_m + ps[j].radius_m - d, 0.0});
+      if (touching(packing.box, ps[i].position_m, ps[j].position_m, sum * (1.0 + relative_tolerance), d))
+        out.push_back({static_cast<int>(i), static_cast<int>(j), d, sum - d, 0.0});
     }
   return out;
 }

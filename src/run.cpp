@@ -434,16 +434,19 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
                            " touching pairs carry no force and conduct nothing; they were left out");
   out.times.network_s = clock.lap();
 
-  if (!problem_ || !same_topology(out.network, problem_edges_)) {
-    choice_ = in_scene(scene, [&] {
-      return choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_);
-    });
+  auto make_problem = [&](const std::string& solver) {
     IterativeOptions iterative;
     iterative.tolerance = scene.solve.amg_tolerance;
     iterative.max_iterations = scene.solve.amg_max_iterations;
     iterative.strong_threshold = dimension_ == 2 ? 0.25 : 0.5;
-    problem_ = std::make_unique<SteadyProblem>(out.network, choice_.solver, FactorReuse{true, 1e-14, 30}, iterative,
-                                               scene.solve.ordering);
+    return std::make_unique<SteadyProblem>(out.network, solver, FactorReuse{true, 1e-14, 30}, iterative,
+                                           scene.solve.ordering);
+  };
+  if (!problem_ || !same_topology(out.network, problem_edges_)) {
+    choice_ = in_scene(scene, [&] {
+      return choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_);
+    });
+    problem_ = make_problem(choice_.solver);
     problem_edges_.clear();
     for (const auto& e : out.network.edges) problem_edges_.emplace_back(e.i, e.j);
     ++analyses_;
@@ -458,8 +461,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     choice_ = {"cholmod", choice_.reason + "; pcg-ic did not converge, so CHOLMOD solved it"};
     const double failed_s = out.steady.factorize_s + out.steady.solve_s;  // counted in the solve stage
     Stopwatch rebuild;
-    problem_ = std::make_unique<SteadyProblem>(out.network, "cholmod", FactorReuse{true, 1e-14, 30}, IterativeOptions{},
-                                               scene.solve.ordering);
+    problem_ = make_problem(choice_.solver);
     out.times.analyze_s += rebuild.lap();
     out.steady = problem_->solve(out.network);
     out.steady.solve_s += failed_s;
