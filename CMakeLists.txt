@@ -196,6 +196,15 @@ if(TPDNET_BUILD_PYTHON)
   endif()
 endif()
 
+# LIGGGHTS (Debian's liggghts; scripts/install-deps.sh installs it): test_liggghts reads back a real pour,
+# bench_start steps the 1e4 lattice with it. Without it both skip those parts.
+find_program(TPDNET_LIGGGHTS_EXECUTABLE liggghts)
+if(NOT TPDNET_LIGGGHTS_EXECUTABLE)
+  message(WARNING "liggghts not found: test_liggghts and bench_start skip their LIGGGHTS runs "
+                  "(scripts/install-deps.sh installs it)")
+  set(TPDNET_LIGGGHTS_EXECUTABLE "")
+endif()
+
 if(TPDNET_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -18,11 +18,7 @@ add_executable(bench_models bench_models.cpp)
 target_link_libraries(bench_models PRIVATE tpdnet_apps)
 target_compile_options(bench_models PRIVATE ${TPDNET_WARNINGS})
 target_compile_definitions(bench_models PRIVATE TPDNET_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-# bench_start also steps the 1e4 lattice with LIGGGHTS where it is installed (scripts/install-deps.sh).
-find_program(TPDNET_LIGGGHTS_EXECUTABLE liggghts)
-if(NOT TPDNET_LIGGGHTS_EXECUTABLE)
-  set(TPDNET_LIGGGHTS_EXECUTABLE "")
-endif()
+# bench_start also steps the 1e4 lattice with LIGGGHTS where it is installed (found by the top-level CMakeLists).
 add_executable(bench_start bench_start.cpp)
 target_link_libraries(bench_start PRIVATE tpdnet_lib)
 target_compile_options(bench_start PRIVATE ${TPDNET_WARNINGS})

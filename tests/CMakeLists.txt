@@ -64,12 +64,7 @@ add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
 add_dependencies(test_robustness tpdnet)
 add_dependencies(test_vtk_output tpdnet)
-# test_liggghts runs a real LIGGGHTS pour (Debian's liggghts; scripts/install-deps.sh installs it).
-find_program(TPDNET_LIGGGHTS_EXECUTABLE liggghts)
-if(NOT TPDNET_LIGGGHTS_EXECUTABLE)
-  message(WARNING "liggghts not found: test_liggghts skips its LIGGGHTS runs (scripts/install-deps.sh installs it)")
-  set(TPDNET_LIGGGHTS_EXECUTABLE "")
-endif()
+# test_liggghts runs a real LIGGGHTS pour (TPDNET_LIGGGHTS_EXECUTABLE: the top-level CMakeLists finds it).
 target_compile_definitions(test_liggghts PRIVATE TPDNET_LIGGGHTS="${TPDNET_LIGGGHTS_EXECUTABLE}")
 
 # A short seeded fuzzing run of the CLI (scripts/fuzz.py; about 200 mutated scenes, packings and dumps):
