@@ -110,6 +110,7 @@ add_library(tpdnet_lib SHARED
   src/solvers/ic_pcg_solver.cpp
   src/solvers/solver_rule.cpp
   src/solvers/free_system.cpp
+  src/solvers/galerkin_guess.cpp
   src/solvers/steady.cpp
   src/solvers/time_series.cpp
   src/solvers/transient.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "solvers/galerkin_guess.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 
@@ -231,6 +232,56 @@ TEST(PcgIc, BrokenRelaxedFactorFallsBackToPlainIc) {
   auto plain = make_sparse_spd_solver("pcg-ic", options);
   ASSERT_TRUE(plain->analyze(m).ok());
   EXPECT_TRUE(plain->factorize(m).ok());
+}
+
+// The sweeps' starting guess against its definition: the residual of the guess is orthogonal to the
+// earlier vectors (the Galerkin condition), an exact solution in their span is found, and repeated or
+// missing vectors do no harm.
+TEST(GalerkinGuess, ResidualIsOrthogonalToTheEarlierSolutions) {
+  Eigen::MatrixXd dense;
+  const SymmetricCsc m = random_grounded_laplacian(120, 13, dense);
+  std::mt19937_64 rng(4);
+  std::normal_distribution<double> normal;
+  auto random_vector = [&] {
+    std::vector<double> v(120);
+    for (double& x : v) x = normal(rng);
+    return v;
+  };
+  const std::vector<double> b = random_vector();
+  const std::vector<std::vector<double>> earlier{random_vector(), random_vector(), random_vector()};
+  const std::vector<double> x = galerkin_guess(m, b, earlier);
+  const Eigen::VectorXd residual =
+      Eigen::Map<const Eigen::VectorXd>(b.data(), 120) - dense * Eigen::Map<const Eigen::VectorXd>(x.data(), 120);
+  for (const auto& e : earlier)
+    EXPECT_NEAR(Eigen::Map<const Eigen::VectorXd>(e.data(), 120).dot(residual), 0.0, 1e-10 * residual.norm());
+  // x lies in their span: the least-squares fit by the three leaves nothing.
+  Eigen::MatrixXd basis(120, 3);
+  for (int j = 0; j < 3; ++j) basis.col(j) = Eigen::Map<const Eigen::VectorXd>(earlier[j].data(), 120);
+  const Eigen::VectorXd xv = Eigen::Map<const Eigen::VectorXd>(x.data(), 120);
+  const Eigen::VectorXd fit = basis * basis.colPivHouseholderQr().solve(xv);
+  EXPECT_LT((xv - fit).norm(), 1e-10 * xv.norm());
+
+  // The same vectors with one repeated give the same guess.
+  const std::vector<std::vector<double>> repeated{earlier[0], earlier[1], earlier[1], earlier[2]};
+  const std::vector<double> again = galerkin_guess(m, b, repeated);
+  for (int i = 0; i < 120; ++i) EXPECT_NEAR(again[i], x[i], 1e-9 * xv.norm());
+  EXPECT_EQ(galerkin_guess(m, b, {}), std::vector<double>(120, 0.0));
+}
+
+TEST(GalerkinGuess, FindsASolutionInTheSpan) {
+  Eigen::MatrixXd dense;
+  const SymmetricCsc m = random_grounded_laplacian(80, 21, dense);
+  const Eigen::VectorXd exact = Eigen::VectorXd::LinSpaced(80, 1.0, 2.0);
+  const Eigen::VectorXd bv = dense * exact;
+  const std::vector<double> b(bv.data(), bv.data() + 80);
+  // The exact solution mixed into two vectors with an unrelated third.
+  const Eigen::VectorXd other = Eigen::VectorXd::Ones(80);
+  const Eigen::VectorXd bump = Eigen::VectorXd::LinSpaced(80, 0.0, 1.0).array().square();
+  const Eigen::VectorXd v1 = exact + other, v2 = exact - 2.0 * other, v3 = bump;
+  const std::vector<std::vector<double>> earlier{
+      {v1.data(), v1.data() + 80}, {v2.data(), v2.data() + 80}, {v3.data(), v3.data() + 80}};
+  const std::vector<double> x = galerkin_guess(m, b, earlier);
+  for (int i = 0; i < 80; ++i) EXPECT_NEAR(x[i], exact[i], 1e-11);
 }
 
 TEST(SolverFactory, UnknownNameIsAnError) { EXPECT_THROW(make_sparse_spd_solver("mumps"), Error); }

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "solvers/free_system.hpp"
+#include "solvers/galerkin_guess.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -92,7 +93,7 @@ SteadySolution SteadyProblem::solve(const Network& network) {
     if (reuse_.enabled && has_factor_) {
       // A sweep's neighbouring points have close matrices: the previous factorization preconditions CG
       // on the new one, warm-started from the previous solution; refactorize only if that stalls.
-      theta_free = last_solution_;
+      theta_free = galerkin_guess(matrix_, rhs, recent_solutions_);
       const int iterations = preconditioned_cg(rhs, theta_free);
       if (iterations >= 0) {
         out.cg_iterations = iterations;
@@ -108,8 +109,8 @@ SteadySolution SteadyProblem::solve(const Network& network) {
       has_factor_ = s.ok();
       if (s.ok()) {
         t0 = std::chrono::steady_clock::now();
-        if (warm_start_ && last_solution_.size() == rhs.size()) {
-          theta_free = last_solution_;
+        if (warm_start_ && !recent_solutions_.empty()) {
+          theta_free = galerkin_guess(matrix_, rhs, recent_solutions_);
           s = solver_->solve_from(rhs, theta_free);
         } else {
           s = solver_->solve(rhs, theta_free);
@@ -136,7 +137,11 @@ SteadySolution SteadyProblem::solve(const Network& network) {
       out.message = "the solution is not finite";
       return out;
     }
-    last_solution_ = theta_free;
+    if (reuse_.enabled || warm_start_) {
+      if (static_cast<int>(recent_solutions_.size()) >= std::max(reuse_.kept_solutions, 1))
+        recent_solutions_.erase(recent_solutions_.begin());
+      recent_solutions_.push_back(theta_free);
+    }
   }
 
   out.rise_K = system_->expand(network, theta_free);

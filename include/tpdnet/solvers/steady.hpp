@@ -45,10 +45,13 @@ struct SteadySolution {
 // must reach `tolerance` (relative residual) within `max_iterations`, else the matrix is refactorized.
 // For a back end that warm-starts (pcg-ic), `enabled` means that each solve refactorizes and starts
 // from the previous solution instead.
+// Either way CG starts from the combination of the last `kept_solutions` solutions that is best in the
+// new matrix's energy norm (a Galerkin projection; 1 keeps the plain previous solution's direction).
 struct FactorReuse {
   bool enabled = false;
   double tolerance = 1e-14;
   int max_iterations = 30;
+  int kept_solutions = 4;
 };
 
 class SteadyProblem {
@@ -75,7 +78,7 @@ class SteadyProblem {
   FactorReuse reuse_;
   bool warm_start_ = false;  // an iterative back end starts each solve from the last solution
   bool has_factor_ = false;
-  std::vector<double> last_solution_;
+  std::vector<std::vector<double>> recent_solutions_;  // oldest first, at most reuse_.kept_solutions
 };
 
 // One-shot convenience: build, analyse, factorize, solve.
