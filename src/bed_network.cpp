@@ -87,6 +87,7 @@ Network build_network(const Packing& packing, const std::vector<const Solid*>& s
                                std::to_string(boundary.summary.cold_count) + " cold particles, " +
                                std::to_string(contacts.size()) + " contacts)");
 
+  net.edges.reserve(contacts.size() - net.pruned.zero_contacts);
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const EdgeConductance& H = conductances.per_contact[k];
     if (!(H.total_W_per_K() > 0.0)) continue;

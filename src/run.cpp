@@ -369,9 +369,13 @@ Network SceneRunner::network_for(const std::shared_ptr<const std::vector<Contact
   }
   Network net =
       build_network(*packing_, solids_, *pairs, conductances, boundary_, scene.boundary.hot_K, scene.boundary.cold_K);
-  network_ = net;
-  network_pairs_ = pairs;
-  network_conducting_ = std::move(conducting);
+  // The copy kept for the next solve is the size of the network itself (135 MB of a 1e6 bed's 1.05 GB
+  // peak): a single run does without it.
+  if (expected_solves_ > 1) {
+    network_ = net;
+    network_pairs_ = pairs;
+    network_conducting_ = std::move(conducting);
+  }
   return net;
 }
 
@@ -418,7 +422,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   const bool same_radii = pairs == radii_pairs_ && options.hertz_radius == radii_law_;
   if (same_radii) options.contact_radius_m = &radii_m_;
   out.conductances = in_scene(scene, [&] { return compute_conductances(*packing_, solids_, *pairs, options); });
-  if (!same_radii) {
+  if (!same_radii && expected_solves_ > 1) {  // kept for the next solve (none in a single run)
     radii_pairs_ = pairs;
     radii_law_ = options.hertz_radius;
     radii_m_ = out.conductances.contact_radius_m;
@@ -447,8 +451,9 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
       return choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_);
     });
     problem_ = make_problem(choice_.solver);
-    problem_edges_.clear();
-    for (const auto& e : out.network.edges) problem_edges_.emplace_back(e.i, e.j);
+    problem_edges_.clear();  // kept to recognise the topology at the next solve (none in a single run)
+    if (expected_solves_ > 1)
+      for (const auto& e : out.network.edges) problem_edges_.emplace_back(e.i, e.j);
     ++analyses_;
     out.times.analyze_s = clock.lap();  // the free-node system and its ordering with the symbolic analysis
   }
