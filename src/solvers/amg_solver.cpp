@@ -38,33 +38,53 @@ void AmgSolver::release() {
 
 LinearSolveSummary AmgSolver::analyze(const SymmetricCsc& m) {
   n_ = m.n;
+  nnz_ = m.row_index.size();
   const int ranks = parallel::size(), me = parallel::rank();
   lo_ = static_cast<int>(static_cast<long long>(n_) * me / ranks);
   hi_ = static_cast<int>(static_cast<long long>(n_) * (me + 1) / ranks);
-  const int rows = hi_ - lo_;
-  // Count the entries of each owned row of the full matrix.
-  std::vector<int> count(static_cast<std::size_t>(rows), 0);
-  for (int c = 0; c < m.n; ++c)
-    for (int k = m.col_ptr[c]; k < m.col_ptr[c + 1]; ++k) {
-      const int r = m.row_index[k];
-      if (r >= lo_ && r < hi_) ++count[r - lo_];
-      if (r != c && c >= lo_ && c < hi_) ++count[c - lo_];
-    }
-  row_ptr_.assign(static_cast<std::size_t>(rows) + 1, 0);
-  for (int i = 0; i < rows; ++i) row_ptr_[i + 1] = row_ptr_[i] + count[i];
-  col_.assign(static_cast<std::size_t>(row_ptr_.back()), 0);
-  values_.assign(col_.size(), 0.0);
-  slot_a_.assign(m.row_index.size(), -1);
-  slot_b_.assign(m.row_index.size(), -1);
-  std::vector<int> fill(row_ptr_.begin(), row_ptr_.end() - 1);
-  for (int c = 0; c < m.n; ++c)
-    for (int k = m.col_ptr[c]; k < m.col_ptr[c + 1]; ++k) {
-      const int r = m.row_index[k];
-      if (r >= lo_ && r < hi_) col_[slot_a_[k] = fill[r - lo_]++] = c;            // A(r, c)
-      if (r != c && c >= lo_ && c < hi_) col_[slot_b_[k] = fill[c - lo_]++] = r;  // A(c, r)
-    }
   return {};
 }
+
+namespace {
+// The owned rows [lo, hi) of the full symmetric matrix whose lower triangle m holds, as CSR. Built at
+// every factorize and dropped once hypre has its copy: kept, the arrays were 117 MB of a 1e6 bed's peak.
+struct OwnedRows {
+  std::vector<HYPRE_Int> columns_per_row;
+  std::vector<HYPRE_BigInt> columns;
+  std::vector<double> values;
+};
+OwnedRows owned_rows(const SymmetricCsc& m, int lo, int hi) {
+  const int rows = hi - lo;
+  std::vector<int> start(static_cast<std::size_t>(rows) + 1, 0);
+  for (int c = 0; c < m.n; ++c)
+    for (int k = m.col_ptr[c]; k < m.col_ptr[c + 1]; ++k) {
+      const int r = m.row_index[k];
+      if (r >= lo && r < hi) ++start[r - lo + 1];
+      if (r != c && c >= lo && c < hi) ++start[c - lo + 1];
+    }
+  for (int i = 0; i < rows; ++i) start[i + 1] += start[i];
+  OwnedRows out;
+  out.columns_per_row.resize(static_cast<std::size_t>(rows));
+  for (int i = 0; i < rows; ++i) out.columns_per_row[i] = start[i + 1] - start[i];
+  out.columns.resize(static_cast<std::size_t>(start.back()));
+  out.values.resize(out.columns.size());
+  for (int c = 0; c < m.n; ++c)
+    for (int k = m.col_ptr[c]; k < m.col_ptr[c + 1]; ++k) {
+      const int r = m.row_index[k];
+      if (r >= lo && r < hi) {  // A(r, c)
+        const int slot = start[r - lo]++;
+        out.columns[slot] = c;
+        out.values[slot] = m.values[k];
+      }
+      if (r != c && c >= lo && c < hi) {  // A(c, r)
+        const int slot = start[c - lo]++;
+        out.columns[slot] = r;
+        out.values[slot] = m.values[k];
+      }
+    }
+  return out;
+}
+}  // namespace
 
 namespace {
 // Every hypre call returns an error code; the first that is not zero (or not only an allowed flag)
@@ -91,15 +111,12 @@ class HypreCalls {
 }  // namespace
 
 LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
-  if (m.n != n_ || m.row_index.size() != slot_a_.size())
+  if (m.n != n_ || m.row_index.size() != nnz_)
     return {SolveStatus::failed, "amg: the matrix pattern differs from the analysed one"};
   release();
   // A cheap necessary condition (CHOLMOD would find the rest).
   if (const LinearSolveSummary d = check_positive_diagonal(m, "amg"); !d.ok()) return d;
-  for (std::size_t k = 0; k < m.values.size(); ++k) {
-    if (slot_a_[k] >= 0) values_[slot_a_[k]] = m.values[k];
-    if (slot_b_[k] >= 0) values_[slot_b_[k]] = m.values[k];
-  }
+  OwnedRows owned = owned_rows(m, lo_, hi_);  // ncols is not const in hypre's signature
   const MPI_Comm comm = MPI_COMM_WORLD;
   const int rows = hi_ - lo_;
   HypreCalls hypre;
@@ -107,19 +124,18 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
     return hypre.failure();
   if (!hypre(HYPRE_IJMatrixSetObjectType(h_->A, HYPRE_PARCSR), "HYPRE_IJMatrixSetObjectType")) return hypre.failure();
   std::vector<HYPRE_Int> diag(static_cast<std::size_t>(rows), 0), offd(static_cast<std::size_t>(rows), 0);
-  std::vector<HYPRE_Int> ncols(static_cast<std::size_t>(rows));
-  std::vector<HYPRE_BigInt> row_ids(static_cast<std::size_t>(rows)), cols(col_.begin(), col_.end());
-  for (int i = 0; i < rows; ++i) {
-    ncols[i] = row_ptr_[i + 1] - row_ptr_[i];
-    row_ids[i] = lo_ + i;
-    for (int k = row_ptr_[i]; k < row_ptr_[i + 1]; ++k) ++(col_[k] >= lo_ && col_[k] < hi_ ? diag[i] : offd[i]);
+  std::vector<HYPRE_BigInt> row_ids(static_cast<std::size_t>(rows));
+  for (std::size_t i = 0, k = 0; i < static_cast<std::size_t>(rows); ++i) {
+    row_ids[i] = lo_ + static_cast<HYPRE_BigInt>(i);
+    for (const std::size_t end = k + static_cast<std::size_t>(owned.columns_per_row[i]); k < end; ++k)
+      ++(owned.columns[k] >= lo_ && owned.columns[k] < hi_ ? diag[i] : offd[i]);
   }
   if (!hypre(HYPRE_IJMatrixSetDiagOffdSizes(h_->A, diag.data(), offd.data()), "HYPRE_IJMatrixSetDiagOffdSizes"))
     return hypre.failure();
   if (!hypre(HYPRE_IJMatrixInitialize(h_->A), "HYPRE_IJMatrixInitialize")) return hypre.failure();
-  if (rows > 0 &&
-      !hypre(HYPRE_IJMatrixSetValues(h_->A, rows, ncols.data(), row_ids.data(), cols.data(), values_.data()),
-             "HYPRE_IJMatrixSetValues"))
+  if (rows > 0 && !hypre(HYPRE_IJMatrixSetValues(h_->A, rows, owned.columns_per_row.data(), row_ids.data(),
+                                                 owned.columns.data(), owned.values.data()),
+                         "HYPRE_IJMatrixSetValues"))
     return hypre.failure();
   if (!hypre(HYPRE_IJMatrixAssemble(h_->A), "HYPRE_IJMatrixAssemble")) return hypre.failure();
   if (!hypre(HYPRE_IJMatrixGetObject(h_->A, reinterpret_cast<void**>(&h_->A_par)), "HYPRE_IJMatrixGetObject"))

@@ -27,10 +27,8 @@ class AmgSolver final : public SparseSpdSolver {
   IterativeOptions options_;
   std::unique_ptr<Hypre> h_;
   int n_ = 0;
+  std::size_t nnz_ = 0;  // entries of the analysed lower triangle
   int lo_ = 0, hi_ = 0;  // owned rows [lo_, hi_)
-  // Full CSR of the owned rows, and for each lower-CSC entry the CSR slots it fills (-1: not owned).
-  std::vector<int> row_ptr_, col_, slot_a_, slot_b_;
-  std::vector<double> values_;
   bool ready_ = false;
   int iterations_ = 0;
 };
