@@ -55,7 +55,8 @@ TEST(Sweep, SaturationPointsEqualSingleRuns) {
 }
 
 // 3-D beds of more than 1 000 free nodes sweep with pcg-ic: each point refactorizes and starts CG from
-// the previous point's solution, converged to the same relative residual (1e-12) as a cold start.
+// the Galerkin projection onto the earlier points' solutions, converged to the same relative residual
+// (1e-12) as a cold start.
 TEST(Sweep, ThreeDimensionalDemBedWarmStartsEqualSingleRuns) {
   // The shipped DEM bed: conductances differ pair by pair, so a new pressure moves the temperatures and
   // the warm-started CG has real work to do.

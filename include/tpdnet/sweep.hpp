@@ -46,7 +46,7 @@ struct SweepResult {
   int analyses = 0;        // symbolic analyses done (1 when the topology never changed)
   int factorizations = 0;  // numeric factorizations (the other points re-used one through CG)
   std::string solver;      // the steady back end of the last point (cholmod re-uses its factor; pcg-ic
-                           // refactorizes and starts CG from the previous point's solution)
+                           // refactorizes and starts CG from the earlier points' solutions)
   std::size_t particles = 0;
   std::size_t contacts = 0;
   std::vector<std::string> warnings;  // distinct warnings of all points

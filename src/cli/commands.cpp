@@ -194,7 +194,7 @@ int sweep_command(const SweepArgs& args) {
               sweep.particles, sweep.contacts);
   std::printf("k_eff        %.6g .. %.6g W/(m K)%s\n", k_min, k_max, failed ? " (over the points that solved)" : "");
   const char* reuse = sweep.solver == "cholmod"  ? "the rest by CG preconditioned with the previous factor"
-                      : sweep.solver == "pcg-ic" ? "each CG starts from the previous point's solution"
+                      : sweep.solver == "pcg-ic" ? "each CG starts from the best mix of the last points' solutions"
                                                  : "each point solved afresh";
   std::printf(
       "solver       %s: %d symbolic analysis(es) and %d numeric factorization(s) for %zu points (%s); %.3g s in all\n",

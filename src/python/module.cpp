@@ -283,7 +283,7 @@ PyResult run_scene_py(const Scene& scene, const GivenPacking* given) {
 }
 
 // A model is built to be solved many times: the solver rule then picks as for a long sweep (pcg-ic, each
-// CG started from the previous solution; CHOLMOD, its factor re-used as CG's preconditioner, for 2-D beds
+// CG started from the earlier solutions; CHOLMOD, its factor re-used as CG's preconditioner, for 2-D beds
 // beyond 10 000 free nodes).
 constexpr std::size_t model_expected_solves = 1000;
 

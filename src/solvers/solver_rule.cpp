@@ -25,7 +25,7 @@ SolverChoice choose_steady_solver(std::string_view requested, int dimension, std
     const std::size_t pcg_max_2d = solves > 1 ? rule.pcg_max_2d_sweep : rule.pcg_max_2d;
     if (free_nodes > rule.cholmod_max_2d_small && free_nodes <= pcg_max_2d)
       return {"pcg-ic", "2-D bed of " + n + " free nodes: up to " + std::to_string(pcg_max_2d) +
-                            (solves > 1 ? " swept, DIC-PCG from the previous solution" : ", DIC-PCG") +
+                            (solves > 1 ? " swept, DIC-PCG from the earlier solutions" : ", DIC-PCG") +
                             " is faster than loading and running CHOLMOD"};
     if (free_nodes <= rule.cholmod_max_2d)
       return {"cholmod", "2-D bed of " + n + " free nodes: Cholesky fill stays small, the direct solve is exact"};
@@ -40,7 +40,7 @@ SolverChoice choose_steady_solver(std::string_view requested, int dimension, std
         "pcg-ic",
         "3-D bed of " + n + " free nodes: up to " + std::to_string(rule.pcg_max_3d) +
             " incomplete-Cholesky-preconditioned CG is faster than a factorization or an AMG setup (and needs no MPI)" +
-            (solves > 1 ? "; over " + std::to_string(solves) + " solves each CG starts from the previous solution"
+            (solves > 1 ? "; over " + std::to_string(solves) + " solves each CG starts from the earlier solutions"
                         : "")};
   return {"amg", "3-D bed of " + n + " free nodes: beyond " + std::to_string(rule.pcg_max_3d) +
                      " AMG-PCG's iterations stay flat while DIC-PCG's grow"};

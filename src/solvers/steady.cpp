@@ -27,7 +27,8 @@ SteadyProblem::SteadyProblem(const Network& network, std::string_view solver_nam
                              const IterativeOptions& iterative, FreeOrdering ordering)
     : system_(std::make_unique<FreeSystem>(network, ordering)),
       solver_(make_sparse_spd_solver(solver_name, iterative)),
-      reuse_(reuse) {
+      reuse_(reuse),
+      iterative_tolerance_(iterative.tolerance) {
   // Re-using a factorization as a CG preconditioner is for direct solvers; AMG rebuilds its hierarchy;
   // pcg-ic refactorizes (its pivots cost less than one CG iteration) and starts CG from the last solution.
   warm_start_ = reuse_.enabled && solver_->warm_starts();
@@ -67,6 +68,15 @@ int SteadyProblem::preconditioned_cg(const std::vector<double>& b, std::vector<d
   return -1;
 }
 
+bool SteadyProblem::last_solution_solves(const std::vector<double>& rhs) const {
+  const std::vector<double>& last = recent_solutions_.back();
+  std::vector<double> Ax;
+  system_->matrix().multiply(last, Ax);
+  double r2 = 0.0;
+  for (std::size_t i = 0; i < Ax.size(); ++i) r2 += (rhs[i] - Ax[i]) * (rhs[i] - Ax[i]);
+  return std::sqrt(r2) <= iterative_tolerance_ * norm2(rhs);
+}
+
 SteadyProblem::~SteadyProblem() = default;
 SteadyProblem::SteadyProblem(SteadyProblem&&) noexcept = default;
 SteadyProblem& SteadyProblem::operator=(SteadyProblem&&) noexcept = default;
@@ -92,7 +102,7 @@ SteadySolution SteadyProblem::solve(const Network& network) {
     bool done = false;
     if (reuse_.enabled && has_factor_) {
       // A sweep's neighbouring points have close matrices: the previous factorization preconditions CG
-      // on the new one, warm-started from the previous solution; refactorize only if that stalls.
+      // on the new one, warm-started from the earlier solutions; refactorize only if that stalls.
       theta_free = galerkin_guess(matrix_, rhs, recent_solutions_);
       const int iterations = preconditioned_cg(rhs, theta_free);
       if (iterations >= 0) {
@@ -101,6 +111,14 @@ SteadySolution SteadyProblem::solve(const Network& network) {
         out.solve_s = seconds_since(t0);
         done = true;
       }
+    }
+    if (!done && warm_start_ && !recent_solutions_.empty() && last_solution_solves(rhs)) {
+      // The solution did not move (a sweep of a uniform lattice, say): nothing to factorize or iterate.
+      theta_free = recent_solutions_.back();
+      out.cg_iterations = 0;
+      out.refactorized = false;
+      out.solve_s = seconds_since(t0);
+      done = true;
     }
     if (!done) {
       t0 = std::chrono::steady_clock::now();

@@ -44,7 +44,7 @@ struct SteadySolution {
 // Re-use of a previous factorization for a matrix with new values (sweeps): CG preconditioned by it
 // must reach `tolerance` (relative residual) within `max_iterations`, else the matrix is refactorized.
 // For a back end that warm-starts (pcg-ic), `enabled` means that each solve refactorizes and starts
-// from the previous solution instead.
+// from the earlier solutions instead (none of it when the last solution already meets the tolerance).
 // Either way CG starts from the combination of the last `kept_solutions` solutions that is best in the
 // new matrix's energy norm (a Galerkin projection; 1 keeps the plain previous solution's direction).
 struct FactorReuse {
@@ -71,11 +71,14 @@ class SteadyProblem {
  private:
   // Iterations to converge from x, or -1 when CG does not reach the tolerance.
   int preconditioned_cg(const std::vector<double>& rhs, std::vector<double>& x);
+  // Whether the last solution meets the iterative tolerance for `rhs` and the current matrix.
+  bool last_solution_solves(const std::vector<double>& rhs) const;
 
   std::unique_ptr<FreeSystem> system_;
   std::unique_ptr<SparseSpdSolver> solver_;
   LinearSolveSummary analysis_;
   FactorReuse reuse_;
+  double iterative_tolerance_ = 1e-12;
   bool warm_start_ = false;  // an iterative back end starts each solve from the last solution
   bool has_factor_ = false;
   std::vector<std::vector<double>> recent_solutions_;  // oldest first, at most reuse_.kept_solutions
