@@ -32,7 +32,7 @@ class DisjointSets {
 
 Network build_network(const Packing& packing, const std::vector<const Solid*>& solids,
                       const std::vector<Contact>& contacts, const ContactConductances& conductances,
-                      const BoundaryAssignment& boundary, double hot_K, double cold_K) {
+                      const BoundaryAssignment& boundary, double hot_K, double cold_K, NetworkPart part) {
   const std::size_t n = packing.size();
   Network net;
   net.hot_K = hot_K;
@@ -87,13 +87,39 @@ Network build_network(const Packing& packing, const std::vector<const Solid*>& s
                                std::to_string(boundary.summary.cold_count) + " cold particles, " +
                                std::to_string(contacts.size()) + " contacts)");
 
-  net.edges.reserve(contacts.size() - net.pruned.zero_contacts);
+  if (part.parts > 1) {
+    if (part.part < 0 || part.part >= part.parts)
+      throw InternalError(
+          "network", "part " + std::to_string(part.part) + " of " + std::to_string(part.parts) + " does not exist");
+    // The part's block of free rows, [F p / P, F (p + 1) / P) as the AMG back end splits them, and the nodes
+    // from its first free node to the next part's (the first part from node 0, the last to the end).
+    std::vector<int> free_nodes;
+    for (std::size_t v = 0; v < net.role.size(); ++v)
+      if (net.role[v] == NodeRole::free) free_nodes.push_back(static_cast<int>(v));
+    const auto free_n = static_cast<long long>(free_nodes.size());
+    auto first_node_of_block = [&](int p) {
+      if (p == 0) return 0;
+      if (p == part.parts) return static_cast<int>(net.node_count());
+      const auto row = static_cast<std::size_t>(free_n * p / part.parts);
+      return row < free_nodes.size() ? free_nodes[row] : static_cast<int>(net.node_count());
+    };
+    net.part = part;
+    net.owned_first = first_node_of_block(part.part);
+    net.owned_end = first_node_of_block(part.part + 1);
+  }
+  std::size_t bed_edges = 0;
+  for (std::size_t k = 0; k < contacts.size(); ++k)
+    bed_edges +=
+        node_of[static_cast<std::size_t>(contacts[k].i)] >= 0 && conductances.per_contact[k].total_W_per_K() > 0.0;
+  net.part_bed_edges = part.parts > 1 ? bed_edges : 0;
+  net.edges.reserve(part.parts > 1 ? bed_edges / static_cast<std::size_t>(part.parts) + bed_edges / 16 : bed_edges);
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const EdgeConductance& H = conductances.per_contact[k];
     if (!(H.total_W_per_K() > 0.0)) continue;
     const int a = node_of[static_cast<std::size_t>(contacts[k].i)];
     const int b = node_of[static_cast<std::size_t>(contacts[k].j)];
-    if (a < 0) continue;  // pruned component (both ends are in it)
+    if (a < 0) continue;                         // pruned component (both ends are in it)
+    if (!net.owns(a) && !net.owns(b)) continue;  // another part's
     net.edges.push_back({a, b, H, static_cast<int>(k)});
   }
   return net;

@@ -12,11 +12,19 @@
 namespace tpdnet {
 
 KeffResult compute_keff(const Packing& packing, const Network& network, const std::vector<double>& rise_K,
-                        const BoundarySpec& spec, const BoundaryAssignment& boundary, int dimension) {
+                        const BoundarySpec& spec, const BoundaryAssignment& boundary, int dimension,
+                        const SumOverParts& sum_over_parts) {
+  if (network.is_part() && !sum_over_parts) throw InternalError("k_eff", "a network part needs the sum over the parts");
+  auto sum = [&](double* values, int count) {
+    if (network.is_part()) sum_over_parts(values, count);
+  };
   KeffResult out;
   const double dT = network.hot_K - network.cold_K;
 
-  const BoundaryHeatFlows flows = boundary_heat_flows(network, rise_K);
+  BoundaryHeatFlows flows = boundary_heat_flows(network, rise_K);
+  double parts[5] = {flows.hot_W, flows.cold_W, flows.contact_W, flows.gas_W, flows.liquid_W};
+  sum(parts, 5);
+  flows = {parts[0], parts[1], parts[2], parts[3], parts[4]};
   const double q_hot = flows.hot_W, q_cold = flows.cold_W;
   out.heat_flow_W = q_hot;
   out.heat_flow_cold_W = q_cold;
@@ -54,19 +62,21 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
       if (network.role[static_cast<std::size_t>(e.i)] == NodeRole::free)
         touches_free[static_cast<std::size_t>(e.j)] = 1;
     }
-    double r_hot = 0.0, r_cold = 0.0;
-    std::size_t n_hot = 0, n_cold = 0;
+    // Each part counts its own nodes (whose edges it holds all of); the parts add up.
+    double sums[4] = {0.0, 0.0, 0.0, 0.0};  // r_hot, n_hot, r_cold, n_cold
     for (std::size_t v = 0; v < network.node_count(); ++v) {
-      if (!touches_free[v]) continue;
+      if (!touches_free[v] || !network.owns(static_cast<int>(v))) continue;
       const double r = radial_distance_m(packing.particles[static_cast<std::size_t>(network.particle[v])].position_m,
                                          boundary.axis_point_m, ax);
-      if (network.role[v] == NodeRole::hot) r_hot += r, ++n_hot;
-      if (network.role[v] == NodeRole::cold) r_cold += r, ++n_cold;
+      if (network.role[v] == NodeRole::hot) sums[0] += r, sums[1] += 1.0;
+      if (network.role[v] == NodeRole::cold) sums[2] += r, sums[3] += 1.0;
     }
+    sum(sums, 4);
+    const double r_hot = sums[0], n_hot = sums[1], r_cold = sums[2], n_cold = sums[3];
     if (n_hot == 0 || n_cold == 0)
       throw Error("coaxial k_eff", "no free particle lies between the hot core and the cold shell");
-    out.inner_radius_m = r_hot / static_cast<double>(n_hot);
-    out.outer_radius_m = r_cold / static_cast<double>(n_cold);
+    out.inner_radius_m = r_hot / n_hot;
+    out.outer_radius_m = r_cold / n_cold;
     if (!(out.outer_radius_m > out.inner_radius_m) || !(out.inner_radius_m > 0.0))
       throw Error("coaxial k_eff", "the effective radii of the hot core and cold shell are not ordered (R1 = " +
                                        detail::format_number(out.inner_radius_m, "%g") +

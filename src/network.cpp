@@ -14,7 +14,7 @@ BoundaryHeatFlows boundary_heat_flows(const Network& network, const std::vector<
   BoundaryHeatFlows f;
   for (const auto& e : network.edges) {
     const NodeRole ri = network.role[static_cast<std::size_t>(e.i)], rj = network.role[static_cast<std::size_t>(e.j)];
-    if (ri == rj) continue;
+    if (ri == rj || !network.owns(std::min(e.i, e.j))) continue;
     const double drop = rise_K[static_cast<std::size_t>(e.i)] - rise_K[static_cast<std::size_t>(e.j)];  // i -> j
     auto leave = [&](NodeRole from, double sign) {
       const double d = sign * drop;

@@ -10,6 +10,7 @@
 #include "format.hpp"
 #include "renumber.hpp"
 #include "scene_bed.hpp"
+#include "solvers/parallel.hpp"
 #include "solvers/solver_rule.hpp"
 #include "tpdnet/bed_network.hpp"
 #include "tpdnet/correlations.hpp"
@@ -354,25 +355,36 @@ std::shared_ptr<const std::vector<Contact>> SceneRunner::contacts_for(const Scen
   return changed;
 }
 
+NetworkPart SceneRunner::network_part(const Scene& scene) const {
+  if (!distribute_network_ || scene.solve.mode != SolveMode::steady || parallel::size() < 2) return {};
+  // The rule's choice for the most free nodes the bed can have (pruning only removes some): AMG beyond a
+  // size, so no AMG here means none after pruning either.
+  const std::size_t free_at_most = packing_->size() - boundary_.summary.hot_count - boundary_.summary.cold_count;
+  const SolverChoice likely = choose_steady_solver(scene.solve.solver, dimension_, free_at_most, expected_solves_);
+  return likely.solver == "amg" ? NetworkPart{parallel::size(), parallel::rank()} : NetworkPart{};
+}
+
 Network SceneRunner::network_for(const std::shared_ptr<const std::vector<Contact>>& pairs,
-                                 const ContactConductances& conductances, const Scene& scene) {
+                                 const ContactConductances& conductances, const Scene& scene, NetworkPart part) {
   // The nodes, roles and edges depend only on which pairs conduct: when that set is the last network's
   // (the points of a sweep, a model's changes), its structure is kept and only the weights are refilled.
   std::vector<unsigned char> conducting(conductances.per_contact.size());
   for (std::size_t k = 0; k < conducting.size(); ++k) conducting[k] = conductances.per_contact[k].total_W_per_K() > 0.0;
-  if (network_ && pairs == network_pairs_ && conducting == network_conducting_) {
+  if (network_ && pairs == network_pairs_ && conducting == network_conducting_ && part.parts == network_part_.parts &&
+      part.part == network_part_.part) {
     Network net = *network_;
     for (NetworkEdge& e : net.edges) e.H = conductances.per_contact[static_cast<std::size_t>(e.contact)];
     net.hot_K = scene.boundary.hot_K;
     net.cold_K = scene.boundary.cold_K;
     return net;
   }
-  Network net =
-      build_network(*packing_, solids_, *pairs, conductances, boundary_, scene.boundary.hot_K, scene.boundary.cold_K);
+  Network net = build_network(*packing_, solids_, *pairs, conductances, boundary_, scene.boundary.hot_K,
+                              scene.boundary.cold_K, part);
   // The copy kept for the next solve is the size of the network itself (135 MB of a 1e6 bed's 1.05 GB
   // peak): a single run does without it.
   if (expected_solves_ > 1) {
     network_ = net;
+    network_part_ = part;
     network_pairs_ = pairs;
     network_conducting_ = std::move(conducting);
   }
@@ -432,7 +444,8 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     out.warnings.push_back("max Biot number H_t/(pi k_s r) = " + fmt("%.3g", out.max_biot) +
                            " exceeds 0.1 (in vacuum this is 2a/(pi r)): the network assumes each contact's resistance "
                            "dominates the particles' own, so k_eff is over-predicted there");
-  out.network = in_scene(scene, [&] { return network_for(pairs, out.conductances, scene); });
+  const NetworkPart part = in_scene(scene, [&] { return network_part(scene); });
+  out.network = in_scene(scene, [&] { return network_for(pairs, out.conductances, scene, part); });
   if (out.network.pruned.zero_contacts > 0)
     out.warnings.push_back(std::to_string(out.network.pruned.zero_contacts) +
                            " touching pairs carry no force and conduct nothing; they were left out");
@@ -450,6 +463,14 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     choice_ = in_scene(scene, [&] {
       return choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_);
     });
+    if (out.network.is_part() && choice_.solver != "amg")  // pruning took the bed below AMG's size
+      out.network = in_scene(scene, [&] { return network_for(pairs, out.conductances, scene, {}); });
+    if (out.network.is_part()) {
+      choice_.reason += "; set-up distributed over " + std::to_string(part.parts) + " ranks (each holds its rows)";
+      // The network part holds its edges' values; results need no others (the memory itself is released).
+      out.conductances.per_contact = std::vector<EdgeConductance>();
+      out.conductances.contact_radius_m = std::vector<double>();
+    }
     problem_ = make_problem(choice_.solver);
     problem_edges_.clear();  // kept to recognise the topology at the next solve (none in a single run)
     if (expected_solves_ > 1)
@@ -477,7 +498,8 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   clock.lap();
   if (out.steady.ok()) {
     out.keff = in_scene(scene, [&] {
-      return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_, dimension_);
+      return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_, dimension_,
+                          [](double* values, int count) { parallel::sum_over_ranks(values, count); });
     });
     if (!(out.keff.energy_balance <= max_energy_balance)) {
       double h_min = INFINITY, h_max = 0.0;
@@ -674,8 +696,9 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
 }
 
 RunResult run_scene(const Scene& scene, const MaterialLibrary& materials, const dem::SettleProgressFn& progress,
-                    const TimeProgressFn& time_progress) {
+                    const TimeProgressFn& time_progress, bool distribute_network) {
   SceneRunner runner(scene, materials, progress);
+  runner.distribute_network(distribute_network);
   return runner.run(scene, time_progress);
 }
 

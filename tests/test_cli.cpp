@@ -217,21 +217,43 @@ TEST(Cli, PackRejectsBadDemScenes) {
 }
 
 TEST(Cli, TwoMpiProcessesGiveTheSameKeff) {
-  // The AMG solve distributed over two ranks (mpirun from openmpi-bin, which the install script adds).
+  // The AMG solve over two ranks (mpirun from openmpi-bin, which the install script adds), each holding
+  // its part of the network; with --vtk (an output of every edge) both hold all of it. A slab lattice in
+  // vacuum and a coaxial one in air (the coaxial radii are summed over the ranks' nodes).
   if (std::system("command -v mpirun >/dev/null 2>&1") != 0) GTEST_SKIP() << "mpirun not installed";
   TempDir dir;
-  const auto scene = dir.write("s.toml", lattice_scene("sc", "[14, 13, 15]", 1e-3, 2.0, "z") +
-                                             "[solve]\nsolver = \"amg\"\namg_tolerance = 1e-12\n");
-  const Outcome one = run_cli("run " + scene.string() + " --json -", dir.path() / "err1");
-  ASSERT_EQ(one.exit_code, 0) << slurp(dir.path() / "err1");
-  const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
-                          std::string(TPDNET_EXE) + " run " + scene.string() + " --json " +
-                          (dir.path() / "two.json").string() + " -q 2>" + (dir.path() / "err2").string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir.path() / "err2");
-  const auto a = nlohmann::json::parse(one.out);
-  const auto b = nlohmann::json::parse(slurp(dir.path() / "two.json"));
-  EXPECT_EQ(b["solver"], "amg");
-  EXPECT_NEAR(b["k_eff_W_per_mK"].get<double>() / a["k_eff_W_per_mK"].get<double>(), 1.0, 1e-10);
+  const std::string amg = "[solve]\nsolver = \"amg\"\namg_tolerance = 1e-12\n";
+  const std::string slab = lattice_scene("sc", "[14, 13, 15]", 1e-3, 2.0, "z") + amg;
+  std::string coaxial = lattice_scene("sc", "[16, 16, 5]", 1e-3, 2.0, "z");
+  coaxial.replace(coaxial.find("kind = \"slab\""), 13, "kind = \"coaxial\"\nR1_m = 0.004\nR2_m = 0.013");
+  coaxial += "[fluid]\ngas = \"air\"\npressure_Pa = 1000\n" + amg;
+  auto two_ranks = [&](const std::filesystem::path& scene, const std::string& name, const std::string& extra) {
+    const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+                            std::string(TPDNET_EXE) + " run " + scene.string() + " --json " +
+                            (dir.path() / (name + ".json")).string() + extra + " -q 2>" +
+                            (dir.path() / "err2").string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(dir.path() / "err2");
+    return nlohmann::json::parse(slurp(dir.path() / (name + ".json")));
+  };
+  for (const auto& [name, text] : {std::pair{"slab", slab}, std::pair{"coaxial", coaxial}}) {
+    SCOPED_TRACE(name);
+    const auto scene = dir.write(std::string(name) + ".toml", text);
+    const Outcome one = run_cli("run " + scene.string() + " --json -", dir.path() / "err1");
+    ASSERT_EQ(one.exit_code, 0) << slurp(dir.path() / "err1");
+    const auto a = nlohmann::json::parse(one.out);
+    const auto parts = two_ranks(scene, name, "");
+    const auto whole = two_ranks(scene, std::string(name) + "_whole", " --vtk " + (dir.path() / "bed.vtu").string());
+    EXPECT_EQ(parts["solver"], "amg");
+    EXPECT_EQ(parts["network"]["distributed_over_ranks"], 2);
+    EXPECT_FALSE(whole["network"].contains("distributed_over_ranks"));
+    for (const auto& b : {parts, whole}) {
+      EXPECT_NEAR(b["k_eff_W_per_mK"].get<double>() / a["k_eff_W_per_mK"].get<double>(), 1.0, 1e-10);
+      EXPECT_NEAR(b["heat_flow_W"].get<double>() / a["heat_flow_W"].get<double>(), 1.0, 1e-10);
+      EXPECT_LT(b["energy_balance"].get<double>(), 1e-9);
+      EXPECT_LT(b["relative_residual"].get<double>(), 1e-11);
+      EXPECT_EQ(b["network"]["edges"], a["network"]["edges"]);
+    }
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 // (seed eqs. 19 and 20), the energy balance and the contact/gas/liquid breakdown.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "tpdnet/boundary.hpp"
@@ -34,8 +35,13 @@ struct KeffResult {
   double height_m = 0.0;
 };
 
-// `rise_K` holds T - T_cold per network node (see SteadySolution); `dimension` is bed_dimension's.
+// Sums values in place over the processes that hold the parts of a network (MPI_Allreduce under mpirun).
+using SumOverParts = std::function<void(double* values, int count)>;
+
+// `rise_K` holds T - T_cold per network node (see SteadySolution); `dimension` is bed_dimension's. A network
+// part needs `sum_over_parts`: each part sums its own edges and nodes, and the parts add up.
 KeffResult compute_keff(const Packing& packing, const Network& network, const std::vector<double>& rise_K,
-                        const BoundarySpec& spec, const BoundaryAssignment& boundary, int dimension);
+                        const BoundarySpec& spec, const BoundaryAssignment& boundary, int dimension,
+                        const SumOverParts& sum_over_parts = {});
 
 }  // namespace tpdnet

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace tpdnet {
@@ -33,21 +34,38 @@ struct PruneReport {
   std::size_t zero_contacts = 0;  // contacts dropped because their conductance is zero
 };
 
+// One process's share of a network whose set-up is distributed over `parts` processes (mpirun): part p
+// holds the nodes [first, end) whose free nodes are the p-th of `parts` even blocks of the free numbering
+// (the AMG back end's rows), and only the edges with an end among them. Every node is known to every part.
+struct NetworkPart {
+  int parts = 1;
+  int part = 0;
+};
+
 struct Network {
   std::vector<int> particle;             // node -> particle index in the packing
   std::vector<NodeRole> role;            // node -> free, hot or cold
   std::vector<double> capacity_J_per_K;  // node -> rho c V
-  std::vector<NetworkEdge> edges;
+  std::vector<NetworkEdge> edges;        // all of them, or a part's (see `part`)
   double hot_K = 0.0;
   double cold_K = 0.0;
   PruneReport pruned;
+  NetworkPart part;
+  // The nodes whose edges are all here, [owned_first, owned_end): every node unless the network is a part.
+  int owned_first = 0;
+  int owned_end = std::numeric_limits<int>::max();
+  std::size_t part_bed_edges = 0;  // a part's count of the whole bed's edges
 
   std::size_t node_count() const { return particle.size(); }
   std::size_t free_count() const;
+  bool is_part() const { return part.parts > 1; }
+  bool owns(int node) const { return node >= owned_first && node < owned_end; }
+  std::size_t bed_edge_count() const { return is_part() ? part_bed_edges : edges.size(); }
 };
 
 // Heat leaving the hot and the cold set, and the parts of the hot set's, for temperatures rise_K
-// (T - T_cold per node).
+// (T - T_cold per node). A part counts the edges whose lower node it owns, so that the parts' flows sum
+// to the bed's.
 struct BoundaryHeatFlows {
   double hot_W = 0.0;
   double cold_W = 0.0;

@@ -140,12 +140,18 @@ class SceneRunner {
   RunResult run(const Scene& scene, const TimeProgressFn& progress = {});
   // Symbolic analyses done so far (one while the network's topology stays the same).
   int analyses() const { return analyses_; }
+  // Under mpirun with several ranks, a steady solve that the solver rule gives AMG keeps only this rank's
+  // part of the network (NetworkPart): the set-up's edges, free-system rows and solver rows per rank fall
+  // with the ranks. Its results then carry no per-contact conductances and a network of the rank's edges
+  // only (so no contact table and no VTK edges from them). Off unless asked for.
+  void distribute_network(bool on) { distribute_network_ = on; }
 
  private:
   void set_up(const Scene& base, SceneBed bed, double bed_s);
   std::shared_ptr<const std::vector<Contact>> contacts_for(const Scene& scene);
   Network network_for(const std::shared_ptr<const std::vector<Contact>>& pairs, const ContactConductances& conductances,
-                      const Scene& scene);
+                      const Scene& scene, NetworkPart part);
+  NetworkPart network_part(const Scene& scene) const;
   double vacuum_keff(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts);
   RunResult solve(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts, bool with_fluid);
   void integrate(const Scene& scene, RunResult& result, const TimeProgressFn& progress);
@@ -170,6 +176,7 @@ class SceneRunner {
   BoundaryAssignment boundary_;
   // the last network built, for the pairs it was built from and which of them conduct
   std::optional<Network> network_;
+  NetworkPart network_part_;
   std::shared_ptr<const std::vector<Contact>> network_pairs_;
   std::vector<unsigned char> network_conducting_;
   // the Hertz contact radii of the last pairs conductances were computed for (by the law in radii_law_):
@@ -184,12 +191,14 @@ class SceneRunner {
   StageTimes setup_;
   std::vector<std::string> setup_warnings_;  // about the bed, repeated in every result
   bool setup_reported_ = false;
+  bool distribute_network_ = false;
 };
 
 // Throws tpdnet::Error for bad input (unknown material, unreadable or invalid packing, disconnected bed);
 // a numerical failure comes back as steady.status with a message.
+// `distribute_network`: see SceneRunner::distribute_network.
 RunResult run_scene(const Scene& scene, const MaterialLibrary& materials, const dem::SettleProgressFn& progress = {},
-                    const TimeProgressFn& time_progress = {});
+                    const TimeProgressFn& time_progress = {}, bool distribute_network = false);
 
 // The packing a scene describes (lattice, file or DEM), validated.
 Packing make_scene_packing(const Scene& scene, const MaterialLibrary& materials);

@@ -123,8 +123,10 @@ int run_command(const RunArgs& args) {
     if (args.out_dir) out_tmp = outputs.add_folder(*args.out_dir);
     if (args.vtk_path) vtk_tmp = outputs.add(*args.vtk_path);
   }
+  // Over several ranks each keeps its part of the network, unless an output lists contacts or edges.
+  const bool distribute = parallel::size() > 1 && !args.contacts_path && !args.vtk_path;
   const RunResult result = run_scene(scene, materials, root ? settle_progress() : dem::SettleProgressFn{},
-                                     root ? time_progress(scene) : TimeProgressFn{});
+                                     root ? time_progress(scene) : TimeProgressFn{}, distribute);
   end_progress_line();
   if (!root) return result.ok() ? exit_ok : exit_numerical_error;
 

@@ -243,7 +243,8 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
   j["conduction_model"] = r.conduction_model;
   j["interior"] = to_string(r.interior);
   j["network"] = {
-      {"nodes", r.network.node_count()}, {"edges", r.network.edges.size()}, {"free_nodes", r.network.free_count()}};
+      {"nodes", r.network.node_count()}, {"edges", r.network.bed_edge_count()}, {"free_nodes", r.network.free_count()}};
+  if (r.network.is_part()) j["network"]["distributed_over_ranks"] = r.network.part.parts;
   j["pruned_particles"] = r.network.pruned.particles;
   j["pruned"] = {{"rattlers", r.network.pruned.rattlers},
                  {"clusters", r.network.pruned.clusters},

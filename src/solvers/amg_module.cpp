@@ -60,11 +60,17 @@ int size() {
   return s;
 }
 
+void sum_over_ranks(double* values, int count) {
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (initialized && count > 0) MPI_Allreduce(MPI_IN_PLACE, values, count, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+}
+
 std::unique_ptr<SparseSpdSolver> make_solver(const IterativeOptions& options) {
   return std::make_unique<AmgSolver>(options);
 }
 
-const SolverModule table{solver_module_abi, &make_solver, &start, &rank, &size};
+const SolverModule table{solver_module_abi, &make_solver, &start, &rank, &size, &sum_over_ranks};
 
 }  // namespace
 

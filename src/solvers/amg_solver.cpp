@@ -114,10 +114,16 @@ LinearSolveSummary AmgSolver::factorize(const SymmetricCsc& m) {
   if (m.n != n_ || m.row_index.size() != nnz_)
     return {SolveStatus::failed, "amg: the matrix pattern differs from the analysed one"};
   release();
-  // A cheap necessary condition (CHOLMOD would find the rest).
-  if (const LinearSolveSummary d = check_positive_diagonal(m, "amg"); !d.ok()) return d;
-  OwnedRows owned = owned_rows(m, lo_, hi_);  // ncols is not const in hypre's signature
+  // A cheap necessary condition (CHOLMOD would find the rest), each rank on its own rows (a network part's
+  // other rows are incomplete), and every rank fails if one does: they must leave hypre's calls together.
   const MPI_Comm comm = MPI_COMM_WORLD;
+  LinearSolveSummary diagonal = check_positive_diagonal(m, "amg", lo_, hi_);
+  int bad = diagonal.ok() ? 0 : 1;
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, comm);
+  if (bad && diagonal.ok())
+    diagonal = {SolveStatus::not_positive_definite, "amg: a diagonal entry of another rank's rows is not positive"};
+  if (!diagonal.ok()) return diagonal;
+  OwnedRows owned = owned_rows(m, lo_, hi_);  // ncols is not const in hypre's signature
   const int rows = hi_ - lo_;
   HypreCalls hypre;
   if (!hypre(HYPRE_IJMatrixCreate(comm, lo_, hi_ - 1, lo_, hi_ - 1, &h_->A), "HYPRE_IJMatrixCreate"))

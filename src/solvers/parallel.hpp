@@ -13,5 +13,7 @@ bool launched_by_mpi();
 int rank();  // 0 when MPI has not been started
 int size();  // 1 when MPI has not been started
 inline bool is_root() { return rank() == 0; }
+// Sums `count` values over the ranks, in place on every rank (nothing to do in a one-rank world).
+void sum_over_ranks(double* values, int count);
 
 }  // namespace tpdnet::parallel

@@ -16,11 +16,12 @@ struct SolverModule {
   int abi = 0;
   std::unique_ptr<SparseSpdSolver> (*make_solver)(const IterativeOptions&) = nullptr;
   // The MPI world (the AMG module only; null elsewhere).
-  void (*start)() = nullptr;  // MPI and hypre, once per process
-  int (*rank)() = nullptr;    // of MPI_COMM_WORLD (0 before start)
-  int (*size)() = nullptr;    // (1 before start)
+  void (*start)() = nullptr;                                    // MPI and hypre, once per process
+  int (*rank)() = nullptr;                                      // of MPI_COMM_WORLD (0 before start)
+  int (*size)() = nullptr;                                      // (1 before start)
+  void (*sum_over_ranks)(double* values, int count) = nullptr;  // in place, on every rank
 };
-inline constexpr int solver_module_abi = 2;
+inline constexpr int solver_module_abi = 3;
 
 enum class ModuleName { amg = 0, cholmod = 1 };
 

@@ -81,6 +81,11 @@ int size() {
   return m ? m->size() : 1;
 }
 
+void sum_over_ranks(double* values, int count) {
+  const SolverModule* m = loaded_solver_module(ModuleName::amg);
+  if (m) m->sum_over_ranks(values, count);
+}
+
 }  // namespace parallel
 
 }  // namespace tpdnet

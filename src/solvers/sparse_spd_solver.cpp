@@ -35,8 +35,8 @@ void SymmetricCsc::multiply(const double* x, double* y) const {
   }
 }
 
-LinearSolveSummary check_positive_diagonal(const SymmetricCsc& m, std::string_view solver) {
-  for (int c = 0; c < m.n; ++c) {
+LinearSolveSummary check_positive_diagonal(const SymmetricCsc& m, std::string_view solver, int first, int end) {
+  for (int c = std::max(first, 0); c < (end < 0 ? m.n : std::min(end, m.n)); ++c) {
     const double d = m.values[static_cast<std::size_t>(m.col_ptr[c])];
     if (!(d > 0.0 && std::isfinite(d)))
       return {SolveStatus::not_positive_definite, std::string(solver) + ": diagonal entry " + std::to_string(c) +

@@ -8,6 +8,7 @@
 
 #include "solvers/free_system.hpp"
 #include "solvers/galerkin_guess.hpp"
+#include "solvers/parallel.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -21,11 +22,27 @@ double norm2(const std::vector<double>& v) {
   for (double x : v) s += x * x;
   return std::sqrt(s);
 }
+
+// A network part is one rank's rows of the distributed AMG solve, numbered naturally (its rows are a
+// contiguous block of that numbering).
+FreeOrdering checked_ordering(const Network& network, std::string_view solver_name, FreeOrdering ordering) {
+  if (!network.is_part()) return ordering;
+  if (solver_name != "amg")
+    throw InternalError(
+        "steady solve",
+        "a network part (a distributed set-up) is solved by the amg back end only, not " + std::string(solver_name));
+  if (network.part.parts != parallel::size() || network.part.part != parallel::rank())
+    throw InternalError("steady solve", "the network is part " + std::to_string(network.part.part) + " of " +
+                                            std::to_string(network.part.parts) + ", but this is rank " +
+                                            std::to_string(parallel::rank()) + " of " +
+                                            std::to_string(parallel::size()));
+  return FreeOrdering::natural;
+}
 }  // namespace
 
 SteadyProblem::SteadyProblem(const Network& network, std::string_view solver_name, FactorReuse reuse,
                              const IterativeOptions& iterative, FreeOrdering ordering)
-    : system_(std::make_unique<FreeSystem>(network, ordering)),
+    : system_(std::make_unique<FreeSystem>(network, checked_ordering(network, solver_name, ordering))),
       solver_(make_sparse_spd_solver(solver_name, iterative)),
       reuse_(reuse),
       iterative_tolerance_(iterative.tolerance) {
@@ -144,9 +161,21 @@ SteadySolution SteadyProblem::solve(const Network& network) {
     }
     std::vector<double> Ax;
     matrix_.multiply(theta_free, Ax);
-    double r2 = 0.0;
-    for (std::size_t i = 0; i < Ax.size(); ++i) r2 += (rhs[i] - Ax[i]) * (rhs[i] - Ax[i]);
-    const double b = norm2(rhs);
+    // A part's rows are complete only for its own nodes: each rank sums those, then the ranks add up.
+    std::size_t first = 0, end = Ax.size();
+    if (network.is_part()) {
+      const std::vector<int>& nodes = system_->free_nodes();
+      first =
+          static_cast<std::size_t>(std::lower_bound(nodes.begin(), nodes.end(), network.owned_first) - nodes.begin());
+      end = static_cast<std::size_t>(std::lower_bound(nodes.begin(), nodes.end(), network.owned_end) - nodes.begin());
+    }
+    double sums[2] = {0.0, 0.0};  // ||b - A x||^2, ||b||^2
+    for (std::size_t i = first; i < end; ++i) {
+      sums[0] += (rhs[i] - Ax[i]) * (rhs[i] - Ax[i]);
+      sums[1] += rhs[i] * rhs[i];
+    }
+    if (network.is_part()) parallel::sum_over_ranks(sums, 2);
+    const double r2 = sums[0], b = std::sqrt(sums[1]);
     out.relative_residual = b > 0.0 ? std::sqrt(r2) / b : std::sqrt(r2);
     bool finite = true;
     for (double t : theta_free) finite = finite && std::isfinite(t);

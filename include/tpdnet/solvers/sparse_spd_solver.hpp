@@ -33,8 +33,9 @@ struct LinearSolveSummary {
 
 // A cheap necessary condition of positive definiteness for the back ends that do not factorize exactly:
 // every diagonal entry positive and finite. Not ok (not_positive_definite, naming `solver`, the column and
-// its value) otherwise.
-LinearSolveSummary check_positive_diagonal(const SymmetricCsc& matrix, std::string_view solver);
+// its value) otherwise. Columns [first, end) only, when given (a rank's own rows).
+LinearSolveSummary check_positive_diagonal(const SymmetricCsc& matrix, std::string_view solver, int first = 0,
+                                           int end = -1);
 
 // Settings of an iterative back end.
 struct IterativeOptions {

@@ -56,7 +56,8 @@ struct FactorReuse {
 
 class SteadyProblem {
  public:
-  // Builds the free-node pattern of `network` and runs the solver's symbolic analysis.
+  // Builds the free-node pattern of `network` and runs the solver's symbolic analysis. A network part
+  // (one rank's, NetworkPart) is solved by amg only, in natural numbering, its residual summed over the ranks.
   SteadyProblem(const Network& network, std::string_view solver_name, FactorReuse reuse = {},
                 const IterativeOptions& iterative = {}, FreeOrdering ordering = FreeOrdering::natural);
   ~SteadyProblem();
