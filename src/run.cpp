@@ -346,6 +346,29 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   setup_.near_pairs_s = clock.lap();
 }
 
+std::unique_ptr<SceneRunner> SceneRunner::sibling(const Scene& base) const {
+  std::unique_ptr<SceneRunner> s(new SceneRunner());
+  s->materials_ = materials_;
+  s->packing_ = packing_;
+  s->solids_ = resolve_solids(*packing_, s->materials_, base);  // into its own library
+  s->contact_file_ = contact_file_;
+  s->dem_ = dem_;
+  s->dump_ = dump_;
+  s->input_index_ = input_index_;
+  s->expected_solves_ = expected_solves_;
+  s->contacts_ = contacts_;
+  s->model_ = make_conduction_model(base.models.conduction);
+  s->near_ = near_;
+  s->porosity_ = porosity_;
+  s->dimension_ = dimension_;
+  s->contacts_force_N_ = contacts_force_N_;
+  s->boundary_ = boundary_;
+  s->setup_ = setup_;
+  s->setup_warnings_ = setup_warnings_;
+  s->setup_reported_ = true;  // the set-up's times belong to this runner's results
+  return s;
+}
+
 std::shared_ptr<const std::vector<Contact>> SceneRunner::contacts_for(const Scene& scene) {
   if (scene.packing.contact_force_N == contacts_force_N_) return contacts_;
   if (!scene.packing.contact_force_N || !contacts_force_N_)

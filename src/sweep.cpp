@@ -6,8 +6,14 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "format.hpp"
+#include "solvers/parallel.hpp"
 #include "tpdnet/error.hpp"
 
 namespace tpdnet {
@@ -76,28 +82,83 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
   out.key = spec.key;
   out.spacing = spec.spacing;
   SceneRunner runner(base, materials, {}, scenes.size());
+  struct Point {
+    SweepRow row;
+    std::vector<std::string> warnings;
+    std::string solver;
+    std::size_t particles = 0, contacts = 0;
+  };
+  std::vector<Point> points(scenes.size());
+  std::mutex progress_mutex;
+  std::size_t done = 0;
+  auto solve_point = [&](SceneRunner& solver, std::size_t k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const RunResult r = solver.run(scenes[k]);
+    Point& p = points[k];
+    p.row.value = spec.values[k];
+    p.row.ok = r.ok();
+    p.row.message = r.steady.message;
+    p.row.keff = r.keff;
+    p.row.fluid = r.fluid;
+    p.row.correlations = r.correlations;
+    p.row.relative_residual = r.steady.relative_residual;
+    p.row.max_biot = r.max_biot;
+    p.row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    p.row.refactorized = r.steady.refactorized;
+    p.row.cg_iterations = r.steady.cg_iterations;
+    p.warnings = r.warnings;
+    p.solver = r.steady.solver;
+    p.particles = r.packing->size();
+    p.contacts = r.contacts->size();
+    const std::lock_guard<std::mutex> lock(progress_mutex);
+    ++done;
+    if (progress) progress(done, scenes.size());
+  };
+  solve_point(runner, 0);
+  // With pcg-ic (pure code: no MPI, no BLAS threads) a second thread solves the points from the last one
+  // backwards while this one goes on forwards, until they meet: each warm-starts along its own run of
+  // neighbouring points, and whichever has the cheaper points takes more of them.
+  const std::size_t rest = scenes.size() - 1;
+  const unsigned cores = spec.threads ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads =
+      points[0].solver == "pcg-ic" && !parallel::launched_by_mpi() && cores >= 2 && rest >= 2 * min_points_per_thread
+          ? 2u
+          : 1u;
+  std::size_t front = 1, back = scenes.size() - 1;  // the next points of each end; claimed under the mutex
+  std::mutex claim_mutex;
+  auto claim = [&](bool forwards) -> std::optional<std::size_t> {
+    const std::lock_guard<std::mutex> lock(claim_mutex);
+    if (front > back) return std::nullopt;
+    return forwards ? front++ : back--;
+  };
+  std::unique_ptr<SceneRunner> sibling = threads > 1 ? runner.sibling(base) : nullptr;
+  std::exception_ptr failures[2];
+  auto solve_run = [&](bool forwards) {
+    SceneRunner& solver = forwards ? runner : *sibling;
+    try {
+      while (const auto k = claim(forwards)) solve_point(solver, *k);
+    } catch (...) {
+      failures[forwards ? 0 : 1] = std::current_exception();
+      const std::lock_guard<std::mutex> lock(claim_mutex);
+      front = back + 1;  // the other thread stops too
+    }
+  };
+  std::thread backwards;
+  if (threads > 1) backwards = std::thread(solve_run, false);
+  solve_run(true);
+  if (backwards.joinable()) backwards.join();
+  for (const std::exception_ptr& f : failures)
+    if (f) std::rethrow_exception(f);
+  out.threads = threads;
+
   std::vector<std::string> kinds, examples;
   std::vector<std::size_t> counts;
-  for (std::size_t k = 0; k < scenes.size(); ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const RunResult r = runner.run(scenes[k]);
-    SweepRow row;
-    row.value = spec.values[k];
-    row.ok = r.ok();
-    row.message = r.steady.message;
-    row.keff = r.keff;
-    row.fluid = r.fluid;
-    row.correlations = r.correlations;
-    row.relative_residual = r.steady.relative_residual;
-    row.max_biot = r.max_biot;
-    row.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    row.refactorized = r.steady.refactorized;
-    row.cg_iterations = r.steady.cg_iterations;
-    out.factorizations += r.steady.refactorized;
-    out.solver = r.steady.solver;
-    out.particles = r.packing->size();
-    out.contacts = r.contacts->size();
-    for (const auto& w : r.warnings) {
+  for (Point& p : points) {
+    out.factorizations += p.row.refactorized;
+    out.solver = p.solver;
+    out.particles = p.particles;
+    out.contacts = p.contacts;
+    for (const auto& w : p.warnings) {
       // Warnings of one kind differ only in their numbers: keep one line per kind, with a count.
       std::string kind;
       for (char ch : w) kind += (std::isdigit(static_cast<unsigned char>(ch)) || ch == '.') ? '#' : ch;
@@ -110,13 +171,12 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
       }
       ++counts[static_cast<std::size_t>(it - kinds.begin())];
     }
-    out.rows.push_back(std::move(row));
-    if (progress) progress(k + 1, scenes.size());
+    out.rows.push_back(std::move(p.row));
   }
   for (std::size_t k = 0; k < kinds.size(); ++k)
     out.warnings.push_back("at " + std::to_string(counts[k]) + " of " + std::to_string(scenes.size()) +
                            " points, e.g.: " + examples[k]);
-  out.analyses = runner.analyses();
+  out.analyses = runner.analyses() + (sibling ? sibling->analyses() : 0);
   out.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

@@ -22,7 +22,7 @@ void expect_sweep_matches_single_runs(const Scene& base, const std::string& key,
   SweepSpec spec{key, SweepSpacing::values, values};
   sweep = run_sweep(base, lib, spec);
   ASSERT_EQ(sweep.rows.size(), values.size());
-  EXPECT_EQ(sweep.analyses, 1) << "the symbolic factorization must be re-used across points";
+  EXPECT_EQ(sweep.analyses, static_cast<int>(sweep.threads)) << "one symbolic factorization per thread";
   for (std::size_t k = 0; k < values.size(); ++k) {
     Scene s = base;
     set_scene_number(s, key, values[k]);
@@ -64,6 +64,33 @@ TEST(Sweep, ThreeDimensionalDemBedWarmStartsEqualSingleRuns) {
   SweepResult sweep;
   expect_sweep_matches_single_runs(base, "fluid.pressure_Pa", {10.0, 1000.0, 101325.0}, sweep, 1e-10);
   EXPECT_EQ(sweep.solver, "pcg-ic");
+}
+
+// Two threads solve the points from both ends, each warm-started along its own run: every point equals
+// the one-thread sweep's, which equals single runs (above). On the shipped DEM bed, where CG has work.
+TEST(Sweep, TwoThreadsFromBothEndsEqualOneThread) {
+  const Scene base = load_scene(std::filesystem::path(TPDNET_SOURCE_DIR) / "data/scenes/coaxial3d_ss304_10kg_air.toml");
+  const MaterialLibrary lib = MaterialLibrary::builtin();
+  SweepSpec spec{"fluid.pressure_Pa", SweepSpacing::log, parse_sweep_range("1:101325:12", SweepSpacing::log)};
+  spec.threads = 1;
+  const SweepResult one = run_sweep(base, lib, spec);
+  spec.threads = 2;
+  std::vector<std::size_t> reported;
+  const SweepResult two = run_sweep(base, lib, spec, [&](std::size_t done, std::size_t total) {
+    EXPECT_EQ(total, 12u);
+    reported.push_back(done);
+  });
+  EXPECT_EQ(one.threads, 1u);
+  EXPECT_EQ(two.threads, 2u);
+  EXPECT_EQ(two.analyses, 2);
+  ASSERT_EQ(two.rows.size(), 12u);
+  for (std::size_t k = 0; k < 12; ++k) {
+    ASSERT_TRUE(one.rows[k].ok && two.rows[k].ok);
+    EXPECT_EQ(two.rows[k].value, one.rows[k].value);
+    EXPECT_NEAR(two.rows[k].keff.k_eff_W_per_mK / one.rows[k].keff.k_eff_W_per_mK, 1.0, 1e-10) << k;
+    EXPECT_LT(two.rows[k].relative_residual, 1e-11);
+  }
+  EXPECT_EQ(reported, (std::vector<std::size_t>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}));  // in order, once each
 }
 
 TEST(Sweep, ThreeDimensionalForcePointsRecomputeContactRadii) {

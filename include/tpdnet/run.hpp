@@ -145,8 +145,13 @@ class SceneRunner {
   // with the ranks. Its results then carry no per-contact conductances and a network of the rank's edges
   // only (so no contact table and no VTK edges from them). Off unless asked for.
   void distribute_network(bool on) { distribute_network_ = on; }
+  // A runner for the same bed that shares this one's set-up (the packing, contacts, near pairs and
+  // boundary sets, read-only) and none of its solve state, for other points of a sweep on another
+  // thread. `base` is the scene this runner was built for.
+  std::unique_ptr<SceneRunner> sibling(const Scene& base) const;
 
  private:
+  SceneRunner() = default;  // for sibling()
   void set_up(const Scene& base, SceneBed bed, double bed_s);
   std::shared_ptr<const std::vector<Contact>> contacts_for(const Scene& scene);
   Network network_for(const std::shared_ptr<const std::vector<Contact>>& pairs, const ContactConductances& conductances,

@@ -19,7 +19,13 @@ struct SweepSpec {
   std::string key;  // one of sweepable_scene_keys()
   SweepSpacing spacing = SweepSpacing::values;
   std::vector<double> values;
+  // Threads for the points when pcg-ic solves them: with 2 or more (0: as many as the machine has cores),
+  // a second thread solves from the last point backwards while the first goes forwards, each warm-started
+  // along its own run, when there are at least 2 min_points_per_thread points after the first. Never
+  // under mpirun; CHOLMOD and AMG sweeps run on one thread.
+  unsigned threads = 0;
 };
+inline constexpr std::size_t min_points_per_thread = 4;
 
 // "a:b:n" -> n points from a to b inclusive (log: geometric, a, b > 0; lin: arithmetic);
 // "a,b,c" for values. Throws tpdnet::Error naming the option.
@@ -43,7 +49,8 @@ struct SweepResult {
   std::string key;
   SweepSpacing spacing = SweepSpacing::values;
   std::vector<SweepRow> rows;
-  int analyses = 0;        // symbolic analyses done (1 when the topology never changed)
+  int analyses = 0;        // symbolic analyses done (1 when the topology never changed, per thread)
+  unsigned threads = 1;    // threads that solved points
   int factorizations = 0;  // numeric factorizations (the other points re-used one through CG)
   std::string solver;      // the steady back end of the last point (cholmod re-uses its factor; pcg-ic
                            // refactorizes and starts CG from the earlier points' solutions)
@@ -53,7 +60,8 @@ struct SweepResult {
   double total_s = 0.0;
 };
 
-// Runs every point. `progress(done, total)` is called after each point when given.
+// Runs every point. `progress(done, total)` is called after each point when given (from one thread at a
+// time, though not always the caller's).
 SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const SweepSpec& spec,
                       const std::function<void(std::size_t, std::size_t)>& progress = {});
 

@@ -153,6 +153,7 @@ int sweep_command(const SweepArgs& args) {
   const MaterialLibrary materials = MaterialLibrary::builtin();
   SweepSpec spec;
   spec.key = args.param;
+  spec.threads = args.threads;
   const int given = args.log.has_value() + args.lin.has_value() + args.values.has_value();
   if (given != 1) throw Error("tpdnet sweep", "give exactly one of --log, --lin, --values");
   if (args.log) spec.spacing = SweepSpacing::log, spec.values = parse_sweep_range(*args.log, SweepSpacing::log);
@@ -199,8 +200,10 @@ int sweep_command(const SweepArgs& args) {
                       : sweep.solver == "pcg-ic" ? "each CG starts from the best mix of the last points' solutions"
                                                  : "each point solved afresh";
   std::printf(
-      "solver       %s: %d symbolic analysis(es) and %d numeric factorization(s) for %zu points (%s); %.3g s in all\n",
-      sweep.solver.c_str(), sweep.analyses, sweep.factorizations, sweep.rows.size(), reuse, sweep.total_s);
+      "solver       %s: %d symbolic analysis(es) and %d numeric factorization(s) for %zu points (%s) on %u "
+      "thread(s); %.3g s in all\n",
+      sweep.solver.c_str(), sweep.analyses, sweep.factorizations, sweep.rows.size(), reuse, sweep.threads,
+      sweep.total_s);
   std::printf("wrote        %s%s\n", csv.c_str(), args.no_plot ? "" : (", " + png).c_str());
   for (const auto& w : sweep.warnings) std::printf("warning: %s\n", w.c_str());
   if (failed > 0) {

@@ -35,6 +35,7 @@ struct SweepArgs {
   std::optional<std::string> values;  // a,b,c
   std::string out_prefix;             // writes PREFIX.csv and PREFIX.png
   bool no_plot = false;
+  unsigned threads = 0;  // SweepSpec::threads
 };
 
 int sweep_command(const SweepArgs& args);
