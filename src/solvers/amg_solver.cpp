@@ -84,9 +84,7 @@ OwnedRows owned_rows(const SymmetricCsc& m, int lo, int hi) {
     }
   return out;
 }
-}  // namespace
 
-namespace {
 // Every hypre call returns an error code; the first that is not zero (or not only an allowed flag)
 // becomes the failure of the solve, naming the call.
 class HypreCalls {
