@@ -31,6 +31,7 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     const Solid* sj = nullptr;
     double r_i_m = 0.0, r_j_m = 0.0, force_N = 0.0, a_m = 0.0;
   } last;
+  double max_biot_num = 0.0, max_biot_den = 1.0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const Contact& c = pairs[k];
     const bool touching = k < options.touching_pairs;
@@ -87,9 +88,13 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     // Bi = H_t / (pi k_s r): the seed's 2a/(pi r) for the solid term alone (H_c = 2 k_s a), extended to the
     // whole contact conductance, since the decoupling of contacts needs H_t small against the particle's
     // own conductance ~ k_s r whatever carries the heat.
+    // The largest ratio is kept as its numerator and denominator (compared by cross-multiplying, both
+    // positive): one division at the end instead of one per pair, which was half the loop's time.
     const double k_s = pair_solids.pair_conductivity_W_per_mK();
-    out.max_biot = std::max(out.max_biot, H.total_W_per_K() / (std::numbers::pi * k_s * r));
+    const double biot_num = H.total_W_per_K(), biot_den = std::numbers::pi * k_s * r;
+    if (biot_num * max_biot_den > max_biot_num * biot_den) max_biot_num = biot_num, max_biot_den = biot_den;
   }
+  out.max_biot = max_biot_num / max_biot_den;
   return out;
 }
 
