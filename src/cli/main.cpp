@@ -91,9 +91,9 @@ int main(int argc, char** argv) {
   sweep->add_option("-o,--out", sweep_args.out_prefix, "Output prefix: PREFIX.csv and PREFIX.png")->required();
   sweep->add_flag("--no-plot", sweep_args.no_plot, "Write the CSV only");
   sweep
-      ->add_option(
-          "--threads", sweep_args.threads,
-          "Threads for the points of a pcg-ic sweep: 2 or more (0: if the machine has 2 cores) solve from both ends")
+      ->add_option("--threads", sweep_args.threads,
+                   "Threads for a pcg-ic sweep's points: 1, or 2 and more for two solving from both ends (0: two on a "
+                   "machine with two cores)")
       ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
 
