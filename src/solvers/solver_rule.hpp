@@ -25,10 +25,10 @@ struct SolverRule {
   // and AMG up to 1e6 on lattices (1e4: 7.3 vs 25 ms; 1e5: 0.15 vs 0.21 s; 1e6: 3.7 vs 3.8 s). Beyond
   // 2e5 AMG is kept: its iterations stay flat (19 vs 223 at 1e6) where irregular beds are unmeasured.
   // Sweeps (several solves of one bed) follow the same thresholds: pcg-ic refactorizes each point and
-  // starts CG from the earlier points' solutions (at first from the previous one), which beat keeping one CHOLMOD factor as CG's
-  // preconditioner at every length measured (25 and 100 air-pressure points, 1 Pa .. 1 atm, in-process:
-  // 1e4 sc lattice 0.062 / 0.27 s against 0.27 / 0.52 s; shipped DEM bed 0.20 / 0.68 s against
-  // 0.55 / 2.3 s): the first 3-D factorization alone costs 130-170 ms at 1e4 nodes.
+  // starts CG from the earlier points' solutions (measured when it was the previous one alone), which beat
+  // keeping one CHOLMOD factor as CG's preconditioner at every length measured (25 and 100 air-pressure
+  // points, 1 Pa .. 1 atm, in-process: 1e4 sc lattice 0.062 / 0.27 s against 0.27 / 0.52 s; shipped DEM
+  // bed 0.20 / 0.68 s against 0.55 / 2.3 s): the first 3-D factorization alone costs 130-170 ms at 1e4 nodes.
   std::size_t cholmod_max_3d = 0;
   std::size_t pcg_max_3d = 200000;
   // 2-D beds above cholmod_max_2d_small nodes: IC(0)-PCG up to these (fresh processes, the 2-D default bed of
