@@ -107,21 +107,20 @@ Network build_network(const Packing& packing, const std::vector<const Solid*>& s
     net.owned_first = first_node_of_block(part.part);
     net.owned_end = first_node_of_block(part.part + 1);
   }
+  const std::size_t conducting = contacts.size() - net.pruned.zero_contacts;  // at most the bed's edges
+  net.edges.reserve(part.parts > 1 ? conducting / static_cast<std::size_t>(part.parts) + conducting / 16 : conducting);
   std::size_t bed_edges = 0;
-  for (std::size_t k = 0; k < contacts.size(); ++k)
-    bed_edges +=
-        node_of[static_cast<std::size_t>(contacts[k].i)] >= 0 && conductances.per_contact[k].total_W_per_K() > 0.0;
-  net.part_bed_edges = part.parts > 1 ? bed_edges : 0;
-  net.edges.reserve(part.parts > 1 ? bed_edges / static_cast<std::size_t>(part.parts) + bed_edges / 16 : bed_edges);
   for (std::size_t k = 0; k < contacts.size(); ++k) {
     const EdgeConductance& H = conductances.per_contact[k];
     if (!(H.total_W_per_K() > 0.0)) continue;
     const int a = node_of[static_cast<std::size_t>(contacts[k].i)];
     const int b = node_of[static_cast<std::size_t>(contacts[k].j)];
-    if (a < 0) continue;                         // pruned component (both ends are in it)
+    if (a < 0) continue;  // pruned component (both ends are in it)
+    ++bed_edges;
     if (!net.owns(a) && !net.owns(b)) continue;  // another part's
     net.edges.push_back({a, b, H, static_cast<int>(k)});
   }
+  net.part_bed_edges = part.parts > 1 ? bed_edges : 0;
   return net;
 }
 

@@ -269,35 +269,35 @@ SceneRunner::SceneRunner(const Scene& base, const MaterialLibrary& materials, Pa
 
 void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   Stopwatch clock;
-  dem_ = bed.dem;
-  dump_ = bed.dump;
-  contact_file_ = std::move(bed.contact_forces);
+  bed_.dem = bed.dem;
+  bed_.dump = bed.dump;
+  bed_.contact_file = std::move(bed.contact_forces);
   // Renumber along a Morton curve for locality: before the contact search when contacts are searched;
   // after reading them when they come from a file (so that its errors name the file's own indices).
   std::vector<int> order;
   const bool renumber = base.packing.renumber && bed.packing.size() > 1;
-  if (renumber && !contact_file_) {
+  if (renumber && !bed_.contact_file) {
     order = morton_order(bed.packing);
     bed.packing = reorder_packing(bed.packing, order);
   }
   auto packing = std::make_shared<Packing>(std::move(bed.packing));
   solids_ = resolve_solids(*packing, materials_, base);
-  setup_warnings_.insert(setup_warnings_.end(), bed.warnings.begin(), bed.warnings.end());
+  bed_.warnings.insert(bed_.warnings.end(), bed.warnings.begin(), bed.warnings.end());
   for (const auto& name : packing->material_names)
     if (name != base.material && base.packing.type_materials.empty()) {
       std::size_t n = 0;
       const int m = static_cast<int>(&name - packing->material_names.data());
       for (const auto& p : packing->particles) n += p.material == m;
-      setup_warnings_.push_back("the packing's material column names \"" + name + "\" for " + std::to_string(n) +
-                                " particles: there it overrides the scene's [solid] material = \"" + base.material +
-                                "\"");
+      bed_.warnings.push_back("the packing's material column names \"" + name + "\" for " + std::to_string(n) +
+                              " particles: there it overrides the scene's [solid] material = \"" + base.material +
+                              "\"");
     }
-  setup_.packing_s = bed_s + clock.lap();
+  bed_.times.packing_s = bed_s + clock.lap();
 
   ForceSource forces;
   forces.uniform_force_N = base.packing.contact_force_N;
   forces.hertz_radius = base.models.hertz_radius;
-  forces.file = contact_file_;
+  forces.file = bed_.contact_file;
   forces.overlap_youngs_modulus_Pa = base.packing.dem_youngs_modulus_Pa;
   forces.overlap_poisson_ratio = base.packing.dem_poisson_ratio;
   forces.file_name = base.packing.source == PackingSource::dem ? base.source + ": the settled DEM bed's contacts"
@@ -309,71 +309,59 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   if (!forces.file && !forces.uniform_force_N) {
     if (auto w =
             implausible_overlap_forces(*packing, solids_, contacts, base.packing.dem_youngs_modulus_Pa.has_value()))
-      setup_warnings_.push_back(*w);
+      bed_.warnings.push_back(*w);
   }
-  if (renumber && contact_file_) {
+  if (renumber && bed_.contact_file) {
     order = morton_order(*packing);
     packing = std::make_shared<Packing>(reorder_packing(*packing, order));
     contacts = reorder_contacts(contacts, order);
-    contact_file_ = reorder_contact_forces(*contact_file_, order);
+    bed_.contact_file = reorder_contact_forces(*bed_.contact_file, order);
   }
-  packing_ = packing;
-  if (!order.empty()) input_index_ = std::make_shared<const std::vector<int>>(std::move(order));
-  contacts_ = std::make_shared<const std::vector<Contact>>(std::move(contacts));
-  contacts_force_N_ = base.packing.contact_force_N;
-  boundary_ = in_scene(base, [&] { return assign_boundary(*packing_, base.boundary); });
+  bed_.packing = packing;
+  if (!order.empty()) bed_.input_index = std::make_shared<const std::vector<int>>(std::move(order));
+  bed_.contacts = std::make_shared<const std::vector<Contact>>(std::move(contacts));
+  bed_.contacts_force_N = base.packing.contact_force_N;
+  bed_.boundary = in_scene(base, [&] { return assign_boundary(*bed_.packing, base.boundary); });
   if (base.boundary.kind == BoundaryKind::slab)
     for (const auto& [name, cover] :
-         {std::pair{"hot", boundary_.summary.hot_coverage}, std::pair{"cold", boundary_.summary.cold_coverage}})
+         {std::pair{"hot", bed_.boundary.summary.hot_coverage}, std::pair{"cold", bed_.boundary.summary.cold_coverage}})
       if (cover < min_layer_coverage)
-        setup_warnings_.push_back(std::string("the ") + name + " set covers " +
-                                  detail::format_number(100.0 * cover, "%.0f") +
-                                  "% of the bed's footprint seen along the slab axis: k_eff assumes the heat enters "
-                                  "and leaves over the whole cross-section (widen the layer: [boundary] " +
-                                  name + "_layer_m, or layer_rule = \"surface\")");
-  setup_.contacts_s = clock.lap();
-  dimension_ = bed_dimension(*packing_);
-  porosity_ = bed_porosity(*packing_, base.boundary, boundary_, dimension_);
+        bed_.warnings.push_back(std::string("the ") + name + " set covers " +
+                                detail::format_number(100.0 * cover, "%.0f") +
+                                "% of the bed's footprint seen along the slab axis: k_eff assumes the heat enters "
+                                "and leaves over the whole cross-section (widen the layer: [boundary] " +
+                                name + "_layer_m, or layer_rule = \"surface\")");
+  bed_.times.contacts_s = clock.lap();
+  bed_.dimension = bed_dimension(*bed_.packing);
+  bed_.porosity = bed_porosity(*bed_.packing, base.boundary, bed_.boundary, bed_.dimension);
   model_ = make_conduction_model(base.models.conduction);
   // Near neighbours apart carry gas in the models that reach them (never in vacuum).
   std::vector<Contact> near;
   if (model_->info().has_near_pairs && base.fluid.gas != "vacuum") {
     const ConductionModel& model = *model_;
-    near =
-        find_near_pairs(*packing_, *contacts_, [&](double ri, double rj) { return model.near_cutoff_gap_m(ri, rj); });
+    near = find_near_pairs(*bed_.packing, *bed_.contacts,
+                           [&](double ri, double rj) { return model.near_cutoff_gap_m(ri, rj); });
   }
-  near_ = std::make_shared<const std::vector<Contact>>(std::move(near));
-  setup_.near_pairs_s = clock.lap();
+  bed_.near = std::make_shared<const std::vector<Contact>>(std::move(near));
+  bed_.times.near_pairs_s = clock.lap();
 }
 
 std::unique_ptr<SceneRunner> SceneRunner::sibling(const Scene& base) const {
   std::unique_ptr<SceneRunner> s(new SceneRunner());
   s->materials_ = materials_;
-  s->packing_ = packing_;
-  s->solids_ = resolve_solids(*packing_, s->materials_, base);  // into its own library
-  s->contact_file_ = contact_file_;
-  s->dem_ = dem_;
-  s->dump_ = dump_;
-  s->input_index_ = input_index_;
-  s->expected_solves_ = expected_solves_;
-  s->contacts_ = contacts_;
+  s->solids_ = resolve_solids(*bed_.packing, s->materials_, base);  // into its own library
   s->model_ = make_conduction_model(base.models.conduction);
-  s->near_ = near_;
-  s->porosity_ = porosity_;
-  s->dimension_ = dimension_;
-  s->contacts_force_N_ = contacts_force_N_;
-  s->boundary_ = boundary_;
-  s->setup_ = setup_;
-  s->setup_warnings_ = setup_warnings_;
+  s->bed_ = bed_;
+  s->expected_solves_ = expected_solves_;
   s->setup_reported_ = true;  // the set-up's times belong to this runner's results
   return s;
 }
 
 std::shared_ptr<const std::vector<Contact>> SceneRunner::contacts_for(const Scene& scene) {
-  if (scene.packing.contact_force_N == contacts_force_N_) return contacts_;
-  if (!scene.packing.contact_force_N || !contacts_force_N_)
+  if (scene.packing.contact_force_N == bed_.contacts_force_N) return bed_.contacts;
+  if (!scene.packing.contact_force_N || !bed_.contacts_force_N)
     throw Error("sweep", "packing.contact_force_N can only vary when the scene sets it");
-  auto changed = std::make_shared<std::vector<Contact>>(*contacts_);
+  auto changed = std::make_shared<std::vector<Contact>>(*bed_.contacts);
   for (Contact& c : *changed) c.force_N = *scene.packing.contact_force_N;
   return changed;
 }
@@ -382,8 +370,9 @@ NetworkPart SceneRunner::network_part(const Scene& scene) const {
   if (!distribute_network_ || scene.solve.mode != SolveMode::steady || parallel::size() < 2) return {};
   // The rule's choice for the most free nodes the bed can have (pruning only removes some): AMG beyond a
   // size, so no AMG here means none after pruning either.
-  const std::size_t free_at_most = packing_->size() - boundary_.summary.hot_count - boundary_.summary.cold_count;
-  const SolverChoice likely = choose_steady_solver(scene.solve.solver, dimension_, free_at_most, expected_solves_);
+  const std::size_t free_at_most =
+      bed_.packing->size() - bed_.boundary.summary.hot_count - bed_.boundary.summary.cold_count;
+  const SolverChoice likely = choose_steady_solver(scene.solve.solver, bed_.dimension, free_at_most, expected_solves_);
   return likely.solver == "amg" ? NetworkPart{parallel::size(), parallel::rank()} : NetworkPart{};
 }
 
@@ -393,15 +382,14 @@ Network SceneRunner::network_for(const std::shared_ptr<const std::vector<Contact
   // (the points of a sweep, a model's changes), its structure is kept and only the weights are refilled.
   std::vector<unsigned char> conducting(conductances.per_contact.size());
   for (std::size_t k = 0; k < conducting.size(); ++k) conducting[k] = conductances.per_contact[k].total_W_per_K() > 0.0;
-  if (network_ && pairs == network_pairs_ && conducting == network_conducting_ && part.parts == network_part_.parts &&
-      part.part == network_part_.part) {
+  if (network_ && pairs == network_pairs_ && conducting == network_conducting_ && part == network_part_) {
     Network net = *network_;
     for (NetworkEdge& e : net.edges) e.H = conductances.per_contact[static_cast<std::size_t>(e.contact)];
     net.hot_K = scene.boundary.hot_K;
     net.cold_K = scene.boundary.cold_K;
     return net;
   }
-  Network net = build_network(*packing_, solids_, *pairs, conductances, boundary_, scene.boundary.hot_K,
+  Network net = build_network(*bed_.packing, solids_, *pairs, conductances, bed_.boundary, scene.boundary.hot_K,
                               scene.boundary.cold_K, part);
   // The copy kept for the next solve is the size of the network itself (135 MB of a 1e6 bed's 1.05 GB
   // peak): a single run does without it.
@@ -418,45 +406,45 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
                              bool with_fluid) {
   Stopwatch clock;
   RunResult out;
-  out.packing = packing_;
-  out.input_index = input_index_;
-  out.dem = dem_;
-  out.dump = dump_;
-  out.boundary = boundary_.summary;
+  out.packing = bed_.packing;
+  out.input_index = bed_.input_index;
+  out.dem = bed_.dem;
+  out.dump = bed_.dump;
+  out.boundary = bed_.boundary.summary;
   out.contacts = contacts;
   out.conduction_model = model_->info().name;
-  out.warnings = setup_warnings_;
+  out.warnings = bed_.warnings;
   out.interior = scene.models.interior;
-  out.porosity = porosity_;
-  ConductanceOptions options = resolve_fluid(scene, materials_, *packing_, *contacts, out.fluid, out.warnings);
+  out.porosity = bed_.porosity;
+  ConductanceOptions options = resolve_fluid(scene, materials_, *bed_.packing, *contacts, out.fluid, out.warnings);
   if (!with_fluid) {
     options.gas.reset();
     options.liquid.reset();
   }
   options.model = model_.get();
-  options.bed.porosity = porosity_.porosity;
-  options.input_row = input_index_.get();
+  options.bed.porosity = bed_.porosity.porosity;
+  options.input_row = bed_.input_index.get();
   // The pairs: the contacts, then the near pairs when a gas is on.
   std::shared_ptr<const std::vector<Contact>> pairs = contacts;
   out.near_pairs = std::make_shared<const std::vector<Contact>>();
-  if (options.gas && !near_->empty()) {
-    out.near_pairs = near_;
+  if (options.gas && !bed_.near->empty()) {
+    out.near_pairs = bed_.near;
     if (pairs_cache_.first != contacts) {
       auto joined = std::make_shared<std::vector<Contact>>(*contacts);
-      joined->insert(joined->end(), near_->begin(), near_->end());
+      joined->insert(joined->end(), bed_.near->begin(), bed_.near->end());
       pairs_cache_ = {contacts, std::move(joined)};
     }
     pairs = pairs_cache_.second;
   }
   options.touching_pairs = contacts->size();
-  if (options.gas && packing_->material_names.size() == 1) {
+  if (options.gas && bed_.packing->material_names.size() == 1) {
     const std::string note =
         model_->validity_warning(solids_.front()->conductivity_W_per_mK / options.gas->conductivity_W_per_mK);
     if (!note.empty()) out.warnings.push_back(note);
   }
   const bool same_radii = pairs == radii_pairs_ && options.hertz_radius == radii_law_;
   if (same_radii) options.contact_radius_m = &radii_m_;
-  out.conductances = in_scene(scene, [&] { return compute_conductances(*packing_, solids_, *pairs, options); });
+  out.conductances = in_scene(scene, [&] { return compute_conductances(*bed_.packing, solids_, *pairs, options); });
   if (!same_radii && expected_solves_ > 1) {  // kept for the next solve (none in a single run)
     radii_pairs_ = pairs;
     radii_law_ = options.hertz_radius;
@@ -478,13 +466,13 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     IterativeOptions iterative;
     iterative.tolerance = scene.solve.amg_tolerance;
     iterative.max_iterations = scene.solve.amg_max_iterations;
-    iterative.strong_threshold = dimension_ == 2 ? 0.25 : 0.5;
+    iterative.strong_threshold = bed_.dimension == 2 ? 0.25 : 0.5;
     return std::make_unique<SteadyProblem>(out.network, solver, FactorReuse{true, 1e-14, 30}, iterative,
                                            scene.solve.ordering);
   };
   if (!problem_ || !same_topology(out.network, problem_edges_)) {
     choice_ = in_scene(scene, [&] {
-      return choose_steady_solver(scene.solve.solver, dimension_, out.network.free_count(), expected_solves_);
+      return choose_steady_solver(scene.solve.solver, bed_.dimension, out.network.free_count(), expected_solves_);
     });
     if (out.network.is_part() && choice_.solver != "amg")  // pruning took the bed below AMG's size
       out.network = in_scene(scene, [&] { return network_for(pairs, out.conductances, scene, {}); });
@@ -521,7 +509,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   clock.lap();
   if (out.steady.ok()) {
     out.keff = in_scene(scene, [&] {
-      return compute_keff(*packing_, out.network, out.steady.rise_K, scene.boundary, boundary_, dimension_,
+      return compute_keff(*bed_.packing, out.network, out.steady.rise_K, scene.boundary, bed_.boundary, bed_.dimension,
                           [](double* values, int count) { parallel::sum_over_ranks(values, count); });
     });
     if (!(out.keff.energy_balance <= max_energy_balance)) {
@@ -569,14 +557,14 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out, const TimeProgre
   for (int particle : scene.solve.probes) {
     // Probes name input rows; the network numbers particles after renumbering.
     int internal = particle;
-    if (input_index_ && particle >= 0 && particle < static_cast<int>(input_index_->size()))
-      internal =
-          static_cast<int>(std::find(input_index_->begin(), input_index_->end(), particle) - input_index_->begin());
+    if (bed_.input_index && particle >= 0 && particle < static_cast<int>(bed_.input_index->size()))
+      internal = static_cast<int>(std::find(bed_.input_index->begin(), bed_.input_index->end(), particle) -
+                                  bed_.input_index->begin());
     const auto it = std::find(out.network.particle.begin(), out.network.particle.end(), internal);
-    if (particle >= static_cast<int>(packing_->size()))
+    if (particle >= static_cast<int>(bed_.packing->size()))
       throw Error(scene.source + ": [solve] probes", "particle " + std::to_string(particle) +
                                                          " does not exist (the bed has " +
-                                                         std::to_string(packing_->size()) + ")");
+                                                         std::to_string(bed_.packing->size()) + ")");
     if (it == out.network.particle.end())
       throw Error(scene.source + ": [solve] probes",
                   "particle " + std::to_string(particle) +
@@ -592,7 +580,7 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out, const TimeProgre
     o.atol_K = scene.solve.atol_K;
     o.max_steps = scene.solve.max_steps;
     o.linear_solver = scene.solve.linear_solver;
-    o.two_dimensional = dimension_ == 2;
+    o.two_dimensional = bed_.dimension == 2;
     rep.series = in_scene(scene, [&] { return integrate_cvode(out.network, span, o); });
   } else {
     ExplicitOptions o;
@@ -616,8 +604,8 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out, const TimeProgre
     for (std::size_t v = 0; v < rep.series.final_rise_K.size(); ++v)
       rep.steady_deviation =
           std::max(rep.steady_deviation, std::abs(rep.series.final_rise_K[v] - out.steady.rise_K[v]) / dT);
-    const KeffResult final_state =
-        compute_keff(*packing_, out.network, rep.series.final_rise_K, scene.boundary, boundary_, dimension_);
+    const KeffResult final_state = compute_keff(*bed_.packing, out.network, rep.series.final_rise_K, scene.boundary,
+                                                bed_.boundary, bed_.dimension);
     rep.final_hot_W = final_state.heat_flow_W;
     rep.final_cold_W = final_state.heat_flow_cold_W;
     rep.final_state_steady = rep.series.reached_steady || rep.steady_deviation <= scene.solve.steady_tol;
@@ -634,21 +622,21 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
   RunResult out = solve(scene, contacts, true);
   if (out.ok() && scene.solve.mode != SolveMode::steady) integrate(scene, out, progress);
   if (!setup_reported_) {
-    out.times.packing_s = setup_.packing_s;
-    out.times.contacts_s = setup_.contacts_s;
-    out.times.near_pairs_s = setup_.near_pairs_s;
+    out.times.packing_s = bed_.times.packing_s;
+    out.times.contacts_s = bed_.times.contacts_s;
+    out.times.near_pairs_s = bed_.times.near_pairs_s;
     setup_reported_ = true;
   }
 
   CorrelationReport& c = out.correlations;
   if (!out.ok()) return out;
-  if (packing_->material_names.size() != 1) {
+  if (bed_.packing->material_names.size() != 1) {
     c.note = "not reported for beds of several solids";
   } else if (scene.fluid.liquid) {
     c.note = "not reported for beds with liquid bridges (the correlations are for dry beds)";
   } else {
     c.applicable = true;
-    const double e = porosity_.porosity;
+    const double e = bed_.porosity.porosity;
     c.porosity = e;
     c.solid_W_per_mK = solids_.front()->conductivity_W_per_mK;
     c.fluid_W_per_mK = scene.fluid.has_gas() ? out.fluid.gas_conductivity_W_per_mK : 0.0;
@@ -660,7 +648,7 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
     z.solid_W_per_mK = c.solid_W_per_mK;
     z.fluid_W_per_mK = c.fluid_W_per_mK;
     z.porosity = e;
-    z.particle_diameter_m = 2.0 * bed_volumes(*packing_).mean_radius_m;
+    z.particle_diameter_m = 2.0 * bed_volumes(*bed_.packing).mean_radius_m;
     z.shape_factor = scene.correlations.zbs_shape_factor;
     z.flattening = scene.correlations.zbs_flattening;
     if (scene.fluid.has_gas()) {
@@ -680,7 +668,7 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
     }
     // Every isotropic two-phase medium lies within the Hashin-Shtrikman bounds; a network that leaves them
     // is physically impossible there (vargas2002 is expected to at small k_s/k_f: the seed's model).
-    if (out.has_keff() && dimension_ == 3) {
+    if (out.has_keff() && bed_.dimension == 3) {
       const double k = out.keff.k_eff_W_per_mK;
       const double hi = c.hashin_shtrikman_upper_W_per_mK, lo = c.hashin_shtrikman_lower_W_per_mK;
       if (k > hi)

@@ -40,6 +40,7 @@ struct PruneReport {
 struct NetworkPart {
   int parts = 1;
   int part = 0;
+  bool operator==(const NetworkPart&) const = default;
 };
 
 struct Network {

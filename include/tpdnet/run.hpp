@@ -161,24 +161,31 @@ class SceneRunner {
   RunResult solve(const Scene& scene, const std::shared_ptr<const std::vector<Contact>>& contacts, bool with_fluid);
   void integrate(const Scene& scene, RunResult& result, const TimeProgressFn& progress);
 
+  // What the set-up built, fixed afterwards (a sibling runner shares it read-only).
+  struct Bed {
+    std::shared_ptr<const Packing> packing;
+    std::optional<std::vector<ContactForce>> contact_file;  // forces from a file, dump or DEM
+    std::optional<dem::DemSummary> dem;
+    std::optional<DumpRecord> dump;
+    std::shared_ptr<const std::vector<int>> input_index;
+    std::shared_ptr<const std::vector<Contact>> contacts;
+    std::optional<double> contacts_force_N;            // the uniform force *contacts carries
+    std::shared_ptr<const std::vector<Contact>> near;  // near pairs of the model (empty without gas)
+    BedPorosity porosity;
+    int dimension = 3;
+    BoundaryAssignment boundary;
+    StageTimes times;
+    std::vector<std::string> warnings;  // about the bed, repeated in every result
+  };
+
   MaterialLibrary materials_;  // the library with the scene's own materials and overrides
-  std::shared_ptr<const Packing> packing_;
   std::vector<const Solid*> solids_;
-  std::optional<std::vector<ContactForce>> contact_file_;  // forces from a file, dump or DEM
-  std::optional<dem::DemSummary> dem_;
-  std::optional<DumpRecord> dump_;
-  std::shared_ptr<const std::vector<int>> input_index_;
+  std::unique_ptr<const ConductionModel> model_;
+  Bed bed_;
   std::size_t expected_solves_ = 1;
   SolverChoice choice_;
-  std::shared_ptr<const std::vector<Contact>> contacts_;
-  std::unique_ptr<const ConductionModel> model_;
-  std::shared_ptr<const std::vector<Contact>> near_;  // near pairs of the model (empty without gas)
-  BedPorosity porosity_;
-  int dimension_ = 3;
   // contacts followed by near pairs, for the contact list they were made from
   std::pair<std::shared_ptr<const std::vector<Contact>>, std::shared_ptr<const std::vector<Contact>>> pairs_cache_;
-  std::optional<double> contacts_force_N_;  // the uniform force *contacts_ carries
-  BoundaryAssignment boundary_;
   // the last network built, for the pairs it was built from and which of them conduct
   std::optional<Network> network_;
   NetworkPart network_part_;
@@ -193,8 +200,6 @@ class SceneRunner {
   std::vector<std::pair<int, int>> problem_edges_;
   int analyses_ = 0;
   std::optional<std::pair<std::shared_ptr<const std::vector<Contact>>, double>> vacuum_cache_;
-  StageTimes setup_;
-  std::vector<std::string> setup_warnings_;  // about the bed, repeated in every result
   bool setup_reported_ = false;
   bool distribute_network_ = false;
 };

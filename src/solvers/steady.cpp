@@ -23,6 +23,23 @@ double norm2(const std::vector<double>& v) {
   return std::sqrt(s);
 }
 
+// ||b - A x||^2 and ||b||^2 over the rows [first, end).
+struct ResidualSquares {
+  double residual = 0.0;
+  double rhs = 0.0;
+};
+ResidualSquares residual_squares(const SymmetricCsc& a, const std::vector<double>& x, const std::vector<double>& b,
+                                 std::size_t first, std::size_t end) {
+  std::vector<double> Ax;
+  a.multiply(x, Ax);
+  ResidualSquares out;
+  for (std::size_t i = first; i < end; ++i) {
+    out.residual += (b[i] - Ax[i]) * (b[i] - Ax[i]);
+    out.rhs += b[i] * b[i];
+  }
+  return out;
+}
+
 // A network part is one rank's rows of the distributed AMG solve, numbered naturally (its rows are a
 // contiguous block of that numbering).
 FreeOrdering checked_ordering(const Network& network, std::string_view solver_name, FreeOrdering ordering) {
@@ -86,12 +103,8 @@ int SteadyProblem::preconditioned_cg(const std::vector<double>& b, std::vector<d
 }
 
 bool SteadyProblem::last_solution_solves(const std::vector<double>& rhs) const {
-  const std::vector<double>& last = recent_solutions_.back();
-  std::vector<double> Ax;
-  system_->matrix().multiply(last, Ax);
-  double r2 = 0.0;
-  for (std::size_t i = 0; i < Ax.size(); ++i) r2 += (rhs[i] - Ax[i]) * (rhs[i] - Ax[i]);
-  return std::sqrt(r2) <= iterative_tolerance_ * norm2(rhs);
+  const ResidualSquares s = residual_squares(system_->matrix(), recent_solutions_.back(), rhs, 0, rhs.size());
+  return std::sqrt(s.residual) <= iterative_tolerance_ * std::sqrt(s.rhs);
 }
 
 SteadyProblem::~SteadyProblem() = default;
@@ -159,21 +172,16 @@ SteadySolution SteadyProblem::solve(const Network& network) {
         return out;
       }
     }
-    std::vector<double> Ax;
-    matrix_.multiply(theta_free, Ax);
     // A part's rows are complete only for its own nodes: each rank sums those, then the ranks add up.
-    std::size_t first = 0, end = Ax.size();
+    std::size_t first = 0, end = rhs.size();
     if (network.is_part()) {
       const std::vector<int>& nodes = system_->free_nodes();
       first =
           static_cast<std::size_t>(std::lower_bound(nodes.begin(), nodes.end(), network.owned_first) - nodes.begin());
       end = static_cast<std::size_t>(std::lower_bound(nodes.begin(), nodes.end(), network.owned_end) - nodes.begin());
     }
-    double sums[2] = {0.0, 0.0};  // ||b - A x||^2, ||b||^2
-    for (std::size_t i = first; i < end; ++i) {
-      sums[0] += (rhs[i] - Ax[i]) * (rhs[i] - Ax[i]);
-      sums[1] += rhs[i] * rhs[i];
-    }
+    const ResidualSquares squares = residual_squares(matrix_, theta_free, rhs, first, end);
+    double sums[2] = {squares.residual, squares.rhs};
     if (network.is_part()) parallel::sum_over_ranks(sums, 2);
     const double r2 = sums[0], b = std::sqrt(sums[1]);
     out.relative_residual = b > 0.0 ? std::sqrt(r2) / b : std::sqrt(r2);
