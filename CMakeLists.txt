@@ -125,6 +125,10 @@ add_library(tpdnet_lib SHARED
   src/output/sweep_output.cpp
   src/output/transient_output.cpp
   src/output/vtk_output.cpp
+  src/output/resolve_output.cpp
+  src/resolve/discretize.cpp
+  src/resolve/richardson.cpp
+  src/resolve/resolve.cpp
   "${TPDNET_EMBEDDED_CPP}"
   "${TPDNET_MATERIALS_CPP}")
 target_include_directories(tpdnet_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
@@ -143,7 +147,8 @@ target_link_options(tpdnet_lib PRIVATE -Wl,-Bsymbolic-functions)
 
 # The AMG and CHOLMOD back ends (hypre and MPI, about twenty shared libraries; CHOLMOD and OpenBLAS) as
 # modules the library loads on demand from its own folder: runs that never take a path do not load it.
-add_library(tpdnet_amg MODULE src/solvers/amg_module.cpp src/solvers/amg_solver.cpp)
+add_library(tpdnet_amg MODULE src/solvers/amg_module.cpp src/solvers/amg_solver.cpp
+                              src/solvers/struct_grid_solver.cpp)
 target_include_directories(tpdnet_amg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_amg PRIVATE ${TPDNET_WARNINGS})
 target_compile_definitions(tpdnet_amg PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)  # C API of MPI only

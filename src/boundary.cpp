@@ -14,10 +14,13 @@ namespace tpdnet {
 BoundaryKind boundary_kind_from_string(std::string_view name) {
   if (name == "slab") return BoundaryKind::slab;
   if (name == "coaxial") return BoundaryKind::coaxial;
-  throw Error("boundary kind \"" + std::string(name) + "\"", "unknown kind (known: slab, coaxial)");
+  if (name == "periodic") return BoundaryKind::periodic;
+  throw Error("boundary kind \"" + std::string(name) + "\"", "unknown kind (known: slab, coaxial, periodic)");
 }
 
-std::string to_string(BoundaryKind kind) { return kind == BoundaryKind::slab ? "slab" : "coaxial"; }
+std::string to_string(BoundaryKind kind) {
+  return kind == BoundaryKind::slab ? "slab" : kind == BoundaryKind::coaxial ? "coaxial" : "periodic";
+}
 
 int axis_from_string(std::string_view name) {
   if (name == "x") return 0;
@@ -167,6 +170,9 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
     throw Error("boundary", "hot_K (" + detail::format_number(spec.hot_K, "%g") + ") must exceed cold_K (" +
                                 detail::format_number(spec.cold_K, "%g") + ")");
   if (spec.axis < 0 || spec.axis > 2) throw Error("boundary", "axis must be x, y or z");
+  if (spec.kind == BoundaryKind::periodic)
+    throw Error("[boundary] kind",
+                "periodic: the network has no periodic boundary yet; tpdnet resolve solves a periodic lattice's cell");
   const auto& ps = packing.particles;
   BoundaryAssignment out;
   out.role.assign(ps.size(), NodeRole::free);

@@ -28,8 +28,11 @@ std::string to_string(LatticeKind kind) {
   return "?";
 }
 
-Packing make_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m, const std::string& material) {
+Packing make_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m, const std::string& material,
+                     double spacing_m) {
   if (!(std::isfinite(radius_m) && radius_m > 0.0)) throw Error("lattice", "radius_m must be a positive finite number");
+  if (spacing_m != 0.0 && !(std::isfinite(spacing_m) && spacing_m >= 2.0 * radius_m))
+    throw Error("lattice", "spacing_m must be at least 2 radius_m (the spheres would overlap)");
   const int axes = kind == LatticeKind::hex2d ? 2 : 3;
   for (int d = 0; d < axes; ++d)
     if (cells[d] < 1) throw Error("lattice", "cell counts must be at least 1");
@@ -47,8 +50,9 @@ Packing make_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m
   Packing packing;
   packing.material_names.push_back(material);
   packing.particles.reserve(static_cast<std::size_t>(expected));
+  // Every site below is r times a pure number: scaling r scales the lattice (the spheres keep radius_m).
+  const double r = spacing_m > 0.0 ? 0.5 * spacing_m : radius_m;
   auto add = [&](double x, double y, double z) { packing.particles.push_back({{x, y, z}, radius_m, 0}); };
-  const double r = radius_m;
   const int nx = cells[0], ny = cells[1], nz = axes == 3 ? cells[2] : 1;
 
   switch (kind) {

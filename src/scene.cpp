@@ -39,9 +39,11 @@ void check_packing_keys(const TableView& t, const std::filesystem::path& base_di
     required("lattice", "missing required key (sc, bcc, fcc or hex2d)");
     required("cells", "missing required key");
     required("radius_m", "missing required key");
-    if (!p.contact_force_N)
+    const bool apart = p.spacing_m && *p.spacing_m > 2.0 * p.radius_m * (1.0 + p.contact_tolerance);
+    if (!p.contact_force_N && !apart)
       throw Error(t.place("contact_force_N"),
-                  "missing: lattice spheres only touch, so every contact needs a given normal force");
+                  "missing: touching lattice spheres need a given normal force for their contacts (or spacing_m "
+                  "above 2 radius_m: spheres apart)");
   } else if (p.source == PackingSource::file) {
     only_for({"lattice", "cells", "radius_m"}, "only for source = \"lattice\"");
     required("path", "missing required key");
@@ -225,6 +227,18 @@ void validate_scene(const Scene& s) {
   if (!(s.boundary.hot_K > s.boundary.cold_K))
     throw Error("[boundary] hot_K",
                 "hot_K = " + fmt(s.boundary.hot_K) + " must exceed cold_K = " + fmt(s.boundary.cold_K));
+  if (s.packing.spacing_m) {
+    if (s.packing.source != PackingSource::lattice) throw Error("[packing] spacing_m", "only for source = \"lattice\"");
+    if (!(*s.packing.spacing_m >= 2.0 * s.packing.radius_m))
+      throw Error("[packing] spacing_m", "spacing_m = " + fmt(*s.packing.spacing_m) +
+                                             " m must be at least 2 radius_m = " + fmt(2.0 * s.packing.radius_m) +
+                                             " m (the spheres would overlap)");
+  }
+  if (s.boundary.kind == BoundaryKind::periodic &&
+      (s.packing.source != PackingSource::lattice || s.packing.lattice == LatticeKind::hex2d))
+    throw Error("[boundary] kind",
+                "periodic needs a lattice of the cubic family: [packing] source = \"lattice\" with lattice = sc, "
+                "bcc or fcc (a bed that is not a lattice has no periodic cell)");
   if (s.boundary.kind == BoundaryKind::coaxial && !(s.boundary.R2_m > s.boundary.R1_m))
     throw Error("[boundary] R2_m", "R2_m = " + fmt(s.boundary.R2_m) + " must exceed R1_m = " + fmt(s.boundary.R1_m));
   const FluidOptions& f = s.fluid;

@@ -174,6 +174,11 @@ std::vector<SceneKey> make_table() {
                 : is_lattice(s) ? SceneValue(s.packing.radius_m)
                                 : SceneValue();
        }},
+      {{"packing", "spacing_m", K::number, "m", "2 radius_m", ">= 2 radius_m",
+        "lattice: nearest-neighbour centre distance (above 2 radius_m the spheres do not touch)"},
+       [](T t, N k, Scene& s) { s.packing.spacing_m = *t.positive_number(k); },
+       [](const Scene& s) { return optional_number(s.packing.spacing_m); },
+       [](Scene& s) { s.packing.spacing_m.reset(); }},
       {{"packing", "contact_force_N", K::number, "N", "lattice: required; file: from the contacts or overlaps", "> 0",
         "one normal force on every contact", true},
        [](T t, N k, Scene& s) { s.packing.contact_force_N = t.positive_number(k); },
@@ -518,7 +523,8 @@ std::vector<SceneKey> make_table() {
        [](const Scene& s) -> SceneValue { return s.fluid.max_filling_angle_deg; }},
 
       // [boundary]
-      {{"boundary", "kind", K::string, "", "slab", "slab | coaxial", "the hot and cold sets' geometry"},
+      {{"boundary", "kind", K::string, "", "slab", "slab | coaxial | periodic",
+        "the hot and cold sets' geometry (periodic: a lattice's cell, tpdnet resolve only)"},
        [](T t, N k, Scene& s) { s.boundary.kind = enum_key(t, k, boundary_kind_from_string); },
        [](const Scene& s) -> SceneValue { return to_string(s.boundary.kind); }},
       {{"boundary", "axis", K::string, "", "z", "x | y | z", "heat flows along +axis (hot at the low end)"},

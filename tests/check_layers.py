@@ -20,6 +20,7 @@ LAYERS = [
     ("solvers", ["solvers/"]),
     ("the scene", ["scene", "scene_keys", "scene_key_table", "scene_bed"]),
     ("runs", ["run", "sweep"]),
+    ("the resolved solve", ["resolve/"]),
     ("writers", ["output/"]),
     ("applications", ["apps/", "cli/", "python/", "tools/"]),
 ]

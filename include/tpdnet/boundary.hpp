@@ -12,8 +12,9 @@
 namespace tpdnet {
 
 enum class BoundaryKind {
-  slab,     // heat flows along +axis: the lowest layer of centres is hot, the highest cold
-  coaxial,  // hot core r < R1_m about the axis, cold shell r > R2_m
+  slab,      // heat flows along +axis: the lowest layer of centres is hot, the highest cold
+  coaxial,   // hot core r < R1_m about the axis, cold shell r > R2_m
+  periodic,  // a lattice's periodic cell under a mean gradient along +axis (tpdnet resolve only, so far)
 };
 BoundaryKind boundary_kind_from_string(std::string_view name);
 std::string to_string(BoundaryKind kind);

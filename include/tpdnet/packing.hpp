@@ -94,6 +94,9 @@ std::string to_string(LatticeKind kind);
 //  fcc:   cells = cubic unit cells (edge 2 sqrt 2 r), all sites inside [0, n*edge] on each axis;
 //  hex2d: cells = {particles per row along x, rows along y}, one particle deep (z = 0); rows 2r apart
 //         along x, r sqrt 3 apart along y, odd rows shifted by r.
-Packing make_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m, const std::string& material);
+// `spacing_m` (> 0: at least 2 r) replaces 2r as the nearest-neighbour distance and scales every lattice
+// by spacing / 2r; spheres farther apart than 2r do not touch.
+Packing make_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m, const std::string& material,
+                     double spacing_m = 0.0);
 
 }  // namespace tpdnet

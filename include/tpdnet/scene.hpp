@@ -33,6 +33,7 @@ struct PackingOptions {
   LatticeKind lattice = LatticeKind::sc;
   std::array<int, 3> cells{1, 1, 1};  // sc: particles per axis; bcc/fcc: unit cells; hex2d: {per row, rows, 1}
   double radius_m = 0.0;
+  std::optional<double> spacing_m;  // nearest-neighbour centre distance (>= 2 radius_m); default 2 radius_m
   // file (paths resolved against the scene file's folder)
   PackingFormat format = PackingFormat::csv;
   std::filesystem::path path;

@@ -22,11 +22,13 @@
 #include "tpdnet/contacts.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/materials.hpp"
+#include "tpdnet/output/resolve_output.hpp"
 #include "tpdnet/output/results.hpp"
 #include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/output/transient_output.hpp"
 #include "tpdnet/output/vtk_output.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
+#include "tpdnet/resolve/resolve.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
 #include "tpdnet/scene_keys.hpp"
@@ -145,6 +147,50 @@ int run_command(const RunArgs& args) {
   outputs.commit();
   if (json_to_stdout) std::cout << json.dump(2) << "\n" << std::flush;
   if (!args.quiet) human << summary_text(scene, result) << std::flush;
+  return exit_ok;
+}
+
+int resolve_command(const ResolveArgs& args) {
+  const Scene scene = load_scene(args.scene_path);
+  const MaterialLibrary materials = MaterialLibrary::builtin();
+  resolve::ResolveOptions options = args.options;
+  options.keep_field = args.vtk_path.has_value();
+  const bool json_to_stdout = args.json_path && *args.json_path == "-";
+  OutputSet outputs(scene_inputs(scene, args.scene_path));
+  std::optional<std::filesystem::path> json_tmp, temperatures_tmp, vtk_tmp;
+  if (args.json_path && !json_to_stdout) json_tmp = outputs.add(*args.json_path);
+  if (args.temperatures_path) {
+    if (scene.boundary.kind == BoundaryKind::periodic)
+      throw Error("--temperatures", "a periodic cell has no particles of the bed to list (the field is in --vtk)");
+    temperatures_tmp = outputs.add(*args.temperatures_path);
+  }
+  if (args.vtk_path) {
+    // A unit cell's grid is graded (RectilinearGrid, .vtr) unless grading = 1; a bed's is uniform (.vti).
+    const bool graded = scene.boundary.kind == BoundaryKind::periodic && args.options.grading != 1.0;
+    const std::string want = graded ? ".vtr" : ".vti";
+    if (std::filesystem::path(*args.vtk_path).extension() != want)
+      throw Error("--vtk " + *args.vtk_path,
+                  std::string("this grid is written as ") +
+                      (graded ? "a VTK RectilinearGrid: name it *.vtr" : "VTK ImageData: name it *.vti"));
+    vtk_tmp = outputs.add(*args.vtk_path);
+  }
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  auto progress = [&](const std::string& stage, double fraction) {
+    if (!terminal) return;
+    std::fprintf(stderr, "\r\033[Kresolve: %s (%.0f%% of the cells done)", stage.c_str(), 100.0 * fraction);
+    std::fflush(stderr);
+  };
+  const resolve::ResolveResult result = resolve::resolve_scene(scene, materials, options, progress);
+  end_progress_line();
+  const nlohmann::json json = resolve_to_json(scene, result, options);
+  require_finite(json, scene.source);
+  if (temperatures_tmp) write_resolve_temperatures_csv(result, *temperatures_tmp);
+  if (vtk_tmp) write_resolve_vtk(result, *vtk_tmp);
+  if (json_tmp) write_text_atomically(*json_tmp, json.dump(2) + "\n");
+  outputs.commit();
+  std::ostream& human = json_to_stdout ? std::cerr : std::cout;
+  if (json_to_stdout) std::cout << json.dump(2) << "\n" << std::flush;
+  if (!args.quiet) human << resolve_summary_text(scene, result) << std::flush;
   return exit_ok;
 }
 

@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "tpdnet/resolve/resolve.hpp"
+
 namespace tpdnet::cli {
 
 // Exit codes of the tpdnet executable.
@@ -39,6 +41,17 @@ struct SweepArgs {
 };
 
 int sweep_command(const SweepArgs& args);
+
+struct ResolveArgs {
+  std::string scene_path;
+  std::optional<std::string> json_path;          // "-" for stdout
+  std::optional<std::string> temperatures_path;  // per-particle CSV (beds)
+  std::optional<std::string> vtk_path;           // the finest field (.vti, or .vtr on a graded grid)
+  resolve::ResolveOptions options;               // the command line sets its fields (keep_field by --vtk)
+  bool quiet = false;
+};
+
+int resolve_command(const ResolveArgs& args);
 struct PackArgs {
   std::string scene_path;
   std::string out_path;  // PATH.csv; contacts go to PATH.contacts.csv, the settling report to PATH.dem.json

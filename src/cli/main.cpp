@@ -97,6 +97,67 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
 
+  ResolveArgs resolve_args;
+  CLI::App* resolve = app.add_subcommand(
+      "resolve", "Solve the conduction field itself on a grid over the bed (the reference for the network models)");
+  resolve
+      ->add_option("scene", resolve_args.scene_path,
+                   "Scene file (TOML); a lattice with [boundary] kind = \"periodic\" "
+                   "solves its unit cell")
+      ->required();
+  resolve->add_option("--json", resolve_args.json_path, "Write the result as JSON to PATH ('-' for stdout)")
+      ->type_name("PATH");
+  resolve
+      ->add_option("--temperatures", resolve_args.temperatures_path,
+                   "Write the particles' mean resolved temperatures (and the network's) as CSV to PATH")
+      ->type_name("PATH");
+  resolve->add_option("--vtk", resolve_args.vtk_path, "Write the finest level's field as VTK: ImageData (.vti) for a bed, RectilinearGrid (.vtr) for a graded unit cell")
+      ->type_name("PATH");
+  resolve
+      ->add_option("--cells-per-diameter", resolve_args.options.cells_per_diameter,
+                   "Finest level's cells per mean particle diameter (0: 96 for a unit cell, 16 for a bed)")
+      ->check(CLI::Range(0.0, 1e4))
+      ->capture_default_str();
+  resolve->add_option("--levels", resolve_args.options.levels, "Resolutions for the Richardson extrapolation")
+      ->check(CLI::Range(1, 6))
+      ->capture_default_str();
+  resolve->add_option("--refinement", resolve_args.options.refinement, "Ratio of successive levels' cells per diameter")
+      ->check(CLI::Range(1.05, 4.0))
+      ->capture_default_str();
+  resolve
+      ->add_option("--samples", resolve_args.options.samples,
+                   "Segments per axis along which each mixed face's conductivity is integrated: 1 joins the two cell "
+                   "centres (right at any contrast in a fluid), more average the solid fraction (vacuum); 0: 1 in a "
+                   "fluid, 4 in vacuum")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+  resolve
+      ->add_option("--neck-min-cells", resolve_args.options.neck_min_cells,
+                   "Cells across the smallest contact radius at the coarsest level, at least")
+      ->check(CLI::Range(0.25, 100.0))
+      ->capture_default_str();
+  resolve
+      ->add_option(
+          "--grading", resolve_args.options.grading,
+          "Unit cells: coarse over fine spacing about the planes of contacts and gaps (0: automatic, 1: uniform)")
+      ->check(CLI::Range(0.0, 512.0))
+      ->capture_default_str();
+  resolve->add_flag(
+      "--omit-necks", resolve_args.options.omit_necks,
+      "Solve without the contact necks (then the network's solid contacts are not in it; said in the result)");
+  resolve->add_flag(
+      "--overlap-contacts", resolve_args.options.overlap_contacts,
+      "Overlapping spheres of a bed meet over their whole overlap circle (default: over the network's Hertz "
+      "contact radius, the rest of the lens fluid)");
+  resolve->add_flag("--smg", resolve_args.options.smg, "SMG instead of PFMG as CG's preconditioner");
+  resolve->add_option("--tolerance", resolve_args.options.tolerance, "CG's relative residual")
+      ->check(CLI::Range(1e-14, 1e-3))
+      ->capture_default_str();
+  resolve->add_option("--max-memory-GB", resolve_args.options.max_memory_GB, "Refuse a level estimated to need more")
+      ->check(CLI::Range(0.01, 1e4))
+      ->capture_default_str();
+  resolve->add_flag("-q,--quiet", resolve_args.quiet, "No human summary");
+
   PackArgs pack_args;
   CLI::App* pack =
       app.add_subcommand("pack", "Settle a DEM scene (source = \"dem\") and write the packing and its contact forces");
@@ -137,6 +198,7 @@ int main(int argc, char** argv) {
     if (tpdnet::parallel::launched_by_mpi()) tpdnet::parallel::ensure_started();
     if (*run) return run_command(run_args);
     if (*sweep) return sweep_command(sweep_args);
+    if (*resolve) return resolve_command(resolve_args);
     if (*pack) return pack_command(pack_args);
     if (*figures) return figures_command(figures_args);
     if (*materials) return materials_command();

@@ -8,6 +8,7 @@
 #include "solvers/amg_solver.hpp"
 #include "solvers/parallel.hpp"
 #include "solvers/solver_module.hpp"
+#include "solvers/struct_grid_solver.hpp"
 
 namespace tpdnet {
 
@@ -70,7 +71,12 @@ std::unique_ptr<SparseSpdSolver> make_solver(const IterativeOptions& options) {
   return std::make_unique<AmgSolver>(options);
 }
 
-const SolverModule table{solver_module_abi, &make_solver, &start, &rank, &size, &sum_over_ranks};
+StructGridSolution struct_grid(StructGridSystem& system) {
+  start();
+  return solve_struct_grid(system);
+}
+
+const SolverModule table{solver_module_abi, &make_solver, &start, &rank, &size, &sum_over_ranks, &struct_grid};
 
 }  // namespace
 

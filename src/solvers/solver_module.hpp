@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "solvers/struct_grid_system.hpp"
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 
 namespace tpdnet {
@@ -20,8 +21,10 @@ struct SolverModule {
   int (*rank)() = nullptr;                                      // of MPI_COMM_WORLD (0 before start)
   int (*size)() = nullptr;                                      // (1 before start)
   void (*sum_over_ranks)(double* values, int count) = nullptr;  // in place, on every rank
+  // The resolved solve's structured-grid CG (the AMG module only): consumes the system's arrays.
+  StructGridSolution (*solve_struct_grid)(StructGridSystem& system) = nullptr;
 };
-inline constexpr int solver_module_abi = 3;
+inline constexpr int solver_module_abi = 4;
 
 enum class ModuleName { amg = 0, cholmod = 1 };
 

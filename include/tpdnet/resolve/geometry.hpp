@@ -1,0 +1,58 @@
+// The resolved solve's geometry: solid spheres (each its own conductivity), solid necks at contacts, the
+// fluid around them, the domain box and which parts are held at fixed temperatures. A value built from
+// a bed (the network's own packing, contacts and contact radii) or from a periodic lattice's unit cell.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "tpdnet/packing.hpp"
+
+namespace tpdnet::resolve {
+
+struct SolidSphere {
+  Vec3 centre_m{0.0, 0.0, 0.0};
+  double radius_m = 0.0;
+  double conductivity_W_per_mK = 0.0;
+  int particle = -1;  // the bed's particle (internal index), or -1 for an image in a unit cell
+  int fixed = 0;      // +1 held at the hot temperature, -1 at the cold one, 0 free
+};
+
+// A solid cylinder of the contact radius about the centre line of two spheres, between their centres:
+// the part outside both spheres is the contact's neck (each half the material of its own sphere, split
+// at the radical plane).
+struct SolidNeck {
+  int sphere_i = 0;  // indices into Geometry::spheres
+  int sphere_j = 0;
+  double radius_m = 0.0;
+};
+
+// How the domain's faces and the fixed sets are held.
+enum class FixedBy {
+  spheres,  // cells whose centre lies in a fixed sphere hold its temperature; every face insulated
+  planes,   // the domain's low and high faces normal to `axis` are held hot and cold; the others insulated
+            // (the unit cell of a lattice with mirror planes: sc, bcc and fcc along a cube axis)
+};
+
+struct Geometry {
+  std::vector<SolidSphere> spheres;
+  std::vector<SolidNeck> necks;
+  double fluid_conductivity_W_per_mK = 0.0;  // 0: vacuum
+  Box domain;                                // the region the field is solved in
+  // A coaxial bed's cylinder (radius > 0): cells whose centre lies outside it are not part of the bed.
+  double cylinder_radius_m = 0.0;
+  Vec3 cylinder_axis_point_m{0.0, 0.0, 0.0};
+  int axis = 2;
+  FixedBy fixed_by = FixedBy::spheres;
+  double mean_diameter_m = 0.0;    // sets the grid spacing (cells per diameter)
+  double min_neck_radius_m = 0.0;  // the smallest contact radius (0 without necks)
+  // Where two spheres of a neck overlap, the lens of the overlap is solid only within the neck's radius
+  // (fluid beyond): the solid contact is the network's contact radius, not the wider overlap circle.
+  bool cut_overlap_lenses = false;
+  // Points of contact or of narrow gaps (the radical point of spheres closer than 1.25 (r_i + r_j)) in or on
+  // the domain: a unit cell's grid is graded about the planes through them.
+  std::vector<Vec3> gap_points_m;
+};
+
+}  // namespace tpdnet::resolve

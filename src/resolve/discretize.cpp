@@ -1,0 +1,515 @@
+// The resolved solve's grid and face conductances (see discretize.hpp): cells are labelled by the one
+// phase they hold (or as mixed), faces between two cells of one phase take its k directly, and the
+// rest are sampled on lines along the face normal through the phase function of the spheres and necks
+// near the face.
+#include "resolve/discretize.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tpdnet/error.hpp"
+
+namespace tpdnet::resolve {
+
+namespace {
+
+constexpr std::int32_t fluid_label = -1;
+constexpr std::int32_t mixed_label = -2;
+
+double sq(double x) { return x * x; }
+
+// A neck as the phase function tests it.
+struct NeckShape {
+  Vec3 start_m;     // sphere i's centre
+  Vec3 unit;        // towards sphere j's centre
+  double length_m;  // centre distance
+  double radius2;   // contact radius squared
+  double split_m;   // the radical plane's distance from sphere i's centre
+  double k_i, k_j;  // the two halves' conductivities
+  Box box;          // encloses the part outside both spheres
+};
+
+// Spheres (and the necks on them) by bucket, for the objects near a box.
+class Locator {
+ public:
+  Locator(const Geometry& g) : g_(g) {
+    double r_max = 0.0;
+    for (const auto& s : g.spheres) r_max = std::max(r_max, s.radius_m);
+    edge_ = std::max(2.0 * r_max, 1e-300);
+    lo_ = g.domain.lo;
+    for (int d = 0; d < 3; ++d)
+      n_[d] = std::max(1, static_cast<int>(std::ceil((g.domain.hi[d] - g.domain.lo[d]) / edge_)));
+    std::vector<std::vector<std::int32_t>> lists(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
+    for (std::size_t s = 0; s < g.spheres.size(); ++s) {
+      const auto& sp = g.spheres[s];
+      std::array<int, 3> a{}, b{};
+      if (!bucket_range(sub(sp.centre_m, sp.radius_m), add(sp.centre_m, sp.radius_m), a, b)) continue;
+      for (int k = a[2]; k <= b[2]; ++k)
+        for (int j = a[1]; j <= b[1]; ++j)
+          for (int i = a[0]; i <= b[0]; ++i) lists[bucket(i, j, k)].push_back(static_cast<std::int32_t>(s));
+    }
+    start_.assign(lists.size() + 1, 0);
+    for (std::size_t c = 0; c < lists.size(); ++c) start_[c + 1] = start_[c] + lists[c].size();
+    items_.reserve(start_.back());
+    for (const auto& l : lists) items_.insert(items_.end(), l.begin(), l.end());
+
+    necks_.reserve(g.necks.size());
+    std::vector<std::vector<std::int32_t>> by_sphere(g.spheres.size());
+    for (std::size_t n = 0; n < g.necks.size(); ++n) {
+      const SolidNeck& nk = g.necks[n];
+      const SolidSphere& a = g.spheres[static_cast<std::size_t>(nk.sphere_i)];
+      const SolidSphere& b = g.spheres[static_cast<std::size_t>(nk.sphere_j)];
+      NeckShape s;
+      s.start_m = a.centre_m;
+      double d = 0.0;
+      for (int k = 0; k < 3; ++k) d += sq(b.centre_m[k] - a.centre_m[k]);
+      d = std::sqrt(d);
+      s.length_m = d;
+      for (int k = 0; k < 3; ++k) s.unit[k] = (b.centre_m[k] - a.centre_m[k]) / d;
+      s.radius2 = sq(nk.radius_m);
+      s.split_m = (d * d + sq(a.radius_m) - sq(b.radius_m)) / (2.0 * d);
+      s.k_i = a.conductivity_W_per_mK;
+      s.k_j = b.conductivity_W_per_mK;
+      // Outside both spheres the cylinder spans t in [sqrt(r_i^2 - a^2), d - sqrt(r_j^2 - a^2)].
+      const double t0 = std::sqrt(std::max(0.0, sq(a.radius_m) - s.radius2));
+      const double t1 = d - std::sqrt(std::max(0.0, sq(b.radius_m) - s.radius2));
+      // Overlapping spheres: the lens reaches out to the overlap circle (a cut lens is fluid there).
+      const double x = s.split_m;
+      const double lateral = std::max(nk.radius_m, std::sqrt(std::max(0.0, sq(a.radius_m) - x * x)));
+      for (int k = 0; k < 3; ++k) {
+        const double p0 = a.centre_m[k] + s.unit[k] * std::min({t0, t1, d - b.radius_m}),
+                     p1 = a.centre_m[k] + s.unit[k] * std::max({t0, t1, a.radius_m});
+        s.box.lo[k] = std::min(p0, p1) - lateral;
+        s.box.hi[k] = std::max(p0, p1) + lateral;
+      }
+      by_sphere[static_cast<std::size_t>(nk.sphere_i)].push_back(static_cast<std::int32_t>(n));
+      by_sphere[static_cast<std::size_t>(nk.sphere_j)].push_back(static_cast<std::int32_t>(n));
+      necks_.push_back(s);
+    }
+    neck_start_.assign(g.spheres.size() + 1, 0);
+    for (std::size_t s = 0; s < by_sphere.size(); ++s) neck_start_[s + 1] = neck_start_[s] + by_sphere[s].size();
+    for (const auto& l : by_sphere) neck_items_.insert(neck_items_.end(), l.begin(), l.end());
+  }
+
+  // The spheres whose bounding box meets [lo, hi], and the necks on them whose box meets it (sorted, unique).
+  void near(const Vec3& lo, const Vec3& hi, std::vector<std::int32_t>& spheres,
+            std::vector<std::int32_t>& necks) const {
+    spheres.clear();
+    necks.clear();
+    std::array<int, 3> a{}, b{};
+    if (!bucket_range(lo, hi, a, b)) return;
+    for (int k = a[2]; k <= b[2]; ++k)
+      for (int j = a[1]; j <= b[1]; ++j)
+        for (int i = a[0]; i <= b[0]; ++i) {
+          const std::size_t c = bucket(i, j, k);
+          for (std::size_t m = start_[c]; m < start_[c + 1]; ++m) {
+            const auto& s = g_.spheres[static_cast<std::size_t>(items_[m])];
+            bool meets = true;
+            for (int d = 0; d < 3 && meets; ++d)
+              meets = s.centre_m[d] + s.radius_m >= lo[d] && s.centre_m[d] - s.radius_m <= hi[d];
+            if (meets) spheres.push_back(items_[m]);
+          }
+        }
+    std::sort(spheres.begin(), spheres.end());
+    spheres.erase(std::unique(spheres.begin(), spheres.end()), spheres.end());
+    for (const std::int32_t s : spheres)
+      for (std::size_t m = neck_start_[static_cast<std::size_t>(s)]; m < neck_start_[static_cast<std::size_t>(s) + 1];
+           ++m) {
+        const Box& nb = necks_[static_cast<std::size_t>(neck_items_[m])].box;
+        bool meets = true;
+        for (int d = 0; d < 3 && meets; ++d) meets = nb.hi[d] >= lo[d] && nb.lo[d] <= hi[d];
+        if (meets) necks.push_back(neck_items_[m]);
+      }
+    std::sort(necks.begin(), necks.end());
+    necks.erase(std::unique(necks.begin(), necks.end()), necks.end());
+  }
+
+  // The conductivity at p among the listed objects; `sphere` gets the sphere holding p (-1: none).
+  double conductivity_at(const Vec3& p, const std::vector<std::int32_t>& spheres,
+                         const std::vector<std::int32_t>& necks, std::int32_t& sphere) const {
+    sphere = -1;
+    std::int32_t second = -1;
+    double best_power = 0.0, second_power = 0.0;
+    for (const std::int32_t s : spheres) {
+      const auto& sp = g_.spheres[static_cast<std::size_t>(s)];
+      const double power =
+          sq(p[0] - sp.centre_m[0]) + sq(p[1] - sp.centre_m[1]) + sq(p[2] - sp.centre_m[2]) - sq(sp.radius_m);
+      if (power < best_power) {  // inside; of two overlapping spheres, the one whose radical side holds p
+        second_power = best_power, second = sphere;
+        best_power = power;
+        sphere = s;
+      } else if (power < second_power) {
+        second_power = power, second = s;
+      }
+    }
+    if (sphere >= 0 && second >= 0 && g_.cut_overlap_lenses) {
+      // Inside two spheres: in the lens of their overlap, solid only within their contact radius.
+      for (const std::int32_t n : necks) {
+        const SolidNeck& pair = g_.necks[static_cast<std::size_t>(n)];
+        if (!((pair.sphere_i == sphere && pair.sphere_j == second) ||
+              (pair.sphere_i == second && pair.sphere_j == sphere)))
+          continue;
+        const NeckShape& nk = necks_[static_cast<std::size_t>(n)];
+        const Vec3 v{p[0] - nk.start_m[0], p[1] - nk.start_m[1], p[2] - nk.start_m[2]};
+        const double t = v[0] * nk.unit[0] + v[1] * nk.unit[1] + v[2] * nk.unit[2];
+        if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - t * t > nk.radius2) {
+          sphere = -1;
+          return g_.fluid_conductivity_W_per_mK;
+        }
+        break;
+      }
+    }
+    if (sphere >= 0) return g_.spheres[static_cast<std::size_t>(sphere)].conductivity_W_per_mK;
+    for (const std::int32_t n : necks) {
+      const NeckShape& s = necks_[static_cast<std::size_t>(n)];
+      const Vec3 v{p[0] - s.start_m[0], p[1] - s.start_m[1], p[2] - s.start_m[2]};
+      const double t = v[0] * s.unit[0] + v[1] * s.unit[1] + v[2] * s.unit[2];
+      if (t <= 0.0 || t >= s.length_m) continue;
+      const double rho2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - t * t;
+      if (rho2 < s.radius2) return t < s.split_m ? s.k_i : s.k_j;
+    }
+    return g_.fluid_conductivity_W_per_mK;
+  }
+
+  // The resistance times area (m^2 K/W per unit area, i.e. the integral of 1/k) of the segment
+  // p + t e_axis, t in [t0, t1], through the listed objects, exactly: the segment is cut where it enters
+  // or leaves a sphere or a neck and where it crosses a radical plane or a neck's split plane, and each
+  // piece takes the phase at its midpoint. Infinite where a piece is vacuum.
+  double line_resistance(Vec3 p, int axis, double t0, double t1, const std::vector<std::int32_t>& spheres,
+                         const std::vector<std::int32_t>& necks, std::vector<double>& breaks) const {
+    breaks.clear();
+    breaks.push_back(t0);
+    breaks.push_back(t1);
+    auto add = [&](double t) {
+      if (t > t0 && t < t1) breaks.push_back(t);
+    };
+    const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    for (std::size_t m = 0; m < spheres.size(); ++m) {
+      const auto& sp = g_.spheres[static_cast<std::size_t>(spheres[m])];
+      const double rho2 = sq(p[a1] - sp.centre_m[a1]) + sq(p[a2] - sp.centre_m[a2]);
+      const double r2 = sq(sp.radius_m);
+      if (rho2 >= r2) continue;
+      const double half = std::sqrt(r2 - rho2);
+      add(sp.centre_m[axis] - half);
+      add(sp.centre_m[axis] + half);
+      // Radical planes with the other spheres, |x - c_a|^2 - r_a^2 = |x - c_b|^2 - r_b^2, linear in t:
+      // 2 t (c_b - c_a)_axis = r_a^2 - r_b^2 - sum_(d != axis) 2 p_d (c_b - c_a)_d + sum_d (c_b,d^2 - c_a,d^2).
+      for (std::size_t q = m + 1; q < spheres.size(); ++q) {
+        const auto& other = g_.spheres[static_cast<std::size_t>(spheres[q])];
+        const double slope = 2.0 * (other.centre_m[axis] - sp.centre_m[axis]);
+        if (slope == 0.0) continue;
+        double numerator = r2 - sq(other.radius_m);
+        for (int d = 0; d < 3; ++d) {
+          if (d != axis) numerator -= 2.0 * p[d] * (other.centre_m[d] - sp.centre_m[d]);
+          numerator += sq(other.centre_m[d]) - sq(sp.centre_m[d]);
+        }
+        add(numerator / slope);
+      }
+    }
+    for (const std::int32_t n : necks) {
+      const NeckShape& nk = necks_[static_cast<std::size_t>(n)];
+      Vec3 w0{p[0] - nk.start_m[0], p[1] - nk.start_m[1], p[2] - nk.start_m[2]};
+      w0[axis] = t0 - nk.start_m[axis];
+      const double w0u = w0[0] * nk.unit[0] + w0[1] * nk.unit[1] + w0[2] * nk.unit[2];
+      const double eu = nk.unit[axis];
+      Vec3 A{}, B{};
+      for (int d = 0; d < 3; ++d) {
+        A[d] = w0[d] - w0u * nk.unit[d];
+        B[d] = (d == axis ? 1.0 : 0.0) - eu * nk.unit[d];
+      }
+      // |A + s B|^2 = a^2, s = t - t0
+      const double qa = B[0] * B[0] + B[1] * B[1] + B[2] * B[2];
+      const double qb = 2.0 * (A[0] * B[0] + A[1] * B[1] + A[2] * B[2]);
+      const double qc = A[0] * A[0] + A[1] * A[1] + A[2] * A[2] - nk.radius2;
+      if (qa > 0.0) {
+        const double disc = qb * qb - 4.0 * qa * qc;
+        if (disc > 0.0) {
+          const double root = std::sqrt(disc);
+          add(t0 + (-qb - root) / (2.0 * qa));
+          add(t0 + (-qb + root) / (2.0 * qa));
+        }
+      }
+      if (eu != 0.0) {  // the axial ends and the split plane: w0u + s eu = 0, length, split
+        add(t0 - w0u / eu);
+        add(t0 + (nk.length_m - w0u) / eu);
+        add(t0 + (nk.split_m - w0u) / eu);
+      }
+    }
+    std::sort(breaks.begin(), breaks.end());
+    double resistance = 0.0;
+    std::int32_t unused = -1;
+    for (std::size_t m = 0; m + 1 < breaks.size(); ++m) {
+      const double len = breaks[m + 1] - breaks[m];
+      if (!(len > 0.0)) continue;
+      p[axis] = 0.5 * (breaks[m] + breaks[m + 1]);
+      const double k = conductivity_at(p, spheres, necks, unused);
+      if (!(k > 0.0)) return std::numeric_limits<double>::infinity();
+      resistance += len / k;
+    }
+    return resistance;
+  }
+
+ private:
+  static Vec3 sub(const Vec3& c, double r) { return {c[0] - r, c[1] - r, c[2] - r}; }
+  static Vec3 add(const Vec3& c, double r) { return {c[0] + r, c[1] + r, c[2] + r}; }
+  std::size_t bucket(int i, int j, int k) const {
+    return static_cast<std::size_t>(i) + static_cast<std::size_t>(n_[0]) * (j + static_cast<std::size_t>(n_[1]) * k);
+  }
+  bool bucket_range(const Vec3& lo, const Vec3& hi, std::array<int, 3>& a, std::array<int, 3>& b) const {
+    for (int d = 0; d < 3; ++d) {
+      a[d] = std::max(0, static_cast<int>(std::floor((lo[d] - lo_[d]) / edge_)));
+      b[d] = std::min(n_[d] - 1, static_cast<int>(std::floor((hi[d] - lo_[d]) / edge_)));
+      if (a[d] > b[d]) return false;
+    }
+    return true;
+  }
+  const Geometry& g_;
+  double edge_ = 0.0;
+  Vec3 lo_{};
+  std::array<int, 3> n_{1, 1, 1};
+  std::vector<std::size_t> start_;
+  std::vector<std::int32_t> items_;
+  std::vector<NeckShape> necks_;
+  std::vector<std::size_t> neck_start_;
+  std::vector<std::int32_t> neck_items_;
+};
+
+// The label of the cell [lo, hi]: the sphere that holds all of it, fluid when nothing meets it, else mixed.
+std::int32_t cell_label(const Geometry& g, const Vec3& lo, const Vec3& hi, const std::vector<std::int32_t>& spheres,
+                        const std::vector<std::int32_t>& necks) {
+  if (spheres.empty()) return fluid_label;
+  int meeting = 0;
+  std::int32_t holder = fluid_label;
+  for (const std::int32_t s : spheres) {
+    const auto& sp = g.spheres[static_cast<std::size_t>(s)];
+    double near2 = 0.0, far2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double c = sp.centre_m[d];
+      const double dn = c < lo[d] ? lo[d] - c : c > hi[d] ? c - hi[d] : 0.0;
+      const double df = std::max(std::abs(c - lo[d]), std::abs(c - hi[d]));
+      near2 += dn * dn;
+      far2 += df * df;
+    }
+    const double r2 = sq(sp.radius_m);
+    if (near2 >= r2) continue;  // apart
+    ++meeting;
+    if (far2 <= r2) holder = s;  // all inside
+  }
+  if (meeting == 0) return necks.empty() ? fluid_label : mixed_label;
+  if (meeting == 1 && holder >= 0) return holder;
+  return mixed_label;
+}
+
+}  // namespace
+
+double Grid::min_width() const {
+  double w = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < 3; ++d)
+    for (int i = 0; i < cells[d]; ++i) w = std::min(w, width(d, i));
+  return w;
+}
+
+double Grid::max_width() const {
+  double w = 0.0;
+  for (int d = 0; d < 3; ++d)
+    for (int i = 0; i < cells[d]; ++i) w = std::max(w, width(d, i));
+  return w;
+}
+
+Grid make_grid(const Geometry& g, double cells_per_diameter, const Grading& grading, double scale) {
+  if (!(cells_per_diameter > 0.0) || !std::isfinite(cells_per_diameter))
+    throw Error("resolve", "cells_per_diameter must be positive and finite");
+  Grid grid;
+  const double h = g.mean_diameter_m / cells_per_diameter;  // coarse spacing of this level
+  for (int d = 0; d < 3; ++d) {
+    const double lo = g.domain.lo[d], length = g.domain.hi[d] - lo;
+    if (!(length > 0.0)) throw Error("resolve", "the domain has no extent along axis " + std::to_string(d));
+    std::vector<double>& x = grid.nodes_m[d];
+    const auto& foci = grading.foci_m[d];
+    if (grading.grading <= 1.0 || foci.empty()) {
+      const double n = std::max(1.0, std::round(length / h));
+      if (n > 1e5) throw Error("resolve", "more than 1e5 cells along one axis");
+      grid.cells[d] = static_cast<int>(n);
+      x.resize(static_cast<std::size_t>(n) + 1);
+      for (std::size_t i = 0; i < x.size(); ++i) x[i] = lo + length * static_cast<double>(i) / n;
+      continue;
+    }
+    grid.uniform = false;
+    // The spacing function of the finest level scaled by `scale`; its integral of 1/h counts the cells, and
+    // nodes sit where that integral passes whole numbers (after rounding the count), so that every level
+    // maps the same density.
+    const double h_fine = h / grading.grading, growth = grading.growth * scale;
+    auto spacing = [&](double xx) {
+      double dist = std::numeric_limits<double>::infinity();
+      for (const double f : foci) dist = std::min(dist, std::abs(xx - f));
+      return std::min(h, h_fine + growth * dist);
+    };
+    constexpr int samples = 20000;
+    std::vector<double> cumulative(samples + 1, 0.0);
+    for (int s = 0; s < samples; ++s) {
+      const double xa = lo + length * s / samples, xb = lo + length * (s + 1) / samples;
+      cumulative[s + 1] = cumulative[s] + (xb - xa) * 0.5 * (1.0 / spacing(xa) + 1.0 / spacing(xb));
+    }
+    const double n = std::max(1.0, std::round(cumulative.back()));
+    if (n > 1e5) throw Error("resolve", "more than 1e5 cells along one axis");
+    grid.cells[d] = static_cast<int>(n);
+    x.assign(static_cast<std::size_t>(n) + 1, lo);
+    int s = 0;
+    for (int i = 1; i < grid.cells[d]; ++i) {
+      const double target = cumulative.back() * i / n;
+      while (cumulative[s + 1] < target) ++s;
+      const double t = (target - cumulative[s]) / (cumulative[s + 1] - cumulative[s]);
+      x[static_cast<std::size_t>(i)] = lo + length * (s + t) / samples;
+    }
+    x.back() = lo + length;
+  }
+  return grid;
+}
+
+Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
+  if (samples < 1) throw Error("resolve", "samples must be at least 1");
+  const Locator locator(g);
+  const std::size_t n = grid.size();
+  const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
+  Discretization out;
+  std::vector<std::int32_t> label(n, fluid_label);
+  out.sphere_at.assign(n, -1);
+  out.active.assign(n, 1);
+  out.fixed.assign(n, 0);
+
+  // 1. Cell labels, the sphere at each centre, the region.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (int k = 0; k < nz; ++k) {
+    std::vector<std::int32_t> spheres, necks;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t c = grid.index(i, j, k);
+        const Vec3 lo{grid.nodes_m[0][i], grid.nodes_m[1][j], grid.nodes_m[2][k]};
+        const Vec3 hi{grid.nodes_m[0][i + 1], grid.nodes_m[1][j + 1], grid.nodes_m[2][k + 1]};
+        locator.near(lo, hi, spheres, necks);
+        label[c] = cell_label(g, lo, hi, spheres, necks);
+        std::int32_t at = -1;
+        locator.conductivity_at(grid.centre(i, j, k), spheres, {}, at);
+        out.sphere_at[c] = at;
+        if (at >= 0 && g.fixed_by == FixedBy::spheres)
+          out.fixed[c] = static_cast<std::int8_t>(g.spheres[static_cast<std::size_t>(at)].fixed);
+        if (g.cylinder_radius_m > 0.0) {
+          const Vec3 p = grid.centre(i, j, k);
+          double rho2 = 0.0;
+          for (int d = 0; d < 3; ++d)
+            if (d != g.axis) rho2 += sq(p[d] - g.cylinder_axis_point_m[d]);
+          if (rho2 > sq(g.cylinder_radius_m)) out.active[c] = 0;
+        }
+      }
+  }
+
+  auto uniform_k = [&](std::int32_t l) {
+    return l == fluid_label ? g.fluid_conductivity_W_per_mK
+                            : g.spheres[static_cast<std::size_t>(l)].conductivity_W_per_mK;
+  };
+  // The conductivity of a face for flux along `axis` from the box [lo, hi] between two cell centres: the
+  // exact harmonic mean along `samples` x `samples` segments parallel to the axis (one: the segment joining
+  // the two centres), averaged over the segments. One segment is the default: it takes the phases where
+  // the two nodes' temperatures are, as the ghost-fluid treatment of jumps does (Liu, Fedkiw & Kang, J.
+  // Comput. Phys. 160 (2000) 151); segments beside it that run through solid short-circuit a node in the
+  // fluid at large k_s/k_f.
+  auto sampled_k = [&](const Vec3& lo, const Vec3& hi, int axis, std::vector<std::int32_t>& spheres,
+                       std::vector<std::int32_t>& necks, std::vector<double>& breaks) {
+    locator.near(lo, hi, spheres, necks);
+    const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    const double length = hi[axis] - lo[axis];
+    double sum = 0.0;
+    Vec3 p{};
+    for (int u = 0; u < samples; ++u)
+      for (int v = 0; v < samples; ++v) {
+        p[a1] = lo[a1] + (u + 0.5) / samples * (hi[a1] - lo[a1]);
+        p[a2] = lo[a2] + (v + 0.5) / samples * (hi[a2] - lo[a2]);
+        const double resistance = locator.line_resistance(p, axis, lo[axis], hi[axis], spheres, necks, breaks);
+        if (std::isfinite(resistance)) sum += length / resistance;
+      }
+    return sum / (samples * samples);
+  };
+
+  // 2. Faces between cells.
+  out.west.assign(n, 0.0);
+  out.south.assign(n, 0.0);
+  out.down.assign(n, 0.0);
+  std::vector<double>* faces[3] = {&out.west, &out.south, &out.down};
+  long long sampled = 0;
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : sampled)
+  for (int k = 0; k < nz; ++k) {
+    std::vector<std::int32_t> spheres, necks;
+    std::vector<double> cuts;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::size_t c = grid.index(i, j, k);
+        const std::array<int, 3> ijk{i, j, k};
+        for (int axis = 0; axis < 3; ++axis) {
+          if (ijk[axis] == 0) continue;
+          std::array<int, 3> m = ijk;
+          --m[axis];
+          const std::size_t b = grid.index(m[0], m[1], m[2]);
+          if (!out.active[c] || !out.active[b]) continue;
+          const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+          const double area_over_length = grid.width(a1, ijk[a1]) * grid.width(a2, ijk[a2]) /
+                                          (grid.mid(axis, ijk[axis]) - grid.mid(axis, ijk[axis] - 1));
+          double k_face = 0.0;
+          if (label[c] == label[b] && label[c] != mixed_label) {
+            k_face = uniform_k(label[c]);
+          } else {
+            Vec3 lo{grid.nodes_m[0][i], grid.nodes_m[1][j], grid.nodes_m[2][k]};
+            Vec3 hi{grid.nodes_m[0][i + 1], grid.nodes_m[1][j + 1], grid.nodes_m[2][k + 1]};
+            lo[axis] = grid.mid(axis, ijk[axis] - 1);
+            hi[axis] = grid.mid(axis, ijk[axis]);
+            k_face = sampled_k(lo, hi, axis, spheres, necks, cuts);
+            ++sampled;
+          }
+          (*faces[axis])[c] = k_face * area_over_length;
+        }
+      }
+  }
+  out.sampled_faces = sampled;
+
+  // 3. The fixed planes of a unit cell: half a cell between each centre and the face.
+  if (g.fixed_by == FixedBy::planes) {
+    const int axis = g.axis, a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+    const std::size_t layer = layer_size(grid, axis);
+    out.low_plane.assign(layer, 0.0);
+    out.high_plane.assign(layer, 0.0);
+    std::vector<std::int32_t> spheres, necks;
+    std::vector<double> cuts;
+    for (int side = 0; side < 2; ++side)
+      for (int v = 0; v < grid.cells[a2]; ++v)
+        for (int u = 0; u < grid.cells[a1]; ++u) {
+          std::array<int, 3> ijk{};
+          ijk[a1] = u;
+          ijk[a2] = v;
+          ijk[axis] = side == 0 ? 0 : grid.cells[axis] - 1;
+          const std::size_t c = grid.index(ijk[0], ijk[1], ijk[2]);
+          if (!out.active[c]) continue;
+          const double area_over_length = grid.width(a1, u) * grid.width(a2, v) / (0.5 * grid.width(axis, ijk[axis]));
+          double k_face = 0.0;
+          if (label[c] != mixed_label) {
+            k_face = uniform_k(label[c]);
+          } else {
+            Vec3 lo{}, hi{};
+            for (int d = 0; d < 3; ++d) {
+              lo[d] = grid.nodes_m[d][ijk[d]];
+              hi[d] = grid.nodes_m[d][ijk[d] + 1];
+            }
+            if (side == 0)
+              hi[axis] = grid.mid(axis, ijk[axis]);
+            else
+              lo[axis] = grid.mid(axis, ijk[axis]);
+            k_face = sampled_k(lo, hi, axis, spheres, necks, cuts);
+            ++out.sampled_faces;
+          }
+          const std::size_t slot = static_cast<std::size_t>(u) + static_cast<std::size_t>(grid.cells[a1]) * v;
+          (side == 0 ? out.low_plane : out.high_plane)[slot] = k_face * area_over_length;
+        }
+  }
+  return out;
+}
+
+}  // namespace tpdnet::resolve

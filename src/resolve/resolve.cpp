@@ -1,0 +1,613 @@
+// The resolved solve (see resolve.hpp): per level, the grid's face conductances (discretize.cpp), the
+// system on the cells a conducting path joins to a fixed set, CG with structured multigrid (the hypre
+// module), the heat through the fixed sets; then Richardson over the levels.
+#include "tpdnet/resolve/resolve.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <numbers>
+
+#include "format.hpp"
+#include "resolve/discretize.hpp"
+#include "solvers/solver_module.hpp"
+#include "tpdnet/error.hpp"
+#include "tpdnet/physics/hertz.hpp"
+#include "tpdnet/run.hpp"
+
+namespace tpdnet::resolve {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Bytes per cell, all arrays and hypre's PFMG-CG together: peak RSS over cells was 222 B on the shipped
+// DEM bed at 6.0e6 cells (/usr/bin/time -v); rounded up for SMG and smaller grids' fixed costs.
+constexpr double bytes_per_cell = 300.0;
+
+// A face between a fixed cell and another cell, kept for the heat flows once the couplings to fixed
+// cells are gone from the system.
+struct FixedFace {
+  std::size_t fixed_cell;
+  std::size_t other_cell;
+  double conductance_W_per_K;
+};
+
+struct LevelField {
+  std::vector<double> rise_K;  // T - T_cold per cell; NaN where not solved
+  std::vector<std::int32_t> sphere_at;
+};
+
+LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, double k_per_heat_flow,
+                        const ResolveOptions& options, LevelField* field) {
+  LevelResult level;
+  level.cells = grid.cells;
+  level.cell_count = static_cast<long long>(grid.size());
+  const auto t0 = Clock::now();
+  const int samples = options.samples > 0 ? options.samples : g.fluid_conductivity_W_per_mK > 0.0 ? 1 : 4;
+  Discretization disc = discretize(g, grid, samples);
+  level.sampled_faces = disc.sampled_faces;
+  const std::size_t n = grid.size();
+  const std::array<std::size_t, 3> stride{1, static_cast<std::size_t>(grid.cells[0]),
+                                          static_cast<std::size_t>(grid.cells[0]) * grid.cells[1]};
+  std::vector<double>* faces[3] = {&disc.west, &disc.south, &disc.down};
+  const int axis = g.axis, a1 = (axis + 1) % 3;
+  auto coords = [&](std::size_t c) {
+    return std::array<int, 3>{static_cast<int>(c % stride[1]), static_cast<int>((c / stride[1]) % grid.cells[1]),
+                              static_cast<int>(c / stride[2])};
+  };
+  auto layer_slot = [&](const std::array<int, 3>& ijk) {
+    return static_cast<std::size_t>(ijk[a1]) + static_cast<std::size_t>(grid.cells[a1]) * ijk[(axis + 2) % 3];
+  };
+  const bool planes = g.fixed_by == FixedBy::planes;
+  auto plane_conductance = [&](std::size_t c, const std::array<int, 3>& ijk, double& low, double& high) {
+    low = high = 0.0;
+    if (!planes) return;
+    if (ijk[axis] == 0) low = disc.low_plane[layer_slot(ijk)];
+    if (ijk[axis] == grid.cells[axis] - 1) high = disc.high_plane[layer_slot(ijk)];
+    (void)c;
+  };
+  // Calls f(neighbour, conductance) for each of c's six faces that conducts.
+  auto for_faces = [&](std::size_t c, const std::array<int, 3>& ijk, auto&& f) {
+    for (int d = 0; d < 3; ++d) {
+      if (ijk[d] > 0 && (*faces[d])[c] > 0.0) f(c - stride[d], (*faces[d])[c]);
+      if (ijk[d] < grid.cells[d] - 1) {
+        const std::size_t up = c + stride[d];
+        if ((*faces[d])[up] > 0.0) f(up, (*faces[d])[up]);
+      }
+    }
+  };
+
+  // 1. The cells a conducting path joins to a fixed set: the unknowns. The rest are left out.
+  std::vector<std::uint8_t> unknown(n, 0);
+  {
+    std::vector<std::uint8_t> seen(n, 0);
+    std::deque<std::size_t> queue;
+    for (std::size_t c = 0; c < n; ++c) {
+      if (!disc.active[c]) continue;
+      const auto ijk = coords(c);
+      double low = 0.0, high = 0.0;
+      plane_conductance(c, ijk, low, high);
+      if (disc.fixed[c] != 0 || low > 0.0 || high > 0.0) {
+        seen[c] = 1;
+        queue.push_back(c);
+      }
+    }
+    while (!queue.empty()) {
+      const std::size_t c = queue.front();
+      queue.pop_front();
+      if (disc.fixed[c] == 0) unknown[c] = 1;
+      for_faces(c, coords(c), [&](std::size_t b, double) {
+        if (!seen[b]) {
+          seen[b] = 1;
+          queue.push_back(b);
+        }
+      });
+    }
+    for (std::size_t c = 0; c < n; ++c)
+      if (disc.active[c] && !seen[c]) ++level.unconnected_cells;
+  }
+
+  // 2. The system for u = T - T_cold on the unknowns; fixed and left-out cells are identity rows.
+  StructGridSystem sys;
+  sys.cells = grid.cells;
+  sys.diagonal.assign(n, 1.0);
+  sys.rhs.assign(n, 0.0);
+  sys.guess.assign(n, 0.0);
+  sys.relative_tolerance = options.tolerance;
+  sys.max_iterations = options.max_iterations;
+  sys.smg = options.smg;
+  auto fixed_rise = [&](std::size_t c) { return disc.fixed[c] > 0 ? delta_T : 0.0; };
+  std::vector<FixedFace> fixed_faces;
+  const double extent = g.domain.hi[axis] - g.domain.lo[axis];
+  for (std::size_t c = 0; c < n; ++c) {
+    const auto ijk = coords(c);
+    if (disc.fixed[c] != 0) {
+      for_faces(c, ijk, [&](std::size_t b, double G) {
+        if (disc.fixed[b] != disc.fixed[c]) fixed_faces.push_back({c, b, G});
+      });
+      continue;
+    }
+    if (!unknown[c]) continue;
+    double diag = 0.0, rhs = 0.0;
+    for_faces(c, ijk, [&](std::size_t b, double G) {
+      diag += G;
+      if (disc.fixed[b] != 0) rhs += G * fixed_rise(b);
+    });
+    double low = 0.0, high = 0.0;
+    plane_conductance(c, ijk, low, high);
+    diag += low + high;
+    rhs += low * delta_T;
+    sys.diagonal[c] = diag;
+    sys.rhs[c] = rhs;
+    const double s = (grid.mid(axis, ijk[axis]) - g.domain.lo[axis]) / extent;
+    sys.guess[c] = delta_T * (1.0 - s);
+  }
+  // Couplings between two unknowns only (the rest moved to the right-hand side above).
+  for (int d = 0; d < 3; ++d) {
+    std::vector<double>& f = *faces[d];
+    for (std::size_t c = 0; c < n; ++c)
+      if (f[c] > 0.0 && !(unknown[c] && unknown[c - stride[d]])) f[c] = 0.0;
+  }
+  // The plane conductances of the unknowns, for the heat flows.
+  std::vector<std::pair<std::size_t, double>> low_faces, high_faces;
+  if (planes)
+    for (std::size_t c = 0; c < n; ++c) {
+      if (!unknown[c]) continue;
+      const auto ijk = coords(c);
+      double low = 0.0, high = 0.0;
+      plane_conductance(c, ijk, low, high);
+      if (low > 0.0) low_faces.emplace_back(c, low);
+      if (high > 0.0) high_faces.emplace_back(c, high);
+    }
+  disc.low_plane = {};
+  disc.high_plane = {};
+  sys.west = std::move(disc.west);
+  sys.south = std::move(disc.south);
+  sys.down = std::move(disc.down);
+  level.discretize_s = seconds_since(t0);
+
+  // 3. CG with structured multigrid, on until the heat flows balance (the rows of a good conductor dominate
+  //    ||b||: at k_s/k_f = 1e8 a relative residual of 1e-10 leaves the heat leaving the hot set 3% off).
+  auto flows = [&](const std::vector<double>& x, double& hot, double& cold) {
+    hot = cold = 0.0;
+    auto rise = [&](std::size_t c) { return disc.fixed[c] != 0 ? fixed_rise(c) : x[c]; };
+    for (const FixedFace& f : fixed_faces)
+      (disc.fixed[f.fixed_cell] > 0 ? hot : cold) += f.conductance_W_per_K * (rise(f.fixed_cell) - rise(f.other_cell));
+    for (const auto& [c, G] : low_faces) hot += G * (delta_T - x[c]);
+    for (const auto& [c, G] : high_faces) cold += G * (0.0 - x[c]);
+  };
+  sys.accept = [&](const std::vector<double>& x) {
+    double hot = 0.0, cold = 0.0;
+    flows(x, hot, cold);
+    return hot == 0.0 || std::abs(hot + cold) <= options.balance_tolerance * std::abs(hot);
+  };
+  const SolverModule& module = solver_module(ModuleName::amg);
+  if (!module.solve_struct_grid) throw InternalError("resolve", "the hypre module has no structured-grid solve");
+  StructGridSolution sol = module.solve_struct_grid(sys);
+  level.iterations = sol.iterations;
+  level.relative_residual = sol.relative_residual;
+  level.setup_s = sol.setup_s;
+  level.solve_s = sol.solve_s;
+  if (!sol.converged) throw Error("resolve", sol.message);
+  std::vector<double>& u = sol.x;
+  for (std::size_t c = 0; c < n; ++c)
+    if (disc.fixed[c] != 0) u[c] = fixed_rise(c);
+
+  // 4. The heat leaving the hot and the cold set; k_eff from their mean.
+  double q_hot = 0.0, q_cold = 0.0;
+  flows(u, q_hot, q_cold);
+  level.heat_flow_W = q_hot;
+  level.heat_flow_cold_W = q_cold;
+  level.energy_balance = q_hot != 0.0 ? std::abs(q_hot + q_cold) / std::abs(q_hot) : 0.0;
+  level.k_eff_W_per_mK = 0.5 * (q_hot - q_cold) * k_per_heat_flow;
+  level.final_tolerance = sol.final_tolerance;
+  if (field) {
+    for (std::size_t c = 0; c < n; ++c)
+      if (!unknown[c] && disc.fixed[c] == 0) u[c] = std::numeric_limits<double>::quiet_NaN();
+    field->rise_K = std::move(u);
+    field->sphere_at = std::move(disc.sphere_at);
+  }
+  return level;
+}
+
+// The widest side of the cell holding p; 0 outside the grid.
+double local_width(const Grid& grid, const Vec3& p) {
+  double w = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const auto& x = grid.nodes_m[d];
+    if (p[d] < x.front() - 1e-12 * (x.back() - x.front()) || p[d] > x.back() + 1e-12 * (x.back() - x.front()))
+      return 0.0;
+    const auto it = std::upper_bound(x.begin(), x.end(), p[d]);
+    const int i = std::clamp(static_cast<int>(it - x.begin()) - 1, 0, grid.cells[d] - 1);
+    w = std::max(w, grid.width(d, i));
+  }
+  return w;
+}
+
+// Unit cells are graded about the planes of their contacts and narrow gaps: the pairs closer than
+// 1.25 (r_i + r_j) whose radical point lies in the domain. Beds stay uniform (their gaps are everywhere).
+Grading grading_for(const Geometry& g, const ResolveOptions& o, double finest_cpd) {
+  Grading out;
+  if (g.fixed_by != FixedBy::planes || o.grading == 1.0) return out;
+  const double tol = 1e-9 * g.mean_diameter_m;
+  for (const Vec3& m : g.gap_points_m)
+    for (int k = 0; k < 3; ++k) {
+      auto& foci = out.foci_m[k];
+      if (std::none_of(foci.begin(), foci.end(), [&](double x) { return std::abs(x - m[k]) <= tol; }))
+        foci.push_back(m[k]);
+    }
+  if (o.grading > 1.0) {
+    out.grading = o.grading;
+  } else {
+    // Automatic: 8, or finer where a neck needs it (neck_min_cells across its radius at the coarsest level).
+    out.grading = 8.0;
+    if (g.min_neck_radius_m > 0.0) {
+      const double h_coarsest = g.mean_diameter_m / finest_cpd * std::pow(o.refinement, o.levels - 1);
+      out.grading = std::max(out.grading, 1.25 * h_coarsest * o.neck_min_cells / g.min_neck_radius_m);
+    }
+    out.grading = std::min(out.grading, 512.0);
+  }
+  return out;
+}
+
+// The default finest resolution.
+double finest_cells_per_diameter(const Geometry& g, const ResolveOptions& o) {
+  if (o.cells_per_diameter > 0.0) return o.cells_per_diameter;
+  return g.fixed_by == FixedBy::planes ? 96.0 : 16.0;
+}
+
+}  // namespace
+
+ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_K, double k_per_heat_flow,
+                               const ResolveOptions& options, const ResolveProgressFn& progress) {
+  const auto t0 = Clock::now();
+  if (options.levels < 1 || options.levels > 6) throw Error("resolve: levels", "must lie in [1, 6]");
+  if (!(options.refinement > 1.0 && options.refinement <= 4.0))
+    throw Error("resolve: refinement", "must lie in (1, 4]");
+  if (options.samples < 0 || options.samples > 16) throw Error("resolve: samples", "must lie in [0, 16]");
+  if (g.spheres.empty()) throw Error("resolve", "the bed has no particles");
+  ResolveResult out;
+  out.fluid_W_per_mK = g.fluid_conductivity_W_per_mK;
+  out.solid_W_per_mK = g.spheres.front().conductivity_W_per_mK;
+  out.spheres = g.spheres.size();
+  out.necks = static_cast<std::size_t>(
+      std::count_if(g.necks.begin(), g.necks.end(), [](const SolidNeck& n) { return n.radius_m > 0.0; }));
+  out.min_neck_radius_m = g.min_neck_radius_m;
+
+  const double finest = finest_cells_per_diameter(g, options);
+  const Grading grading = grading_for(g, options, finest);
+  out.grading = grading.grading;
+  std::vector<Grid> grids;
+  std::vector<double> cpd;
+  for (int l = 0; l < options.levels; ++l) {
+    const double scale = std::pow(options.refinement, options.levels - 1 - l);
+    cpd.push_back(finest / scale);
+    grids.push_back(make_grid(g, cpd.back(), grading, scale));
+  }
+  // Refuse before any work: a particle or neck the coarsest grid cannot see, a level too big.
+  const Grid& coarse = grids.front();
+  const double h_max = coarse.max_width();
+  double r_min = std::numeric_limits<double>::infinity();
+  for (const auto& s : g.spheres) r_min = std::min(r_min, s.radius_m);
+  constexpr double min_cells_across_particle = 4.0;
+  if (2.0 * r_min < min_cells_across_particle * h_max)
+    throw Error(
+        "resolve: cells_per_diameter",
+        "the coarsest level (" + detail::format_number(cpd.front(), "%.3g") +
+            " cells per mean diameter) puts fewer than 4 cells across the smallest particle (radius " +
+            detail::format_number(r_min, "%.4g") + " m): raise cells_per_diameter to at least " +
+            detail::format_number(std::ceil(finest * min_cells_across_particle * h_max / (2.0 * r_min)), "%.0f"));
+  // Each neck against the cells at its contact point.
+  double worst = std::numeric_limits<double>::infinity(), worst_h = 0.0, worst_a = 0.0;
+  for (const SolidNeck& nk : g.necks) {
+    if (nk.radius_m <= 0.0) continue;  // a lens cut only
+    const SolidSphere& a = g.spheres[static_cast<std::size_t>(nk.sphere_i)];
+    const SolidSphere& b = g.spheres[static_cast<std::size_t>(nk.sphere_j)];
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k) d += (b.centre_m[k] - a.centre_m[k]) * (b.centre_m[k] - a.centre_m[k]);
+    d = std::sqrt(d);
+    const double t = (d * d + a.radius_m * a.radius_m - b.radius_m * b.radius_m) / (2.0 * d) / d;
+    Vec3 p{};
+    for (int k = 0; k < 3; ++k) p[k] = a.centre_m[k] + t * (b.centre_m[k] - a.centre_m[k]);
+    const double h = local_width(coarse, p);
+    if (h <= 0.0) continue;  // outside the domain
+    if (nk.radius_m / h < worst) worst = nk.radius_m / h, worst_h = h, worst_a = nk.radius_m;
+  }
+  if (worst < options.neck_min_cells) {
+    const double needed = finest * options.neck_min_cells / worst;
+    throw Error("resolve: cells_per_diameter",
+                "the coarsest level's cells at a contact (" + detail::format_number(worst_h, "%.3g") +
+                    " m) do not resolve its neck (radius " + detail::format_number(worst_a, "%.3g") + " m) with " +
+                    detail::format_number(options.neck_min_cells, "%g") +
+                    " cell(s) across the radius: it needs cells_per_diameter >= " +
+                    detail::format_number(std::ceil(needed), "%.0f") +
+                    " at the finest level (or a finer grading), or --omit-necks to solve without the contacts");
+  }
+  for (std::size_t l = 0; l < grids.size(); ++l) {
+    const double gb = static_cast<double>(grids[l].size()) * bytes_per_cell / 1e9;
+    if (gb > options.max_memory_GB)
+      throw Error("resolve: max_memory_GB",
+                  "level " + std::to_string(l + 1) + " (" + std::to_string(grids[l].cells[0]) + " x " +
+                      std::to_string(grids[l].cells[1]) + " x " + std::to_string(grids[l].cells[2]) +
+                      " cells) would need about " + detail::format_number(gb, "%.3g") + " GB, over the limit of " +
+                      detail::format_number(options.max_memory_GB, "%g") +
+                      " GB; lower cells_per_diameter or raise the limit");
+  }
+
+  double work_total = 0.0, work_done = 0.0;
+  for (const Grid& gr : grids) work_total += static_cast<double>(gr.size());
+  std::vector<double> k_levels;
+  for (std::size_t l = 0; l < grids.size(); ++l) {
+    if (progress)
+      progress("level " + std::to_string(l + 1) + " of " + std::to_string(grids.size()) + ": " +
+                   std::to_string(grids[l].size()) + " cells",
+               work_done / work_total);
+    const bool last = l + 1 == grids.size();
+    LevelField field;
+    LevelResult level = solve_level(g, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr);
+    level.cells_per_diameter = cpd[l];
+    level.estimated_memory_GB = static_cast<double>(grids[l].size()) * bytes_per_cell / 1e9;
+    k_levels.push_back(level.k_eff_W_per_mK);
+    out.levels.push_back(level);
+    work_done += static_cast<double>(grids[l].size());
+    if (last) {
+      // Per-particle means and, on request, the field.
+      int particles = 0;
+      for (const auto& s : g.spheres) particles = std::max(particles, s.particle + 1);
+      if (particles > 0) {
+        std::vector<double> sum(static_cast<std::size_t>(particles), 0.0);
+        std::vector<long long> count(static_cast<std::size_t>(particles), 0);
+        for (std::size_t c = 0; c < field.rise_K.size(); ++c) {
+          const std::int32_t s = field.sphere_at[c];
+          if (s < 0 || !std::isfinite(field.rise_K[c])) continue;
+          const int p = g.spheres[static_cast<std::size_t>(s)].particle;
+          if (p < 0) continue;
+          sum[static_cast<std::size_t>(p)] += field.rise_K[c];
+          ++count[static_cast<std::size_t>(p)];
+        }
+        out.particle_T_K.resize(sum.size());
+        for (std::size_t p = 0; p < sum.size(); ++p)
+          out.particle_T_K[p] =
+              count[p] > 0 ? cold_K + sum[p] / static_cast<double>(count[p]) : std::numeric_limits<double>::quiet_NaN();
+      }
+      if (options.keep_field) {
+        out.field_cells = grids[l].cells;
+        out.field_nodes_m = grids[l].nodes_m;
+        out.field_uniform = grids[l].uniform;
+        out.field_T_K = std::move(field.rise_K);
+        for (double& t : out.field_T_K) t += cold_K;
+      }
+    }
+  }
+  if (progress) progress("done", 1.0);
+  out.k_eff = richardson(k_levels, options.refinement, 1.0);
+  for (const LevelResult& l : out.levels)
+    if (l.energy_balance > 1e-6)
+      out.warnings.push_back("level of " + detail::format_number(l.cells_per_diameter, "%.3g") +
+                             " cells per diameter: the heat flows balance to " +
+                             detail::format_number(l.energy_balance, "%.2g") + " only");
+  out.total_s = seconds_since(t0);
+  return out;
+}
+
+Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) {
+  const PackingOptions& p = scene.packing;
+  if (p.source != PackingSource::lattice || p.lattice == LatticeKind::hex2d)
+    throw Error("[boundary] kind", "periodic needs [packing] source = \"lattice\" with lattice = sc, bcc or fcc");
+  const MaterialLibrary materials = with_scene_materials(library, scene);
+  const Solid& solid = materials.solid(scene.material);
+  const double r = p.radius_m;
+  const double nn = p.spacing_m.value_or(2.0 * r);  // nearest-neighbour distance
+  double a = 0.0;                                   // cubic cell edge
+  std::vector<Vec3> basis;
+  switch (p.lattice) {
+    case LatticeKind::sc:
+      a = nn;
+      basis = {{0, 0, 0}};
+      break;
+    case LatticeKind::bcc:
+      a = 2.0 * nn / std::sqrt(3.0);
+      basis = {{0, 0, 0}, {0.5, 0.5, 0.5}};
+      break;
+    case LatticeKind::fcc:
+      a = std::sqrt(2.0) * nn;
+      basis = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+      break;
+    case LatticeKind::hex2d:
+      break;
+  }
+  Geometry g;
+  g.axis = scene.boundary.axis;
+  g.fixed_by = FixedBy::planes;
+  g.mean_diameter_m = 2.0 * r;
+  const double half = 0.5 * a;
+  g.domain.lo = {0.0, 0.0, 0.0};
+  g.domain.hi = {half, half, half};
+  // Every site whose sphere reaches into the eighth cell [0, a/2]^3 (its corners are sites), and the
+  // contact or gap points of all near pairs of sites about it, which the grid is graded about.
+  std::vector<Vec3> sites;
+  const double tol = 1e-9 * a;
+  for (int k = -1; k <= 1; ++k)
+    for (int j = -1; j <= 1; ++j)
+      for (int i = -1; i <= 1; ++i)
+        for (const Vec3& b : basis) {
+          const Vec3 c{a * (i + b[0]), a * (j + b[1]), a * (k + b[2])};
+          sites.push_back(c);
+          bool reaches = true;
+          // (closed: a touching neighbour outside keeps its neck into the cell)
+          for (int d = 0; d < 3 && reaches; ++d) reaches = c[d] + r >= -tol && c[d] - r <= half + tol;
+          if (reaches) g.spheres.push_back({c, r, solid.conductivity_W_per_mK, -1, 0});
+        }
+  for (std::size_t s = 0; s < sites.size(); ++s)
+    for (std::size_t t = s + 1; t < sites.size(); ++t) {
+      double d2 = 0.0;
+      Vec3 m{};
+      bool inside = true;
+      for (int d = 0; d < 3; ++d) {
+        d2 += std::pow(sites[t][d] - sites[s][d], 2);
+        m[d] = 0.5 * (sites[s][d] + sites[t][d]);
+        inside = inside && m[d] >= -tol && m[d] <= half + tol;
+      }
+      if (inside && std::sqrt(d2) <= 1.25 * 2.0 * r) g.gap_points_m.push_back(m);
+    }
+  // Touching neighbours get the Hertz neck of the scene's contact force.
+  if (nn <= 2.0 * r * (1.0 + p.contact_tolerance)) {
+    if (!p.contact_force_N)
+      throw Error("[packing] contact_force_N",
+                  "touching lattice spheres need a contact force for their contact necks (or spacing_m > 2 radius_m)");
+    const double E = hertz::effective_modulus_Pa(solid.youngs_modulus_Pa, solid.poisson_ratio, solid.youngs_modulus_Pa,
+                                                 solid.poisson_ratio);
+    const double a_c =
+        hertz::contact_radius_m(*p.contact_force_N, hertz::contact_law_radius_m(scene.models.hertz_radius, r, r), E);
+    g.min_neck_radius_m = a_c;
+    for (std::size_t s = 0; s < g.spheres.size(); ++s)
+      for (std::size_t t = s + 1; t < g.spheres.size(); ++t) {
+        double d2 = 0.0;
+        for (int d = 0; d < 3; ++d) d2 += std::pow(g.spheres[s].centre_m[d] - g.spheres[t].centre_m[d], 2);
+        if (std::sqrt(d2) <= nn * (1.0 + 1e-9)) g.necks.push_back({static_cast<int>(s), static_cast<int>(t), a_c});
+      }
+  }
+  return g;
+}
+
+namespace {
+
+Geometry bed_geometry(const Scene& scene, const MaterialLibrary& library, const RunResult& net,
+                      const ResolveOptions& options, std::vector<std::string>& warnings) {
+  const Packing& packing = *net.packing;
+  const MaterialLibrary materials = with_scene_materials(library, scene);
+  const BoundaryAssignment boundary = assign_boundary(packing, scene.boundary);
+  Geometry g;
+  g.axis = scene.boundary.axis;
+  g.fixed_by = FixedBy::spheres;
+  g.fluid_conductivity_W_per_mK = net.fluid.gas_conductivity_W_per_mK;
+  double diameter_sum = 0.0;
+  for (std::size_t i = 0; i < packing.size(); ++i) {
+    const Particle& p = packing.particles[i];
+    const int fixed = boundary.role[i] == NodeRole::hot ? 1 : boundary.role[i] == NodeRole::cold ? -1 : 0;
+    g.spheres.push_back({p.position_m, p.radius_m, materials.solid(packing.material_of(i)).conductivity_W_per_mK,
+                         static_cast<int>(i), fixed});
+    diameter_sum += 2.0 * p.radius_m;
+  }
+  g.mean_diameter_m = diameter_sum / static_cast<double>(packing.size());
+  g.domain = sphere_bounding_box(packing);
+  if (scene.boundary.kind == BoundaryKind::coaxial) {
+    g.cylinder_axis_point_m = boundary.axis_point_m;
+    for (const Particle& p : packing.particles)
+      g.cylinder_radius_m =
+          std::max(g.cylinder_radius_m, radial_distance_m(p.position_m, boundary.axis_point_m, g.axis) + p.radius_m);
+  }
+  // Every contact gets a neck of the network's Hertz radius; overlapping spheres' lenses are cut to it (or
+  // kept whole with overlap_contacts). Without necks, a lens is cut whole: no solid meets another.
+  const auto& contacts = *net.contacts;
+  const auto& radii = net.conductances.contact_radius_m;
+  g.min_neck_radius_m = std::numeric_limits<double>::infinity();
+  g.cut_overlap_lenses = !options.overlap_contacts;
+  int wider = 0;
+  for (std::size_t c = 0; c < contacts.size() && c < radii.size(); ++c) {
+    const Contact& ct = contacts[c];
+    const double a = options.omit_necks ? 0.0 : radii[c];
+    const double ri = packing.particles[static_cast<std::size_t>(ct.i)].radius_m;
+    const double rj = packing.particles[static_cast<std::size_t>(ct.j)].radius_m;
+    const double d = ct.distance_m;
+    const double x = (d * d + ri * ri - rj * rj) / (2.0 * d);
+    const double overlap_circle = ct.overlap_m > 0.0 ? std::sqrt(std::max(0.0, ri * ri - x * x)) : 0.0;
+    if (overlap_circle > a) {
+      ++wider;
+      if (options.overlap_contacts) continue;  // the overlap circle is the contact
+    }
+    if (a <= 0.0 && overlap_circle <= 0.0) continue;  // nothing to add or cut
+    g.necks.push_back({ct.i, ct.j, a});
+    if (a > 0.0) g.min_neck_radius_m = std::min(g.min_neck_radius_m, a);
+  }
+  if (!std::isfinite(g.min_neck_radius_m)) g.min_neck_radius_m = 0.0;
+  if (options.omit_necks)
+    warnings.push_back(
+        "contact necks omitted (--omit-necks): no solid meets another (overlap lenses are fluid), so "
+        "the network's solid contacts are not in this solve");
+  if (wider > 0 && !options.omit_necks)
+    warnings.push_back(
+        std::to_string(wider) +
+        " contacts overlap over a circle wider than their Hertz contact radius (a bed "
+        "settled with a softened modulus): " +
+        (options.overlap_contacts
+             ? std::string("the resolved solid contact there is the overlap circle, wider than the network's")
+             : std::string("their lenses are solid only within the Hertz radius, fluid beyond (the "
+                           "network's contact; the fluid film left between the truncated "
+                           "lenses is as thin as the overlap)")));
+  return g;
+}
+
+}  // namespace
+
+ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials, const ResolveOptions& options,
+                            const ResolveProgressFn& progress) {
+  if (scene.fluid.liquid) throw Error("[fluid] liquid", "the resolved solve has no liquid bridges: solve the dry bed");
+  const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
+  if (scene.boundary.kind == BoundaryKind::periodic) {
+    Geometry g = unit_cell_geometry(scene, materials);
+    g.fluid_conductivity_W_per_mK = 0.0;
+    if (scene.fluid.has_gas()) {
+      const MaterialLibrary m = with_scene_materials(materials, scene);
+      g.fluid_conductivity_W_per_mK =
+          m.gas(scene.fluid.gas).conductivity_W_per_mK.at(scene.fluid_temperature_K(), "[fluid] gas");
+    }
+    if (options.omit_necks) g.necks.clear();
+    const double L = g.domain.hi[g.axis] - g.domain.lo[g.axis];
+    double A = 1.0;
+    for (int d = 0; d < 3; ++d)
+      if (d != g.axis) A *= g.domain.hi[d] - g.domain.lo[d];
+    ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, L / (A * dT), options, progress);
+    out.scene = scene.name;
+    out.domain = "the eighth of the " + to_string(scene.packing.lattice) +
+                 " lattice's cubic cell between mirror planes (equivalent to the periodic cell under a mean "
+                 "gradient along the axis)";
+    return out;
+  }
+  if (scene.solve.mode != SolveMode::steady)
+    throw Error("[solve] mode", "the resolved solve is steady: set mode = \"steady\" (or leave it out)");
+  SceneRunner runner(scene, materials);
+  const RunResult net = runner.run(scene);
+  if (!net.ok()) throw Error("resolve", "the network solve of the same scene failed: " + net.failure());
+  if (net.keff.dimension == 2)
+    throw Error("resolve", "a bed one particle deep (2-D) has no resolved counterpart here: resolve a 3-D bed");
+  std::vector<std::string> warnings;
+  const Geometry g = bed_geometry(scene, materials, net, options, warnings);
+  const KeffResult& k = net.keff;
+  const double k_per_heat_flow =
+      scene.boundary.kind == BoundaryKind::slab
+          ? k.length_m / (k.cross_section_m2 * dT)
+          : std::log(k.outer_radius_m / k.inner_radius_m) / (2.0 * std::numbers::pi * k.height_m * dT);
+  ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, k_per_heat_flow, options, progress);
+  out.scene = scene.name;
+  out.domain = scene.boundary.kind == BoundaryKind::slab ? "the box of the sphere surfaces"
+                                                         : "the cylinder of the outermost sphere surfaces";
+  out.network_k_eff_W_per_mK = k.k_eff_W_per_mK;
+  out.network_model = net.conduction_model;
+  out.warnings.insert(out.warnings.begin(), warnings.begin(), warnings.end());
+  // The rows of `tpdnet run --temperatures`, with the network's temperature beside the resolved one.
+  const Packing& packing = *net.packing;
+  std::vector<double> network_K(packing.size(), std::numeric_limits<double>::quiet_NaN());
+  const std::vector<double>& rise = net.final_rise_K();
+  for (std::size_t v = 0; v < net.network.node_count() && v < rise.size(); ++v)
+    network_K[static_cast<std::size_t>(net.network.particle[v])] = scene.boundary.cold_K + rise[v];
+  const BoundaryAssignment roles = assign_boundary(packing, scene.boundary);
+  out.particles.resize(packing.size());
+  for (std::size_t p = 0; p < packing.size(); ++p) {
+    const int row = net.input_row(static_cast<int>(p));
+    ResolveResult::ParticleRow& r = out.particles[static_cast<std::size_t>(row)];
+    r.particle = row;
+    r.position_m = packing.particles[p].position_m;
+    r.radius_m = packing.particles[p].radius_m;
+    r.role = roles.role[p] == NodeRole::hot ? "hot" : roles.role[p] == NodeRole::cold ? "cold" : "free";
+    r.resolved_K = p < out.particle_T_K.size() ? out.particle_T_K[p] : std::numeric_limits<double>::quiet_NaN();
+    r.network_K = network_K[p];
+  }
+  return out;
+}
+
+}  // namespace tpdnet::resolve

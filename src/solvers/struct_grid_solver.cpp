@@ -1,0 +1,159 @@
+// CG preconditioned by hypre's structured multigrid (PFMG, or SMG on request) through the Struct
+// interface, for the resolved solve's 7-point stencil. Compiled into the hypre module (libtpdnet_amg.so)
+// beside BoomerAMG; the library reaches it through the module's table (solve_struct_grid).
+#include "solvers/struct_grid_solver.hpp"
+
+#include <HYPRE_struct_ls.h>
+#include <HYPRE_struct_mv.h>
+#include <mpi.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "solvers/parallel.hpp"
+
+namespace tpdnet {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Every hypre object of one solve, destroyed in reverse order whatever happens.
+struct StructObjects {
+  HYPRE_StructGrid grid = nullptr;
+  HYPRE_StructStencil stencil = nullptr;
+  HYPRE_StructMatrix A = nullptr;
+  HYPRE_StructVector b = nullptr, x = nullptr;
+  HYPRE_StructSolver pcg = nullptr, precond = nullptr;
+  bool smg = false;
+  ~StructObjects() {
+    if (precond) smg ? HYPRE_StructSMGDestroy(precond) : HYPRE_StructPFMGDestroy(precond);
+    if (pcg) HYPRE_StructPCGDestroy(pcg);
+    if (x) HYPRE_StructVectorDestroy(x);
+    if (b) HYPRE_StructVectorDestroy(b);
+    if (A) HYPRE_StructMatrixDestroy(A);
+    if (stencil) HYPRE_StructStencilDestroy(stencil);
+    if (grid) HYPRE_StructGridDestroy(grid);
+  }
+};
+
+}  // namespace
+
+StructGridSolution solve_struct_grid(StructGridSystem& s) {
+  const auto t0 = Clock::now();
+  StructGridSolution out;
+  const int nx = s.cells[0], ny = s.cells[1], nz = s.cells[2];
+  const std::size_t plane = static_cast<std::size_t>(nx) * ny;
+  const std::size_t n = plane * static_cast<std::size_t>(nz);
+  if (n == 0 || s.diagonal.size() != n || s.west.size() != n || s.south.size() != n || s.down.size() != n ||
+      s.rhs.size() != n || (!s.guess.empty() && s.guess.size() != n)) {
+    out.message = "struct grid system: array sizes do not match the grid";
+    return out;
+  }
+  // The resolved solve is one process's: every rank of an MPI run would solve its own copy.
+  const MPI_Comm comm = MPI_COMM_SELF;
+  StructObjects h;
+  h.smg = s.smg;
+  HYPRE_Int lo[3] = {0, 0, 0}, hi[3] = {nx - 1, ny - 1, nz - 1};
+  HYPRE_StructGridCreate(comm, 3, &h.grid);
+  HYPRE_StructGridSetExtents(h.grid, lo, hi);
+  HYPRE_StructGridAssemble(h.grid);
+
+  // Symmetric storage: the centre and the three lower neighbours.
+  HYPRE_StructStencilCreate(3, 4, &h.stencil);
+  HYPRE_Int offsets[4][3] = {{0, 0, 0}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+  for (HYPRE_Int e = 0; e < 4; ++e) HYPRE_StructStencilSetElement(h.stencil, e, offsets[e]);
+
+  HYPRE_StructMatrixCreate(comm, h.grid, h.stencil, &h.A);
+  HYPRE_StructMatrixSetSymmetric(h.A, 1);
+  HYPRE_StructMatrixInitialize(h.A);
+  {
+    // One z plane at a time: a full 4-entry copy would double the matrix's memory.
+    std::vector<double> values(4 * plane);
+    HYPRE_Int entries[4] = {0, 1, 2, 3};
+    for (int k = 0; k < nz; ++k) {
+      const std::size_t base = plane * static_cast<std::size_t>(k);
+      for (std::size_t c = 0; c < plane; ++c) {
+        values[4 * c + 0] = s.diagonal[base + c];
+        values[4 * c + 1] = -s.west[base + c];
+        values[4 * c + 2] = -s.south[base + c];
+        values[4 * c + 3] = -s.down[base + c];
+      }
+      HYPRE_Int plo[3] = {0, 0, k}, phi[3] = {nx - 1, ny - 1, k};
+      HYPRE_StructMatrixSetBoxValues(h.A, plo, phi, 4, entries, values.data());
+    }
+  }
+  HYPRE_StructMatrixAssemble(h.A);
+  // hypre holds its own copy now.
+  s.west = {};
+  s.south = {};
+  s.down = {};
+  s.diagonal = {};
+
+  HYPRE_StructVectorCreate(comm, h.grid, &h.b);
+  HYPRE_StructVectorCreate(comm, h.grid, &h.x);
+  HYPRE_StructVectorInitialize(h.b);
+  HYPRE_StructVectorInitialize(h.x);
+  HYPRE_StructVectorSetBoxValues(h.b, lo, hi, s.rhs.data());
+  if (s.guess.empty()) s.guess.assign(n, 0.0);
+  HYPRE_StructVectorSetBoxValues(h.x, lo, hi, s.guess.data());
+  HYPRE_StructVectorAssemble(h.b);
+  HYPRE_StructVectorAssemble(h.x);
+  s.rhs = {};
+  s.guess = {};
+
+  HYPRE_StructPCGCreate(comm, &h.pcg);
+  HYPRE_StructPCGSetTol(h.pcg, s.relative_tolerance);
+  HYPRE_StructPCGSetTwoNorm(h.pcg, 1);
+  HYPRE_StructPCGSetRelChange(h.pcg, 0);
+  HYPRE_StructPCGSetMaxIter(h.pcg, s.max_iterations);
+  HYPRE_StructPCGSetPrintLevel(h.pcg, 0);
+  if (s.smg) {
+    HYPRE_StructSMGCreate(comm, &h.precond);
+    HYPRE_StructSMGSetMemoryUse(h.precond, 0);
+    HYPRE_StructSMGSetMaxIter(h.precond, 1);
+    HYPRE_StructSMGSetTol(h.precond, 0.0);
+    HYPRE_StructSMGSetZeroGuess(h.precond);
+    HYPRE_StructSMGSetNumPreRelax(h.precond, 1);
+    HYPRE_StructSMGSetNumPostRelax(h.precond, 1);
+    HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructSMGSolve, HYPRE_StructSMGSetup, h.precond);
+  } else {
+    HYPRE_StructPFMGCreate(comm, &h.precond);
+    HYPRE_StructPFMGSetMaxIter(h.precond, 1);
+    HYPRE_StructPFMGSetTol(h.precond, 0.0);
+    HYPRE_StructPFMGSetZeroGuess(h.precond);
+    HYPRE_StructPFMGSetRAPType(h.precond, 0);    // Galerkin coarse operators: robust to the jumps
+    HYPRE_StructPFMGSetRelaxType(h.precond, 2);  // symmetric red-black Gauss-Seidel: keeps CG's operator SPD
+    HYPRE_StructPFMGSetNumPreRelax(h.precond, 1);
+    HYPRE_StructPFMGSetNumPostRelax(h.precond, 1);
+    HYPRE_StructPFMGSetSkipRelax(h.precond, 0);
+    HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, h.precond);
+  }
+  HYPRE_StructPCGSetup(h.pcg, h.A, h.b, h.x);
+  out.setup_s = seconds_since(t0);
+  const auto t1 = Clock::now();
+  double tolerance = s.relative_tolerance;
+  out.x.assign(n, 0.0);
+  for (;;) {
+    HYPRE_StructPCGSolve(h.pcg, h.A, h.b, h.x);
+    HYPRE_Int iterations = 0;
+    HYPRE_StructPCGGetNumIterations(h.pcg, &iterations);
+    HYPRE_StructPCGGetFinalRelativeResidualNorm(h.pcg, &out.relative_residual);
+    out.iterations += static_cast<int>(iterations);
+    HYPRE_StructVectorGetBoxValues(h.x, lo, hi, out.x.data());
+    out.converged = std::isfinite(out.relative_residual) && out.relative_residual <= tolerance;
+    if (!out.converged || !s.accept || s.accept(out.x) || tolerance <= s.min_tolerance) break;
+    tolerance = std::max(s.min_tolerance, 1e-2 * tolerance);
+    HYPRE_StructPCGSetTol(h.pcg, tolerance);
+  }
+  out.final_tolerance = tolerance;
+  out.solve_s = seconds_since(t1);
+  if (!out.converged)
+    out.message = std::string(s.smg ? "SMG" : "PFMG") + "-CG did not reach the relative residual " +
+                  std::to_string(tolerance) + " in " + std::to_string(out.iterations) + " iterations (reached " +
+                  std::to_string(out.relative_residual) + ")";
+  return out;
+}
+
+}  // namespace tpdnet

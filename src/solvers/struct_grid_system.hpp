@@ -1,0 +1,42 @@
+// Private: the resolved solve's linear system on a structured grid (a symmetric 7-point stencil) and what
+// its solve returns, as handed to hypre's Struct interface in the hypre module (libtpdnet_amg.so).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tpdnet {
+
+// Cells are numbered x fastest, then y, then z. Row c reads
+//   diagonal[c] x_c - west[c] x_{c-x} - south[c] x_{c-y} - down[c] x_{c-z} - (the same of the +x, +y, +z
+//   neighbours, whose own west/south/down entries hold them) = rhs[c],
+// so the matrix is symmetric by construction. An entry that would reach outside the grid must be 0.
+struct StructGridSystem {
+  std::array<int, 3> cells{0, 0, 0};
+  std::vector<double> west, south, down;  // couplings to the -x, -y, -z neighbour (>= 0)
+  std::vector<double> diagonal;           // > 0 on every row
+  std::vector<double> rhs;
+  std::vector<double> guess;          // initial iterate (empty: zero)
+  double relative_tolerance = 1e-10;  // of ||b - A x||_2 / ||b||_2
+  int max_iterations = 2000;
+  bool smg = false;  // SMG instead of PFMG as CG's preconditioner (more robust, several times slower)
+  // Called with each converged iterate: false asks for more, and CG goes on from it with a tolerance 100
+  // times smaller, down to min_tolerance (the caller's physical check, e.g. that the heat flows balance).
+  std::function<bool(const std::vector<double>& x)> accept;
+  double min_tolerance = 1e-15;
+};
+
+struct StructGridSolution {
+  std::vector<double> x;
+  int iterations = 0;
+  double relative_residual = 0.0;
+  bool converged = false;
+  double final_tolerance = 0.0;  // the tolerance the last CG run met (smaller than asked when accept wanted more)
+  std::string message;           // why not, when not
+  double setup_s = 0.0, solve_s = 0.0;
+};
+
+}  // namespace tpdnet

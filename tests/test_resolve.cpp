@@ -1,0 +1,161 @@
+// The resolved solve against exact answers: a uniform medium (k_s = k_f) gives k_f to round-off on every
+// lattice; unit cells of sc, bcc and fcc lattices match Kushch's multipole values (Micromechanics of
+// Composites, Elsevier 2013, Tables 3.1-3.3, Appendix A.2) within 1% with an error estimate that covers
+// the error; Maxwell's dilute limit; Richardson extrapolation on exact power laws; and the refusals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "resolve/discretize.hpp"
+#include "test_support.hpp"
+#include "tpdnet/resolve/resolve.hpp"
+#include "tpdnet/resolve/richardson.hpp"
+
+namespace {
+
+using namespace tpdnet;
+using namespace tpdnet::test;
+
+constexpr double air_k_300K = 0.0262;  // data/fluids.toml at 300 K
+
+// A periodic unit cell of `kind` at solid fraction c (or the spacing given), spheres of k = alpha k_air, in
+// air at 10 MPa (continuum) and 300 K.
+std::string cell_scene(const std::string& kind, double c, double alpha, double spacing_m = 0.0) {
+  const double r = 0.5e-3;
+  const double n = kind == "sc" ? 1.0 : kind == "bcc" ? 2.0 : 4.0;
+  const double a = r * std::cbrt(n * 4.0 * std::numbers::pi / (3.0 * c));
+  const double nn = kind == "sc" ? a : kind == "bcc" ? std::sqrt(3.0) * a / 2.0 : a / std::sqrt(2.0);
+  return "[packing]\nsource = \"lattice\"\nlattice = \"" + kind + "\"\ncells = [3, 3, 3]\nradius_m = " + num(r) +
+         "\nspacing_m = " + num(spacing_m > 0.0 ? spacing_m : nn) +
+         "\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = " + num(alpha * air_k_300K) +
+         "\n[fluid]\ngas = \"air\"\npressure_Pa = 1e7\ntemperature_K = 300\n[boundary]\nkind = \"periodic\"\n";
+}
+
+resolve::ResolveResult resolve_text(const std::string& toml, resolve::ResolveOptions options = {}) {
+  const Scene scene = parse_scene(toml, "test.toml", ".");
+  return resolve::resolve_scene(scene, MaterialLibrary::builtin(), options);
+}
+
+TEST(Richardson, RecoversTheLimitAndOrderOfAPowerLaw) {
+  const double ratio = 1.5, p = 1.7, limit = 5.0;
+  std::vector<double> v;
+  for (int l = 0; l < 3; ++l) v.push_back(limit + 0.3 * std::pow(1.0 / std::pow(ratio, l), p));
+  const auto e = resolve::richardson(v, ratio);
+  EXPECT_NEAR(e.observed_order, p, 1e-9);
+  EXPECT_NEAR(e.value, limit, 1e-9);
+  EXPECT_TRUE(e.monotone);
+  EXPECT_GE(e.error_estimate, std::abs(v.back() - limit) * 0.99);
+}
+
+TEST(Richardson, NoExtrapolationWhenTheLevelsDoNotConverge) {
+  const auto e = resolve::richardson({1.0, 1.2, 1.1}, 1.5);
+  EXPECT_FALSE(e.monotone);
+  EXPECT_DOUBLE_EQ(e.value, 1.1);
+  EXPECT_DOUBLE_EQ(e.error_estimate, 0.2);
+  EXPECT_TRUE(std::isinf(resolve::richardson({1.0}, 1.5).error_estimate));
+}
+
+TEST(ResolveGrid, GradedNodesSpanTheDomainAndRefineAtTheFoci) {
+  resolve::Geometry g;
+  g.domain.lo = {0.0, 0.0, 0.0};
+  g.domain.hi = {1.0, 2.0, 1.0};
+  g.mean_diameter_m = 1.0;
+  resolve::Grading grading;
+  grading.grading = 8.0;
+  grading.foci_m[0] = {0.0, 1.0};
+  const resolve::Grid grid = resolve::make_grid(g, 16.0, grading);
+  EXPECT_FALSE(grid.uniform);
+  EXPECT_DOUBLE_EQ(grid.nodes_m[0].front(), 0.0);
+  EXPECT_DOUBLE_EQ(grid.nodes_m[0].back(), 1.0);
+  for (int i = 0; i < grid.cells[0]; ++i) EXPECT_GT(grid.width(0, i), 0.0);
+  EXPECT_LT(grid.width(0, 0), 1.5 / 16.0 / 8.0);                   // fine at a focus
+  EXPECT_LT(grid.width(0, grid.cells[0] / 2), 1.0 / 16.0 * 1.05);  // coarse between
+  EXPECT_GT(grid.width(0, grid.cells[0] / 2), 0.5 / 16.0);
+  EXPECT_EQ(grid.cells[1], 32);  // uniform axes: whole cells of 1/16
+}
+
+TEST(Resolve, UniformMediumGivesTheFluidConductivityOnEveryLattice) {
+  // k_s = k_f: every face takes k_f, whatever the phases, so the field is linear and k_eff = k_f.
+  for (const std::string kind : {"sc", "bcc", "fcc"})
+    for (const double c : {0.3, 0.5}) {
+      resolve::ResolveOptions o;
+      o.cells_per_diameter = 24.0;
+      o.levels = 2;
+      const auto r = resolve_text(cell_scene(kind, c, 1.0), o);
+      for (const auto& level : r.levels)
+        EXPECT_NEAR(level.k_eff_W_per_mK / air_k_300K, 1.0, 1e-8) << kind << " c " << c;
+    }
+}
+
+struct KushchCase {
+  std::string kind;
+  double c, alpha, exact;  // k_e / k_m
+};
+
+TEST(Resolve, UnitCellsMatchKushchMultipoleValuesWithinOnePercent) {
+  const std::vector<KushchCase> cases{{"sc", 0.5, 10.0, 3.145},  {"sc", 0.5, 1000.0, 5.831}, {"sc", 0.4, 10.0, 2.364},
+                                      {"sc", 0.5, 1e8, 5.89112}, {"fcc", 0.6, 100.0, 5.577}, {"bcc", 0.6, 10.0, 3.62}};
+  for (const auto& k : cases) {
+    resolve::ResolveOptions o;
+    o.cells_per_diameter = 64.0;
+    const auto r = resolve_text(cell_scene(k.kind, k.c, k.alpha), o);
+    const double value = r.k_eff.value / air_k_300K, estimate = r.k_eff.error_estimate / air_k_300K;
+    const std::string what = k.kind + " c " + num(k.c) + " alpha " + num(k.alpha);
+    EXPECT_NEAR(value / k.exact, 1.0, 0.01) << what;
+    EXPECT_GE(estimate, std::abs(value - k.exact)) << what << ": the error estimate does not cover the error";
+    for (const auto& level : r.levels) EXPECT_LT(level.energy_balance, 1e-6) << what;
+  }
+}
+
+TEST(Resolve, DiluteCellFollowsMaxwell) {
+  // sc, c = 0.1, alpha -> infinity: Maxwell 1 + 3c/(1 - c) = 1.3333 (Kushch's table: 1.334).
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = 32.0;
+  const auto r = resolve_text(cell_scene("sc", 0.1, 1e8), o);
+  EXPECT_NEAR(r.k_eff.value / air_k_300K, 1.0 + 3.0 * 0.1 / 0.9, 0.005);
+}
+
+TEST(Resolve, RefusesWhatItCannotResolve) {
+  resolve::ResolveOptions coarse;
+  coarse.cells_per_diameter = 1.5;
+  EXPECT_THROW(resolve_text(cell_scene("sc", 0.5, 10.0), coarse), Error);
+  resolve::ResolveOptions small_memory;
+  small_memory.max_memory_GB = 1e-4;
+  try {
+    resolve_text(cell_scene("sc", 0.5, 10.0), small_memory);
+    FAIL() << "no memory refusal";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("GB"), std::string::npos) << e.what();
+  }
+  // A touching lattice's Hertz necks against a uniform grid that cannot see them.
+  const std::string touching =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 0.3\n"
+      "[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"periodic\"\n";
+  resolve::ResolveOptions uniform;
+  uniform.grading = 1.0;
+  uniform.cells_per_diameter = 16.0;
+  try {
+    resolve_text(touching, uniform);
+    FAIL() << "no neck refusal";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("neck"), std::string::npos) << e.what();
+  }
+  // A periodic boundary on a bed that is not a lattice.
+  EXPECT_THROW(parse_scene("[packing]\nsource = \"dem\"\n[boundary]\nkind = \"periodic\"\n", "t.toml", "."), Error);
+}
+
+TEST(Resolve, VacuumNeckApproachesTheNetworkContactConductance) {
+  // Touching sc lattice in vacuum: the network's k_eff is 2 k_s a / (2 r)... per cell, k_s a / r. The
+  // resolved cell adds the spheres' own resistance, so its value lies below and nears it as a/R falls.
+  const std::string scene =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 35.1\n"
+      "[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"periodic\"\n";
+  const auto r = resolve_text(scene);
+  const double network = r.solid_W_per_mK * r.min_neck_radius_m / 1e-3;
+  EXPECT_NEAR(r.min_neck_radius_m / 1e-3, 0.05, 0.002);
+  EXPECT_GT(r.k_eff.value / network, 0.8);
+  EXPECT_LT(r.k_eff.value / network, 1.0);
+}
+
+}  // namespace
