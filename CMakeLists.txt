@@ -162,7 +162,7 @@ set_target_properties(tpdnet_cholmod PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAK
 
 # Applications on the library, next to the CLI: the paper's figures and the validation against
 # measured beds.
-add_library(tpdnet_apps src/apps/measurements.cpp src/apps/validate.cpp src/apps/figures.cpp)
+add_library(tpdnet_apps src/apps/measurements.cpp src/apps/validate.cpp src/apps/figures.cpp src/apps/compare.cpp)
 target_include_directories(tpdnet_apps PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_apps PRIVATE ${TPDNET_WARNINGS})
 target_link_libraries(tpdnet_apps PUBLIC tpdnet_lib)

@@ -1,7 +1,9 @@
 // Stability stress report: beds with conductance contrasts 1 .. 1e6 and capacities over three decades
 // (stiffness ratios up to ~1e10), 1e3 .. 1e5 particles. Every solver must either succeed with every
 // temperature inside [T_cold, T_hot], finite, with its energy balance, or stop with a clear message.
-//   ./build/bench/bench_stress [MAX_NODES]   (default 100000)
+// Then the resolved solve's contrast sweep: the sc unit cell at solid fraction 0.5, k_s/k_f = 1 .. 1e8,
+// PFMG-CG and SMG-CG, with the iterations, time, heat balance and k_e/k_f (Kushch 2013 where known).
+//   ./build/bench/bench_stress [MAX_NODES [CELLS_PER_DIAMETER]]   (defaults 100000, 96)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,6 +15,8 @@
 
 #include "tpdnet/error.hpp"
 #include "tpdnet/keff.hpp"
+#include "tpdnet/resolve/resolve.hpp"
+#include "tpdnet/scene.hpp"
 #include "tpdnet/solvers/explicit.hpp"
 #include "tpdnet/solvers/steady.hpp"
 #include "tpdnet/solvers/transient.hpp"
@@ -59,6 +63,56 @@ std::pair<double, bool> check(const std::vector<double>& rise, double dT) {
 }
 
 }  // namespace
+
+// The sc unit cell at c = 0.5 (nearest-neighbour distance 2.0309 r) in continuum air, resolved over
+// k_s/k_f = 1 .. 1e8 with both structured-multigrid preconditioners.
+void resolved_contrast_sweep(double cells_per_diameter) {
+  constexpr double k_air = 0.0262, r = 0.5e-3;
+  const double spacing = r * std::cbrt(4.0 * 3.14159265358979323846 / 1.5);
+  struct Known {
+    double alpha, exact;  // Kushch 2013, Table 3.1 and Appendix A.2
+  };
+  const std::vector<Known> known{{10.0, 3.145}, {1000.0, 5.831}, {1e8, 5.89112}};
+  std::printf("\nresolved sc unit cell, c = 0.5, %g cells per diameter (finest of 3 levels)\n", cells_per_diameter);
+  std::printf(
+      "alpha,preconditioner,cells_finest,iterations_per_level,wall_s,energy_balance_max,k_e_over_k_f,"
+      "error_estimate,kushch,relative_error\n");
+  const MaterialLibrary materials = MaterialLibrary::builtin();
+  for (const double alpha : {1.0, 10.0, 100.0, 1e3, 1e4, 1e6, 1e8})
+    for (const bool smg : {false, true}) {
+      const std::string toml =
+          "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = " + std::to_string(r) +
+          "\nspacing_m = " + std::to_string(spacing) +
+          "\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = " + std::to_string(alpha * k_air) +
+          "\n[fluid]\ngas = \"air\"\npressure_Pa = 1e7\ntemperature_K = 300\n[boundary]\nkind = "
+          "\"periodic\"\n";
+      resolve::ResolveOptions o;
+      o.cells_per_diameter = cells_per_diameter;
+      o.smg = smg;
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        const auto res = resolve::resolve_scene(parse_scene(toml, "bench", "."), materials, o);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::string its;
+        double balance = 0.0;
+        for (const auto& l : res.levels) {
+          its += (its.empty() ? "" : " ") + std::to_string(l.iterations);
+          balance = std::max(balance, l.energy_balance);
+        }
+        const double ke = res.k_eff.value / res.fluid_W_per_mK;
+        double exact = 0.0;
+        for (const auto& k : known)
+          if (k.alpha == alpha) exact = k.exact;
+        if (alpha == 1.0) exact = 1.0;
+        std::printf("%g,%s,%lld,%s,%.3f,%.2g,%.6f,%.2g,%s,%s\n", alpha, smg ? "smg" : "pfmg",
+                    res.levels.back().cell_count, its.c_str(), wall, balance, ke,
+                    res.k_eff.error_estimate / res.fluid_W_per_mK, exact > 0.0 ? std::to_string(exact).c_str() : "",
+                    exact > 0.0 ? std::to_string(ke / exact - 1.0).c_str() : "");
+      } catch (const Error& e) {
+        std::printf("%g,%s,,,,,,,,\"%s\"\n", alpha, smg ? "smg" : "pfmg", e.what());
+      }
+    }
+}
 
 int main(int argc, char** argv) {
   std::setvbuf(stdout, nullptr, _IOLBF, 0);
@@ -112,5 +166,6 @@ int main(int argc, char** argv) {
       }
     }
   }
+  resolved_contrast_sweep(argc > 2 ? std::atof(argv[2]) : 96.0);
   return 0;
 }

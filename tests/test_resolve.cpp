@@ -5,8 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
+#include "cli_support.hpp"
 #include "resolve/discretize.hpp"
 #include "test_support.hpp"
 #include "tpdnet/resolve/resolve.hpp"
@@ -156,6 +159,74 @@ TEST(Resolve, VacuumNeckApproachesTheNetworkContactConductance) {
   EXPECT_NEAR(r.min_neck_radius_m / 1e-3, 0.05, 0.002);
   EXPECT_GT(r.k_eff.value / network, 0.8);
   EXPECT_LT(r.k_eff.value / network, 1.0);
+}
+
+// A slab bed of 2 x 2 x 4 spheres apart (no contacts) in air: the network's hot and cold layers are held
+// at their temperatures, the heat balances, the free particles lie between, and the result has the
+// network's k_eff beside.
+const char* small_bed =
+    "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [2, 2, 4]\nradius_m = 1e-3\nspacing_m = 2.2e-3\n"
+    "[solid]\nmaterial = \"glass\"\n[fluid]\ngas = \"air\"\npressure_Pa = 1e7\ntemperature_K = 300\n"
+    "[conduction]\nmodel = \"gap_integral\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\nhot_K = 310\ncold_K = 300\n";
+
+TEST(Resolve, BedHoldsTheNetworksSetsAndBalancesItsHeat) {
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = 12.0;
+  const auto r = resolve_text(small_bed, o);
+  ASSERT_TRUE(r.network_k_eff_W_per_mK.has_value());
+  EXPECT_GT(r.k_eff.value, 0.0);
+  for (const auto& level : r.levels) EXPECT_LT(level.energy_balance, 1e-6);
+  ASSERT_EQ(r.particles.size(), 16u);
+  for (const auto& p : r.particles) {
+    if (p.role == "hot") {
+      EXPECT_NEAR(p.resolved_K, 310.0, 1e-9);
+    }
+    if (p.role == "cold") {
+      EXPECT_NEAR(p.resolved_K, 300.0, 1e-9);
+    }
+    if (p.role == "free") {
+      EXPECT_GT(p.resolved_K, 300.0);
+      EXPECT_LT(p.resolved_K, 310.0);
+    }
+  }
+  // The two middle layers by symmetry: each free particle of the lower one is as far above 305 K as
+  // its mirror image below.
+  double lower = 0.0, upper = 0.0;
+  for (const auto& p : r.particles)
+    if (p.role == "free") (p.position_m[2] < 3e-3 ? lower : upper) += p.resolved_K - 305.0;
+  EXPECT_NEAR(lower, -upper, 1e-6);
+}
+
+TEST(ResolveCli, WritesJsonTemperaturesAndVtkOrNothing) {
+  TempDir dir;
+  const auto scene = dir.write("bed.toml", small_bed);
+  const auto json = dir.path() / "r.json", temps = dir.path() / "t.csv", vtk = dir.path() / "f.vti";
+  Outcome o = run_cli("resolve " + scene.string() + " --cells-per-diameter 8 --levels 2 -q --json " + json.string() +
+                          " --temperatures " + temps.string() + " --vtk " + vtk.string(),
+                      dir.path() / "err");
+  ASSERT_EQ(o.exit_code, 0);
+  std::ifstream in(json);
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["levels"].size(), 2u);
+  EXPECT_GT(j["k_eff_W_per_mK"].get<double>(), 0.0);
+  EXPECT_TRUE(j.contains("network"));
+  std::ifstream t(temps);
+  std::string header;
+  std::getline(t, header);
+  EXPECT_EQ(header, "particle,x_m,y_m,z_m,radius_m,role,temperature_K,network_temperature_K");
+  std::ifstream v(vtk);
+  const std::string xml((std::istreambuf_iterator<char>(v)), std::istreambuf_iterator<char>());
+  std::string why;
+  EXPECT_TRUE(well_formed(xml, why)) << why;
+  EXPECT_NE(xml.find("ImageData"), std::string::npos);
+  // Too coarse: exit 1, the reason, and no file.
+  const auto json2 = dir.path() / "r2.json";
+  o = run_cli("resolve " + scene.string() + " --cells-per-diameter 3 -q --json " + json2.string(), dir.path() / "err2");
+  EXPECT_EQ(o.exit_code, 1);
+  std::ifstream err(dir.path() / "err2");
+  const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("fewer than 4 cells across the smallest particle"), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(json2));
 }
 
 }  // namespace

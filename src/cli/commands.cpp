@@ -7,12 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
+#include "apps/compare.hpp"
 #include "apps/figures.hpp"
 #include "apps/validate.hpp"
 #include "atomic_file.hpp"
@@ -191,6 +193,22 @@ int resolve_command(const ResolveArgs& args) {
   std::ostream& human = json_to_stdout ? std::cerr : std::cout;
   if (json_to_stdout) std::cout << json.dump(2) << "\n" << std::flush;
   if (!args.quiet) human << resolve_summary_text(scene, result) << std::flush;
+  return exit_ok;
+}
+
+int compare_command(const CompareArgs& args) {
+  const Scene scene = load_scene(args.scene_path);
+  CompareOptions options;
+  options.models = args.models;
+  options.repeats = args.repeats;
+  options.resolve = args.resolve;
+  options.out_dir = args.out_dir;
+  if (::isatty(STDERR_FILENO) != 0)
+    options.progress = [](const std::string& line) { std::fprintf(stderr, "\r\033[Kcompare: %s", line.c_str()); };
+  const CompareResult result = compare_models(scene, MaterialLibrary::builtin(), options);
+  end_progress_line();
+  std::ifstream report(args.out_dir + "/report.md");
+  std::cout << report.rdbuf();
   return exit_ok;
 }
 

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tpdnet/resolve/resolve.hpp"
 
@@ -52,6 +53,16 @@ struct ResolveArgs {
 };
 
 int resolve_command(const ResolveArgs& args);
+
+struct CompareArgs {
+  std::string scene_path;
+  std::string out_dir;
+  std::vector<std::string> models;  // empty: all
+  int repeats = 3;
+  resolve::ResolveOptions resolve;
+};
+
+int compare_command(const CompareArgs& args);
 struct PackArgs {
   std::string scene_path;
   std::string out_path;  // PATH.csv; contacts go to PATH.contacts.csv, the settling report to PATH.dem.json

@@ -44,6 +44,48 @@ void tune_heap_for_one_run() {
   std::free(probe);
 }
 
+// The resolved solve's options, for `resolve` and `compare`.
+void add_resolve_options(CLI::App* app, tpdnet::resolve::ResolveOptions& o) {
+  app->add_option("--cells-per-diameter", o.cells_per_diameter,
+                  "Finest level's cells per mean particle diameter (0: 96 for a unit cell, 16 for a bed)")
+      ->check(CLI::Range(0.0, 1e4))
+      ->capture_default_str();
+  app->add_option("--levels", o.levels, "Resolutions for the Richardson extrapolation")
+      ->check(CLI::Range(1, 6))
+      ->capture_default_str();
+  app->add_option("--refinement", o.refinement, "Ratio of successive levels' cells per diameter")
+      ->check(CLI::Range(1.05, 4.0))
+      ->capture_default_str();
+  app->add_option("--samples", o.samples,
+                  "Segments per axis along which each mixed face's conductivity is integrated: 1 joins the two cell "
+                  "centres (right at any contrast in a fluid), more average the solid fraction (vacuum); 0: 1 in a "
+                  "fluid, 4 in vacuum")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+  app->add_option("--neck-min-cells", o.neck_min_cells,
+                  "Cells across the smallest contact radius at the coarsest level, at least")
+      ->check(CLI::Range(0.25, 100.0))
+      ->capture_default_str();
+  app->add_option(
+         "--grading", o.grading,
+         "Unit cells: coarse over fine spacing about the planes of contacts and gaps (0: automatic, 1: uniform)")
+      ->check(CLI::Range(0.0, 512.0))
+      ->capture_default_str();
+  app->add_flag(
+      "--omit-necks", o.omit_necks,
+      "Solve without the contact necks (then the network's solid contacts are not in it; said in the result)");
+  app->add_flag("--overlap-contacts", o.overlap_contacts,
+                "Overlapping spheres of a bed meet over their whole overlap circle (default: over the network's Hertz "
+                "contact radius, the rest of the lens fluid)");
+  app->add_flag("--smg", o.smg, "SMG instead of PFMG as CG's preconditioner");
+  app->add_option("--tolerance", o.tolerance, "CG's relative residual")
+      ->check(CLI::Range(1e-14, 1e-3))
+      ->capture_default_str();
+  app->add_option("--max-memory-GB", o.max_memory_GB, "Refuse a level estimated to need more")
+      ->check(CLI::Range(0.01, 1e4))
+      ->capture_default_str();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,52 +153,24 @@ int main(int argc, char** argv) {
       ->add_option("--temperatures", resolve_args.temperatures_path,
                    "Write the particles' mean resolved temperatures (and the network's) as CSV to PATH")
       ->type_name("PATH");
-  resolve->add_option("--vtk", resolve_args.vtk_path, "Write the finest level's field as VTK: ImageData (.vti) for a bed, RectilinearGrid (.vtr) for a graded unit cell")
+  resolve
+      ->add_option("--vtk", resolve_args.vtk_path,
+                   "Write the finest level's field as VTK: ImageData (.vti) for a bed, RectilinearGrid (.vtr) for a "
+                   "graded unit cell")
       ->type_name("PATH");
-  resolve
-      ->add_option("--cells-per-diameter", resolve_args.options.cells_per_diameter,
-                   "Finest level's cells per mean particle diameter (0: 96 for a unit cell, 16 for a bed)")
-      ->check(CLI::Range(0.0, 1e4))
-      ->capture_default_str();
-  resolve->add_option("--levels", resolve_args.options.levels, "Resolutions for the Richardson extrapolation")
-      ->check(CLI::Range(1, 6))
-      ->capture_default_str();
-  resolve->add_option("--refinement", resolve_args.options.refinement, "Ratio of successive levels' cells per diameter")
-      ->check(CLI::Range(1.05, 4.0))
-      ->capture_default_str();
-  resolve
-      ->add_option("--samples", resolve_args.options.samples,
-                   "Segments per axis along which each mixed face's conductivity is integrated: 1 joins the two cell "
-                   "centres (right at any contrast in a fluid), more average the solid fraction (vacuum); 0: 1 in a "
-                   "fluid, 4 in vacuum")
-      ->check(CLI::Range(0, 16))
-      ->capture_default_str();
-  resolve
-      ->add_option("--neck-min-cells", resolve_args.options.neck_min_cells,
-                   "Cells across the smallest contact radius at the coarsest level, at least")
-      ->check(CLI::Range(0.25, 100.0))
-      ->capture_default_str();
-  resolve
-      ->add_option(
-          "--grading", resolve_args.options.grading,
-          "Unit cells: coarse over fine spacing about the planes of contacts and gaps (0: automatic, 1: uniform)")
-      ->check(CLI::Range(0.0, 512.0))
-      ->capture_default_str();
-  resolve->add_flag(
-      "--omit-necks", resolve_args.options.omit_necks,
-      "Solve without the contact necks (then the network's solid contacts are not in it; said in the result)");
-  resolve->add_flag(
-      "--overlap-contacts", resolve_args.options.overlap_contacts,
-      "Overlapping spheres of a bed meet over their whole overlap circle (default: over the network's Hertz "
-      "contact radius, the rest of the lens fluid)");
-  resolve->add_flag("--smg", resolve_args.options.smg, "SMG instead of PFMG as CG's preconditioner");
-  resolve->add_option("--tolerance", resolve_args.options.tolerance, "CG's relative residual")
-      ->check(CLI::Range(1e-14, 1e-3))
-      ->capture_default_str();
-  resolve->add_option("--max-memory-GB", resolve_args.options.max_memory_GB, "Refuse a level estimated to need more")
-      ->check(CLI::Range(0.01, 1e4))
-      ->capture_default_str();
+  add_resolve_options(resolve, resolve_args.options);
   resolve->add_flag("-q,--quiet", resolve_args.quiet, "No human summary");
+
+  CompareArgs compare_args;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Every conduction model and the resolved solve on one scene: compare.csv, compare.png, report.md");
+  compare->add_option("scene", compare_args.scene_path, "Scene file (TOML)")->required();
+  compare->add_option("-o,--out", compare_args.out_dir, "Output folder")->required();
+  compare->add_option("--models", compare_args.models, "Comma-separated model names (default: all)")->delimiter(',');
+  compare->add_option("--repeats", compare_args.repeats, "Each model's run time is the fastest of N runs")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
+  add_resolve_options(compare, compare_args.resolve);
 
   PackArgs pack_args;
   CLI::App* pack =
@@ -199,6 +213,7 @@ int main(int argc, char** argv) {
     if (*run) return run_command(run_args);
     if (*sweep) return sweep_command(sweep_args);
     if (*resolve) return resolve_command(resolve_args);
+    if (*compare) return compare_command(compare_args);
     if (*pack) return pack_command(pack_args);
     if (*figures) return figures_command(figures_args);
     if (*materials) return materials_command();

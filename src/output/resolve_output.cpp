@@ -32,6 +32,9 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
     j["k_eff_over_fluid"] = r.k_eff.value / r.fluid_W_per_mK;
     j["contrast_solid_over_fluid"] = r.solid_W_per_mK / r.fluid_W_per_mK;
   }
+  j["porosity"] = r.porosity;
+  j["hashin_shtrikman_lower_W_per_mK"] = r.hashin_shtrikman_lower_W_per_mK;
+  j["hashin_shtrikman_upper_W_per_mK"] = r.hashin_shtrikman_upper_W_per_mK;
   j["spheres"] = r.spheres;
   j["necks"] = r.necks;
   j["min_neck_radius_m"] = r.min_neck_radius_m;

@@ -14,7 +14,9 @@
 #include "scene_bed.hpp"
 #include "scene_key_table.hpp"
 #include "tpdnet/error.hpp"
+#include "tpdnet/output/resolve_output.hpp"
 #include "tpdnet/output/results.hpp"
+#include "tpdnet/resolve/resolve.hpp"
 #include "tpdnet/run.hpp"
 #include "tpdnet/scene.hpp"
 #include "tpdnet/scene_keys.hpp"
@@ -484,6 +486,50 @@ PYBIND11_MODULE(_tpdnet, m) {
     d["factorizations"] = r.factorizations;
     return d;
   });
+
+  // The resolved solve: options by name (ResolveOptions' fields); returns the CLI's JSON.
+  m.def(
+      "resolve",
+      [](const Scene& scene, const py::dict& kwargs) {
+        validate_scene(scene);
+        resolve::ResolveOptions o;
+        for (const auto& [key, value] : kwargs) {
+          const std::string k = py::str(key);
+          if (k == "cells_per_diameter")
+            o.cells_per_diameter = value.cast<double>();
+          else if (k == "levels")
+            o.levels = value.cast<int>();
+          else if (k == "refinement")
+            o.refinement = value.cast<double>();
+          else if (k == "samples")
+            o.samples = value.cast<int>();
+          else if (k == "neck_min_cells")
+            o.neck_min_cells = value.cast<double>();
+          else if (k == "grading")
+            o.grading = value.cast<double>();
+          else if (k == "omit_necks")
+            o.omit_necks = value.cast<bool>();
+          else if (k == "overlap_contacts")
+            o.overlap_contacts = value.cast<bool>();
+          else if (k == "smg")
+            o.smg = value.cast<bool>();
+          else if (k == "tolerance")
+            o.tolerance = value.cast<double>();
+          else if (k == "max_memory_GB")
+            o.max_memory_GB = value.cast<double>();
+          else
+            throw Error("resolve: " + k,
+                        "unknown option (cells_per_diameter, levels, refinement, samples, neck_min_cells, grading, "
+                        "omit_necks, overlap_contacts, smg, tolerance, max_memory_GB)");
+        }
+        resolve::ResolveResult r;
+        {
+          py::gil_scoped_release release;
+          r = resolve::resolve_scene(scene, library(), o);
+        }
+        return resolve_to_json(scene, r, o).dump();
+      },
+      py::arg("scene"), py::arg("options"));
 
   // Settles a DEM scene. `progress(dict)` is called every check interval with the GIL held; Ctrl-C (or an
   // exception in progress) stops the settling there.

@@ -13,6 +13,7 @@
 #include "format.hpp"
 #include "resolve/discretize.hpp"
 #include "solvers/solver_module.hpp"
+#include "tpdnet/correlations.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/physics/hertz.hpp"
 #include "tpdnet/run.hpp"
@@ -273,6 +274,11 @@ ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_
   ResolveResult out;
   out.fluid_W_per_mK = g.fluid_conductivity_W_per_mK;
   out.solid_W_per_mK = g.spheres.front().conductivity_W_per_mK;
+  for (const auto& s : g.spheres)
+    if (s.fixed == 0) {
+      out.solid_W_per_mK = s.conductivity_W_per_mK;  // of a free particle (the fixed ones are isothermal)
+      break;
+    }
   out.spheres = g.spheres.size();
   out.necks = static_cast<std::size_t>(
       std::count_if(g.necks.begin(), g.necks.end(), [](const SolidNeck& n) { return n.radius_m > 0.0; }));
@@ -476,6 +482,18 @@ Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) 
 
 namespace {
 
+constexpr double isothermal_factor = 1e6;
+
+void set_bounds(ResolveResult& r, double porosity) {
+  r.porosity = porosity;
+  if (r.solid_W_per_mK >= r.fluid_W_per_mK) {
+    r.hashin_shtrikman_lower_W_per_mK =
+        correlations::hashin_shtrikman_lower_W_per_mK(r.solid_W_per_mK, r.fluid_W_per_mK, porosity);
+    r.hashin_shtrikman_upper_W_per_mK =
+        correlations::hashin_shtrikman_upper_W_per_mK(r.solid_W_per_mK, r.fluid_W_per_mK, porosity);
+  }
+}
+
 Geometry bed_geometry(const Scene& scene, const MaterialLibrary& library, const RunResult& net,
                       const ResolveOptions& options, std::vector<std::string>& warnings) {
   const Packing& packing = *net.packing;
@@ -494,6 +512,12 @@ Geometry bed_geometry(const Scene& scene, const MaterialLibrary& library, const 
     diameter_sum += 2.0 * p.radius_m;
   }
   g.mean_diameter_m = diameter_sum / static_cast<double>(packing.size());
+  // The hot and cold particles are isothermal, as the network's sets are: their solid conducts 1e6 times
+  // better than anything else in the bed (cells whose centre lies in them hold the set's temperature).
+  double k_max = g.fluid_conductivity_W_per_mK;
+  for (const auto& s : g.spheres) k_max = std::max(k_max, s.conductivity_W_per_mK);
+  for (auto& s : g.spheres)
+    if (s.fixed != 0) s.conductivity_W_per_mK = isothermal_factor * k_max;
   g.domain = sphere_bounding_box(packing);
   if (scene.boundary.kind == BoundaryKind::coaxial) {
     g.cylinder_axis_point_m = boundary.axis_point_m;
@@ -562,6 +586,14 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     for (int d = 0; d < 3; ++d)
       if (d != g.axis) A *= g.domain.hi[d] - g.domain.lo[d];
     ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, L / (A * dT), options, progress);
+    const double r = scene.packing.radius_m, nn = scene.packing.spacing_m.value_or(2.0 * r);
+    const double per_cell = scene.packing.lattice == LatticeKind::sc    ? 1.0
+                            : scene.packing.lattice == LatticeKind::bcc ? 2.0
+                                                                        : 4.0;
+    const double edge = scene.packing.lattice == LatticeKind::sc    ? nn
+                        : scene.packing.lattice == LatticeKind::bcc ? 2.0 * nn / std::sqrt(3.0)
+                                                                    : std::sqrt(2.0) * nn;
+    set_bounds(out, 1.0 - per_cell * sphere_volume_m3(r) / (edge * edge * edge));
     out.scene = scene.name;
     out.domain = "the eighth of the " + to_string(scene.packing.lattice) +
                  " lattice's cubic cell between mirror planes (equivalent to the periodic cell under a mean "
@@ -577,12 +609,19 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     throw Error("resolve", "a bed one particle deep (2-D) has no resolved counterpart here: resolve a 3-D bed");
   std::vector<std::string> warnings;
   const Geometry g = bed_geometry(scene, materials, net, options, warnings);
+  if (net.fluid.mean_free_path_m > 0.0)
+    warnings.push_back(
+        "the fluid is the continuum gas (k_g = " + detail::format_number(g.fluid_conductivity_W_per_mK, "%.4g") +
+        " W/(m K)): no rarefaction in narrow gaps, where the network's Kennard term has it (mean free "
+        "path " +
+        detail::format_number(net.fluid.mean_free_path_m, "%.3g") + " m)");
   const KeffResult& k = net.keff;
   const double k_per_heat_flow =
       scene.boundary.kind == BoundaryKind::slab
           ? k.length_m / (k.cross_section_m2 * dT)
           : std::log(k.outer_radius_m / k.inner_radius_m) / (2.0 * std::numbers::pi * k.height_m * dT);
   ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, k_per_heat_flow, options, progress);
+  set_bounds(out, net.porosity.porosity);
   out.scene = scene.name;
   out.domain = scene.boundary.kind == BoundaryKind::slab ? "the box of the sphere surfaces"
                                                          : "the cylinder of the outermost sphere surfaces";

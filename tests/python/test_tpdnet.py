@@ -209,3 +209,29 @@ def test_ctrl_c_stops_long_work(work):
     _, err = p.communicate(timeout=60)
     assert p.returncode != 0 and "KeyboardInterrupt" in err, err
     assert time.perf_counter() - t0 < 2.0  # stopped at the next check, not at the end of the work
+
+
+def test_resolve_matches_the_cli_and_a_uniform_cell_gives_k_f(tmp_path):
+    # k_s = k_f in a periodic sc cell: the resolved k_eff is the fluid's to the solver's tolerance.
+    cell = {
+        "name": "sc-cell-uniform",
+        "packing": {"source": "lattice", "lattice": "sc", "cells": [3, 3, 3], "radius_m": 0.5e-3,
+                    "spacing_m": 1.1e-3},
+        "solid": {"material": "glass", "conductivity_W_per_mK": 0.0262},
+        "fluid": {"gas": "air", "pressure_Pa": 1.0e7, "temperature_K": 300.0},
+        "boundary": {"kind": "periodic"},
+    }
+    r = tpdnet.resolve(tpdnet.Scene(cell), cells_per_diameter=16, levels=2)
+    assert r["k_eff_W_per_mK"] == pytest.approx(0.0262, rel=1e-8)
+    assert len(r["levels"]) == 2
+    path = tmp_path / "cell.toml"
+    path.write_text(
+        '[packing]\nsource = "lattice"\nlattice = "sc"\ncells = [3, 3, 3]\nradius_m = 0.5e-3\nspacing_m = 1.1e-3\n'
+        '[solid]\nmaterial = "glass"\nconductivity_W_per_mK = 0.1\n[fluid]\ngas = "air"\npressure_Pa = 1.0e7\n'
+        'temperature_K = 300.0\n[boundary]\nkind = "periodic"\n')
+    cli = json.loads(subprocess.run([EXE, "resolve", str(path), "--cells-per-diameter", "16", "--json", "-", "-q"],
+                                    check=True, capture_output=True, text=True).stdout)
+    py = tpdnet.resolve(tpdnet.Scene.from_toml(str(path)), cells_per_diameter=16)
+    assert py["k_eff_W_per_mK"] == pytest.approx(cli["k_eff_W_per_mK"], rel=1e-12)
+    with pytest.raises(tpdnet.InputError, match=r"resolve: cell_size: unknown option"):
+        tpdnet.resolve(tpdnet.Scene(cell), cell_size=3)

@@ -61,9 +61,11 @@ struct ResolveResult {
   std::vector<LevelResult> levels;  // coarsest first
   Extrapolation k_eff;              // extrapolated k_eff and its error estimate
   double fluid_W_per_mK = 0.0;
-  double solid_W_per_mK = 0.0;  // of the first sphere's material (for the contrast)
+  double solid_W_per_mK = 0.0;  // of the first free sphere's material (for the contrast)
   std::size_t spheres = 0, necks = 0;
-  double grading = 1.0;  // coarse over fine spacing (1: uniform)
+  double grading = 1.0;   // coarse over fine spacing (1: uniform)
+  double porosity = 0.0;  // of the domain (a bed's: the region the network's porosity uses)
+  double hashin_shtrikman_lower_W_per_mK = 0.0, hashin_shtrikman_upper_W_per_mK = 0.0;  // at that porosity
   double min_neck_radius_m = 0.0;
   std::optional<double> network_k_eff_W_per_mK;  // `tpdnet run` on the same scene (beds only)
   std::string network_model;
