@@ -231,6 +231,34 @@ TEST(DemSettle, ForceNetworkIsInsensitiveToTheSoftening) {
   EXPECT_NEAR(keff[1] / keff[0], 1.0, 0.05);
 }
 
+TEST(DemSettle, TwoThousandSpheresSameBedOnOneTwoAndThreeThreads) {
+  // Large enough to start threads (500 and more), with the piston that once made the team size matter:
+  // the first 8 000 steps of a 2 000-sphere coaxial settle (the piston bears on the bed by then), bit for bit on 1, 2
+  // and 3 threads (the state after a fixed number of steps: every later step is the same function of it).
+  BedSpec b;
+  b.generator = Generator::coaxial3d;
+  b.particles = 2000;
+  b.cylinder_radius_m = 10.0 * b.radius_m;
+  DemSettings st;
+  st.stop.max_steps = 8000;
+  const int threads = omp_get_max_threads();
+  std::vector<GeneratedBed> beds;
+  for (const int t : {1, 2, 3}) {
+    omp_set_num_threads(t);
+    beds.push_back(generate_bed(b, steel(), st));
+  }
+  omp_set_num_threads(threads);
+  for (std::size_t run = 1; run < beds.size(); ++run) {
+    ASSERT_EQ(beds[run].packing.size(), beds[0].packing.size());
+    int differing = 0;
+    for (std::size_t i = 0; i < beds[0].packing.size(); ++i)
+      for (int d = 0; d < 3; ++d)
+        differing += beds[run].packing.particles[i].position_m[d] != beds[0].packing.particles[i].position_m[d];
+    EXPECT_EQ(differing, 0) << run + 1 << " threads";
+    EXPECT_EQ(beds[run].summary.settle.piston_force_N, beds[0].summary.settle.piston_force_N);
+  }
+}
+
 TEST(DemSettle, ThreeDimensionalBedIsPlausible) {
   // A small coaxial3d bed. Plausible ranges for monodisperse frictional spheres: solid fraction between
   // random loose packing (about 0.55, Onoda & Liniger, Phys. Rev. Lett. 64, 2727, 1990) less a wall

@@ -201,9 +201,12 @@ class Integrator {
       pair_elastic_[k] = pf.elastic_normal_N;
     }
 
-    double piston_reaction = 0.0;
     const double alpha = relaxing_ ? p_.relax_local_damping : p_.local_damping;
-#pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads()) reduction(+ : piston_reaction)
+    // The piston's reaction is summed below in particle order: an OpenMP sum reduction adds in an order
+    // that depends on the team, and its last bits then steered the piston, and the whole bed, apart on
+    // 1 and 2 threads (positions up to 7 mm apart on a 500-sphere settle).
+    if (piston_) piston_part_.assign(n_, 0.0);
+#pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads())
     for (long i = 0; i < static_cast<long>(n_); ++i) {
       Vec3 f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
       const double ri = sys_.radius_m[i];
@@ -241,7 +244,7 @@ class Integrator {
       }
       if (piston_) {
         const double gap = dot(x_[i] - piston_->point_m, piston_->normal) - ri;
-        if (gap < 0.0) piston_reaction += apply({-gap, piston_->normal, piston_speed_ - dot(v_[i], piston_->normal)});
+        if (gap < 0.0) piston_part_[i] = apply({-gap, piston_->normal, piston_speed_ - dot(v_[i], piston_->normal)});
       }
       f += mass_[i] * sys_.gravity_m_per_s2;
       if (sys_.planar) f[2] = 0.0, t[0] = 0.0, t[1] = 0.0;
@@ -259,6 +262,8 @@ class Integrator {
       t_[i] = t;
     }
     if (piston_) {
+      double piston_reaction = 0.0;
+      for (const double part : piston_part_) piston_reaction += part;
       piston_reaction_ = piston_reaction;
       double a = (sys_.piston->load_N - piston_reaction) / sys_.piston->mass_kg;
       a -= alpha * std::abs(a) * sign(piston_speed_);
@@ -332,6 +337,7 @@ class Integrator {
   std::vector<char> pair_active_;  // touching at the last force evaluation
   std::optional<PlaneWall> piston_;
   double piston_speed_ = 0.0, piston_accel_ = 0.0, piston_reaction_ = 0.0;
+  std::vector<double> piston_part_;  // each particle's push on the piston this step
 };
 
 }  // namespace
