@@ -116,8 +116,10 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
   };
   solve_point(runner, 0);
   // With pcg-ic (pure code: no MPI, no BLAS threads) a second thread solves the points from the last one
-  // backwards while this one goes on forwards, until they meet: each warm-starts along its own run of
-  // neighbouring points, and whichever has the cheaper points takes more of them.
+  // backwards while this one goes on forwards: each warm-starts along its own run of neighbouring points.
+  // They meet at the middle, the same split every run: with a meeting point set by the threads' timing a
+  // point's warm start (and its last digits) changed from run to run, and a figure test comparing
+  // neighbouring points to 1e-12 failed now and then.
   const std::size_t rest = scenes.size() - 1;
   const unsigned cores = spec.threads ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
   const unsigned threads =
@@ -125,11 +127,14 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
           ? 2u
           : 1u;
   std::size_t front = 1, back = scenes.size() - 1;  // the next points of each end; claimed under the mutex
+  const std::size_t meet = threads > 1 ? 1 + rest / 2 : scenes.size();  // forwards: [1, meet); backwards the rest
+  bool stopped = false;
   std::mutex claim_mutex;
   auto claim = [&](bool forwards) -> std::optional<std::size_t> {
     const std::lock_guard<std::mutex> lock(claim_mutex);
-    if (front > back) return std::nullopt;
-    return forwards ? front++ : back--;
+    if (stopped) return std::nullopt;
+    if (forwards) return front < meet ? std::optional<std::size_t>(front++) : std::nullopt;
+    return back >= meet ? std::optional<std::size_t>(back--) : std::nullopt;
   };
   std::unique_ptr<SceneRunner> sibling = threads > 1 ? runner.sibling(base) : nullptr;
   std::exception_ptr failures[2];
@@ -140,7 +145,7 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     } catch (...) {
       failures[forwards ? 0 : 1] = std::current_exception();
       const std::lock_guard<std::mutex> lock(claim_mutex);
-      front = back + 1;  // the other thread stops too
+      stopped = true;  // the other thread stops too
     }
   };
   std::thread backwards;

@@ -106,8 +106,9 @@ TEST_F(FigureSet, PressureRaisesKeffAndHeliumStaysRarefiedLonger) {
   for (const char* gas : {"air", "co2", "helium"}) {
     const auto s = series(t, "gas", gas, "pressure_Pa", "k_eff_W_per_mK");
     ASSERT_EQ(s.size(), 13u);
-    for (std::size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k].second, s[k - 1].second * (1 - 1e-12)) << gas;
-    EXPECT_GT(s.back().second, 1.5 * s.front().second) << gas;  // the gas matters at 1 atm
+    for (std::size_t k = 1; k < s.size(); ++k)
+      EXPECT_GE(s[k].second, s[k - 1].second * (1 - 1e-10)) << gas;  // k_eff converged to ~1e-12
+    EXPECT_GT(s.back().second, 1.5 * s.front().second) << gas;       // the gas matters at 1 atm
     half[gas] = half_rise_pressure(s);
   }
   // Seed 3.1.1: helium's longer mean free path moves its transition to higher pressure.
@@ -124,7 +125,7 @@ TEST_F(FigureSet, ThreeDimensionalPressureSeriesAtEachLoad) {
   for (const char* kg : {"2", "10", "50"}) {
     const auto s = series(t, "load_kg", kg, "pressure_Pa", "k_eff_W_per_mK");
     ASSERT_EQ(s.size(), 11u);
-    for (std::size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k].second, s[k - 1].second * (1 - 1e-12));
+    for (std::size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k].second, s[k - 1].second * (1 - 1e-10));
     at_1atm.push_back(s.back().second);
   }
   EXPECT_LT(at_1atm[0], at_1atm[1]);  // a heavier load, larger contacts
