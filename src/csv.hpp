@@ -1,6 +1,8 @@
-// Private line-oriented CSV reading with a required header; errors name the file and line.
+// Private CSV reading (RFC 4180: quoted fields, doubled quotes, line breaks in quotes, CRLF, a BOM; plus
+// '#' comment lines) with a required header, errors naming the file and line; and the writers' quoting.
 #pragma once
 
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -37,14 +39,21 @@ class CsvReader {
  private:
   void read_header();
   bool read_line(std::string& line);
+  // Splits `record` into `out`; a record whose quoted field holds line breaks takes the next lines in.
+  void split(std::string& record, std::vector<std::string_view>& out);
   std::string source_;
   std::unique_ptr<std::istream> in_;
   std::vector<std::string> header_;
-  std::vector<std::string_view> fields_;  // into line_
+  std::vector<std::string_view> fields_;  // into line_, or into storage_ for quoted fields
+  std::deque<std::string> storage_;       // the current row's unquoted quoted fields
   std::string line_;                      // the current row's text (kept: its storage is re-used)
   long long line_number_ = 0;
 };
 
 std::vector<std::string> split_csv_line(const std::string& line);
+
+// `value` as a CSV field: quoted (with its quotes doubled) when it holds a comma, a quote, a line break,
+// a blank at either end or a leading '#'; as it is otherwise.
+std::string csv_field(std::string_view value);
 
 }  // namespace tpdnet::detail

@@ -147,7 +147,7 @@ void write_packing_csv(const Packing& packing, const std::filesystem::path& path
       const Particle& p = packing.particles[i];
       std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,", p.position_m[0], p.position_m[1], p.position_m[2],
                     p.radius_m);
-      os << buf << packing.material_of(i) << '\n';
+      os << buf << detail::csv_field(packing.material_of(i)) << '\n';
     }
   });
 }

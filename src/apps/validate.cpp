@@ -280,8 +280,8 @@ class Validation {
     std::ostringstream csv;
     csv << "id,model,k_eff_predicted_W_per_mK,k_eff_measured_W_per_mK,k_s_over_k_f,extrapolated,sphere\n";
     for (const auto& p : predictions_)
-      csv << p.id << "," << p.model << "," << num(p.predicted_W_per_mK) << "," << num(p.measured_W_per_mK) << ","
-          << num(p.ratio_s_f) << "," << p.extrapolated << "," << p.sphere << "\n";
+      csv << detail::csv_field(p.id) << "," << detail::csv_field(p.model) << "," << num(p.predicted_W_per_mK) << ","
+          << num(p.measured_W_per_mK) << "," << num(p.ratio_s_f) << "," << p.extrapolated << "," << p.sphere << "\n";
     write(o_.out_dir / "validation.csv", csv.str());
 
     std::vector<std::string> names = models_;
