@@ -543,6 +543,10 @@ double SceneRunner::vacuum_keff(const Scene& scene, const std::shared_ptr<const 
   return vac.keff.k_eff_W_per_mK;
 }
 
+namespace {
+constexpr double max_until_steady_s = 1e12;  // as [solve] t_end_s's own limit
+}  // namespace
+
 void SceneRunner::integrate(const Scene& scene, RunResult& out, const TimeProgressFn& progress) {
   TransientReport rep;
   rep.steady_k_eff_W_per_mK = out.keff.k_eff_W_per_mK;
@@ -574,6 +578,20 @@ void SceneRunner::integrate(const Scene& scene, RunResult& out, const TimeProgre
   if (out.network.free_count() == 0)
     throw Error(scene.source + ": [solve] mode", "every particle of the network is in the hot or cold set: a " +
                                                      to_string(scene.solve.mode) + " run has nothing to integrate");
+  if (span.until_steady && !(span.t_end_s > 0.0)) {
+    // One rule for both integrators: until_steady without t_end_s runs at most 2 ln(1/steady_tol) times the
+    // bed's filling time E/Q, the heat the free particles take in from the start to the steady state over
+    // the steady heat flow (for a slab, E/Q = L^2 / (2 D) = 4.9 times the slowest mode's time constant).
+    double stored_J = 0.0;
+    for (std::size_t v = 0; v < out.network.node_count(); ++v)
+      if (out.network.role[v] == NodeRole::free)
+        stored_J += out.network.capacity_J_per_K[v] * (out.steady.rise_K[v] - span.initial_rise_K);
+    double fill_s = std::abs(stored_J) / std::abs(out.keff.heat_flow_W);
+    if (!(fill_s > 0.0) || !std::isfinite(fill_s))
+      fill_s = 1e3 * explicit_stable_dt_s(out.network, ExplicitForm::linear);
+    span.t_end_s = std::min(max_until_steady_s, 2.0 * std::log(1.0 / scene.solve.steady_tol) * fill_s);
+    rep.t_limit_s = span.t_end_s;
+  }
   if (scene.solve.mode == SolveMode::transient) {
     CvodeOptions o;
     o.rtol = scene.solve.rtol;

@@ -265,15 +265,14 @@ void validate_scene(const Scene& s) {
   }
   // atol bounds the error of temperatures that span dT: a tolerance near dT allows any answer.
   const double dT = s.boundary.hot_K - s.boundary.cold_K;
-  if (s.solve.mode == SolveMode::transient && !(s.solve.atol_K > 0.0 && s.solve.atol_K <= 1e-2 * dT))
-    throw Error("[solve] atol",
-                "must lie in (0, 0.01 (hot_K - cold_K)] = (0, " + fmt(1e-2 * dT) + "] K, got " + fmt(s.solve.atol_K));
+  if (s.solve.mode == SolveMode::transient && !(s.solve.atol_K >= 1e-12 * dT && s.solve.atol_K <= 1e-2 * dT))
+    throw Error("[solve] atol", "must lie in [1e-12, 0.01] (hot_K - cold_K) = [" + fmt(1e-12 * dT) + ", " +
+                                    fmt(1e-2 * dT) + "] K (below it CVODE's error test cannot pass), got " +
+                                    fmt(s.solve.atol_K));
   if (s.correlations.masamune_alpha.has_value() != s.correlations.masamune_film_ratio.has_value())
     throw Error("[correlations] masamune_alpha", "Masamune-Smith needs both masamune_alpha and masamune_film_ratio");
   if (s.solve.mode != SolveMode::steady && !(s.solve.t_end_s > 0.0) && !s.solve.until_steady)
     throw Error("[solve] t_end_s", "missing: a transient or explicit run needs t_end_s or until_steady = true");
-  if (s.solve.mode == SolveMode::explicit_tpd && !(s.solve.t_end_s > 0.0))
-    throw Error("[solve] t_end_s", "missing: the explicit mode needs t_end_s (with until_steady, as its limit)");
   if (s.packing.contact_force_N && !(*s.packing.contact_force_N > 0.0))
     throw Error("[packing] contact_force_N", "must be positive, got " + fmt(*s.packing.contact_force_N));
 }

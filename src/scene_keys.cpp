@@ -20,6 +20,7 @@ using detail::TableView;
 
 constexpr double standard_gravity_m_per_s2 = 9.80665;
 constexpr double max_t_end_s = 1e12;
+constexpr double min_t_end_s = 1e-9;
 
 // Reads an enumerated string key through `convert`; a bad name is reported at the key's place.
 template <class Convert>
@@ -442,8 +443,15 @@ std::vector<SceneKey> make_table() {
        [](T t, N k, Scene& s) { set_override(s, k, *t.positive_number(k)); },
        [](const Scene& s) { return get_override(s, "youngs_modulus_Pa"); },
        [](Scene& s) { clear_override(s, "youngs_modulus_Pa"); }},
-      {{"solid", "conductivity_W_per_mK", K::number, "W/(m K)", "the material's", "> 0", "override of the material"},
-       [](T t, N k, Scene& s) { set_override(s, k, *t.positive_number(k)); },
+      {{"solid", "conductivity_W_per_mK", K::number, "W/(m K)", "the material's", "[1e-6, 1e10]",
+        "override of the material"},
+       [](T t, N k, Scene& s) {
+         // Aerogels conduct 0.01 W/(m K), diamond 2000: beyond these limits the contact and Biot terms
+         // leave double precision (k = 1e-300 made max_biot infinite).
+         const double x = *t.positive_number(k);
+         in_range(t, k, x, x >= 1e-6 && x <= 1e10, "[1e-6, 1e10] W/(m K)");
+         set_override(s, k, x);
+       },
        [](const Scene& s) { return get_override(s, "conductivity_W_per_mK"); },
        [](Scene& s) { clear_override(s, "conductivity_W_per_mK"); }},
       {{"solid", "heat_capacity_J_per_kgK", K::number, "J/(kg K)", "the material's", "> 0", "override of the material"},
@@ -590,9 +598,14 @@ std::vector<SceneKey> make_table() {
          s.solve.solver = name;
        },
        [](const Scene& s) -> SceneValue { return s.solve.solver; }},
-      {{"solve", "amg_tolerance", K::number, "", "1e-12", "(0, 1e-8]", "amg and pcg-ic relative residual"},
+      {{"solve", "amg_tolerance", K::number, "", "1e-12", "[1e-15, 1e-8]", "amg and pcg-ic relative residual"},
        [](T t, N k, Scene& s) {
          const double tol = *t.positive_number(k);
+         if (tol < 1e-15)
+           throw Error(t.place(k),
+                       "must be at least 1e-15 (double precision cannot reach a smaller relative "
+                       "residual), got " +
+                           TableView::format(tol));
          if (tol > 1e-8)
            throw Error(t.place(k),
                        "must not exceed 1e-8 (a relative residual; looser ones leave the energy balance above "
@@ -618,15 +631,21 @@ std::vector<SceneKey> make_table() {
          s.solve.rtol = x;
        },
        [](const Scene& s) -> SceneValue { return s.solve.rtol; }},
-      {{"solve", "atol", K::number, "K", "1e-6", "(0, 0.01 (hot_K - cold_K)]", "transient: CVODE absolute tolerance"},
+      {{"solve", "atol", K::number, "K", "1e-6", "[1e-12, 0.01] (hot_K - cold_K)",
+        "transient: CVODE absolute tolerance"},
        [](T t, N k, Scene& s) { s.solve.atol_K = *t.positive_number(k); },
        [](const Scene& s) -> SceneValue { return s.solve.atol_K; }},
-      {{"solve", "t_end_s", K::number, "s", "required unless until_steady", "(0, 1e12]",
-        "transient and explicit: stop time (with until_steady: the limit)"},
+      {{"solve", "t_end_s", K::number, "s", "required unless until_steady (then 2 ln(1/steady_tol) E/Q)",
+        "[1e-9, 1e12]",
+        "transient and explicit: stop time (with until_steady: the limit; left out, both modes take 2 ln(1/steady_tol) "
+        "times the bed's filling time E/Q and report it as t_limit_s)"},
        [](T t, N k, Scene& s) {
          const double x = *t.positive_number(k);
          if (!(x <= max_t_end_s))
            throw Error(t.place(k), "must not exceed 1e12 s (about 32 000 years), got " + TableView::format(x));
+         if (!(x >= min_t_end_s))
+           throw Error(t.place(k), "must be at least 1e-9 s (CVODE's first step cannot be resolved below it), got " +
+                                       TableView::format(x));
          s.solve.t_end_s = x;
        },
        [](const Scene& s) { return given(s.solve.t_end_s); },

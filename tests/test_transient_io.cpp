@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <vector>
@@ -35,6 +36,27 @@ TEST(TransientScene, UntilSteadyEndsAtTheSteadyKeff) {
     EXPECT_GT(*r.transient->t99_s, 0.0);
     EXPECT_LT(*r.transient->t99_s, r.transient->series.t_final_s);
   }
+}
+
+TEST(TransientScene, UntilSteadyWithoutEndTimeFollowsOneRuleInBothModes) {
+  // Neither mode needs t_end_s with until_steady: both stop by the same limit, 2 ln(1/steady_tol) E/Q,
+  // reported, and both reach the steady state well before it.
+  std::optional<double> limit;
+  for (const char* mode : {"transient", "explicit"}) {
+    const RunResult r = run_text(transient_scene + "[solve]\nmode = \"" + mode +
+                                 "\"\nuntil_steady = true\nsteady_tol = 1e-6\nexplicit_form = \"linear\"\n");
+    ASSERT_TRUE(r.ok()) << mode << ": " << r.failure();
+    ASSERT_TRUE(r.transient->t_limit_s.has_value()) << mode;
+    EXPECT_TRUE(r.transient->series.reached_steady) << mode;
+    EXPECT_LT(r.transient->series.t_final_s, *r.transient->t_limit_s) << mode;
+    if (limit) {
+      EXPECT_DOUBLE_EQ(*limit, *r.transient->t_limit_s);  // the same network, the same rule
+    }
+    limit = r.transient->t_limit_s;
+  }
+  // With t_end_s given there is no chosen limit.
+  const RunResult r = run_text(transient_scene + "[solve]\nmode = \"transient\"\nuntil_steady = true\nt_end_s = 1e7\n");
+  EXPECT_FALSE(r.transient->t_limit_s.has_value());
 }
 
 TEST(TransientScene, OutputsCsvAndWellFormedVtk) {

@@ -10,7 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include "solvers/solver_rule.hpp"
 #include "tpdnet/boundary.hpp"
 #include "tpdnet/conductance.hpp"
 #include "tpdnet/keff.hpp"
@@ -79,7 +78,10 @@ struct TransientReport {
   ExplicitReport explicit_report;      // dt, its bound, energy error (explicit mode)
   double steady_k_eff_W_per_mK = 0.0;  // of the steady solve of the same network
   double steady_heat_flow_W = 0.0;
-  std::optional<double> t99_s;    // first time the cold set takes in 99% of the steady heat flow
+  std::optional<double> t99_s;  // first time the cold set takes in 99% of the steady heat flow
+  // until_steady without t_end_s: the limit chosen, 2 ln(1/steady_tol) E/Q (E the heat the free particles
+  // take in from the start to the steady state, Q the steady heat flow); none when t_end_s was given.
+  std::optional<double> t_limit_s;
   double steady_deviation = 0.0;  // max |T_final - T_steady| / Delta T (the explicit form's bias at steady state)
   // k_eff is a steady-state quantity: the result's k_eff is the final state's only when that state is
   // steady (reached_steady, or within steady_tol of the steady solution); otherwise it is not reported.

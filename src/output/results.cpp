@@ -185,6 +185,7 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
     tj["steady_k_eff_W_per_mK"] = t.steady_k_eff_W_per_mK;
     tj["steady_heat_flow_W"] = t.steady_heat_flow_W;
     tj["t99_s"] = t.t99_s ? nlohmann::json(*t.t99_s) : nlohmann::json(nullptr);
+    tj["t_limit_s"] = t.t_limit_s ? nlohmann::json(*t.t_limit_s) : nlohmann::json(nullptr);
     tj["max_deviation_from_steady"] = t.steady_deviation;
     tj["final_state_steady"] = t.final_state_steady;
     tj["final_heat_flow_hot_W"] = t.final_hot_W;

@@ -122,7 +122,7 @@ TransientResult integrate_explicit(const Network& net, const TimeSpan& span, con
   const double steps_needed = std::ceil(span.t_end_s / dt);
   if (!span.until_steady && steps_needed > static_cast<double>(options.max_steps))
     throw Error("explicit update",
-                "the run would need " + std::to_string(static_cast<long long>(steps_needed)) + " steps of dt = " +
+                "the run would need " + detail::format_number(steps_needed, "%.4g") + " steps of dt = " +
                     detail::format_number(dt, "%g") + " s, more than max_steps = " + std::to_string(options.max_steps) +
                     " (the bed is too stiff for explicit stepping: integrate it implicitly, mode = \"transient\")");
   const long total_steps = static_cast<long>(std::min(steps_needed, static_cast<double>(options.max_steps)));
