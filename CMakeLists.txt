@@ -30,6 +30,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HYPRE REQUIRED)
 find_package(ZLIB REQUIRED)  # gzip-compressed dumps
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
 set(TPDNET_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # Data files compiled into the library, so that the executable needs no data directory at run time.
@@ -131,7 +134,8 @@ add_library(tpdnet_lib SHARED
   src/resolve/resolve.cpp
   "${TPDNET_EMBEDDED_CPP}"
   "${TPDNET_MATERIALS_CPP}")
-target_include_directories(tpdnet_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include"
+target_include_directories(tpdnet_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+                                             "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
                                       PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_lib PRIVATE ${TPDNET_WARNINGS})
 target_compile_definitions(tpdnet_lib PUBLIC TPDNET_VERSION="${PROJECT_VERSION}")
@@ -141,7 +145,9 @@ target_link_libraries(tpdnet_lib
   PRIVATE Eigen3::Eigen toml11::toml11
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixsparse_shared
           SUNDIALS::sunlinsolklu_shared SUNDIALS::sunlinsolspgmr_shared)
-set_target_properties(tpdnet_lib PROPERTIES OUTPUT_NAME tpdnet LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
+set_target_properties(tpdnet_lib PROPERTIES OUTPUT_NAME tpdnet EXPORT_NAME tpdnet LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"
+                                            VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+add_library(tpdnet::tpdnet ALIAS tpdnet_lib)
 # Calls inside the library bind to its own functions at link time: fewer symbol lookups at every start.
 target_link_options(tpdnet_lib PRIVATE -Wl,-Bsymbolic-functions)
 
@@ -210,6 +216,28 @@ if(NOT TPDNET_LIGGGHTS_EXECUTABLE)
                   "(scripts/install-deps.sh installs it)")
   set(TPDNET_LIGGGHTS_EXECUTABLE "")
 endif()
+
+# Installation (cmake --install build --prefix P): the library, the back-end modules beside it (it loads
+# them from its own folder), the executable, the public headers (include/tpdnet: everything a consumer may
+# include; src/ holds the private ones), a CMake package (find_package(tpdnet) -> tpdnet::tpdnet) and a
+# pkg-config file. examples/cpp/ is a consumer; tests/check_install.sh builds it against an installed tree.
+install(TARGETS tpdnet_lib EXPORT tpdnetTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS tpdnet_amg tpdnet_cholmod LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS tpdnet RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(tpdnet PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(DIRECTORY include/tpdnet DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT tpdnetTargets NAMESPACE tpdnet:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tpdnet)
+configure_package_config_file(scripts/cmake/tpdnetConfig.cmake.in "${CMAKE_BINARY_DIR}/tpdnetConfig.cmake"
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tpdnet)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/tpdnetConfigVersion.cmake" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/tpdnetConfig.cmake" "${CMAKE_BINARY_DIR}/tpdnetConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/tpdnet)
+# Relocatable: the prefix is found from the .pc file's own place (cmake --install --prefix P works).
+file(RELATIVE_PATH TPDNET_PC_TO_PREFIX "/p/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/p")
+configure_file(scripts/cmake/tpdnet.pc.in "${CMAKE_BINARY_DIR}/tpdnet.pc" @ONLY)
+install(FILES "${CMAKE_BINARY_DIR}/tpdnet.pc" DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(TPDNET_BUILD_TESTS)
   enable_testing()
