@@ -40,7 +40,8 @@ set(TPDNET_TESTS
   test_bounds
   test_validation_data
   test_validate
-  test_resolve)
+  test_resolve
+  test_csv)
 foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tpdnet_apps GTest::gtest_main Eigen3::Eigen)  # the apps bring src/: tests see private headers
@@ -72,6 +73,12 @@ target_compile_definitions(test_liggghts PRIVATE TPDNET_LIGGGHTS="${TPDNET_LIGGG
 # fails on a signal, an internal error, a time-out, a leftover file or a non-finite number.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
+  # The C++ package: a consumer built against the installed tree (find_package and pkg-config).
+  add_test(NAME Install.ConsumerBuildsAgainstTheInstalledTree
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+  # Every numeric scene key at its limits: exit 0 with finite outputs or exit 1 with the place, never 2-4.
+  add_test(NAME Keys.EveryNumericKeyAtItsLimits
+           COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/key_limits.py" "$<TARGET_FILE:tpdnet>")
   # Includes run down the layers of README's Layout only.
   add_test(NAME Layers.IncludesRunDownOnly COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py" "${PROJECT_SOURCE_DIR}")
   add_test(NAME Fuzz.ShortSeededRun

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "csv.hpp"
 #include "format.hpp"
 #include "output/plot.hpp"
 #include "tpdnet/error.hpp"
@@ -54,9 +55,9 @@ std::string report_text(const Scene& scene, const CompareResult& c) {
   std::ostringstream os;
   const auto& r = c.resolved;
   os << "# Conduction models against the resolved solve: " << scene.name << "\n\n";
-  os << "Scene `" << scene.source << "`; resolved over " << r.domain << ": k_eff = " << fmt(r.k_eff.value)
-     << " W/(m K) +- " << fmt(r.k_eff.error_estimate, "%.2g") << " (" << r.k_eff.note << "), " << r.levels.size()
-     << " levels up to " << (r.levels.empty() ? 0 : r.levels.back().cell_count) << " cells, " << fmt(r.total_s, "%.1f")
+  os << "Resolved over " << r.domain << ": k_eff = " << fmt(r.k_eff.value) << " W/(m K) +- "
+     << fmt(r.k_eff.error_estimate, "%.2g") << " (" << r.k_eff.note << "), " << r.levels.size() << " levels up to "
+     << (r.levels.empty() ? 0 : r.levels.back().cell_count) << " cells, " << fmt(r.total_s, "%.1f")
      << " s. k_s/k_f = " << fmt(r.solid_W_per_mK / std::max(r.fluid_W_per_mK, 1e-300), "%.4g") << ", porosity "
      << fmt(r.porosity, "%.4f") << ".\n\n";
   for (const auto& w : r.warnings) os << "- warning: " << w << "\n";
@@ -89,6 +90,7 @@ CompareResult compare_models(const Scene& scene, const MaterialLibrary& material
   for (const auto& m : models)
     if (std::find(known.begin(), known.end(), m) == known.end())
       throw Error("--models " + m, "unknown conduction model (tpdnet models lists them)");
+  fs::create_directories(options.out_dir);
   OutputSet outputs;
   const fs::path csv_tmp = outputs.add(options.out_dir / "compare.csv");
   const fs::path png_tmp = outputs.add(options.out_dir / "compare.png");
@@ -121,7 +123,7 @@ CompareResult compare_models(const Scene& scene, const MaterialLibrary& material
   LinePlot plot;
   plot.title = scene.name + ": conduction models against the resolved k_eff";
   plot.x_label = "run time (s)";
-  plot.y_label = "|k_eff / k_eff,resolved - 1|";
+  plot.y_label = "|k_{eff} / k_{eff,resolved} - 1|";
   plot.log_x = plot.log_y = true;
   plot.y_from_zero = false;
   for (const auto& r : out.rows)
