@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""The key-limit walk: every numeric scene key of `tpdnet keys` (but the DEM settle's, whose extreme
-values make a settle of minutes; see the issue note) set to tiny, huge, negative, zero and just-outside
-values on a scene where the key applies. Each run must exit 0 with finite outputs (the CLI refuses a
+"""The key-limit walk: every numeric scene key of `tpdnet keys` (but the LIGGGHTS dump's timestep) set to
+tiny, huge, negative, zero and just-outside values on a scene where the key applies (the DEM's on a bed
+of 12 discs settled for at most 3 000 steps, so that no extreme value runs for minutes). Each run must exit 0 with finite outputs (the CLI refuses a
 non-finite number with exit 4) or exit 1 with a message naming where (the key itself, or the particle,
 contact or set the value made impossible): never 2, 3 or 4, never a signal or a time-out. Prints the
 counts by exit code, how many refusals name the key itself, and 'N passed, N failed'.
@@ -28,6 +28,14 @@ WATER = '[fluid]\ngas = "air"\npressure_Pa = 1e5\nliquid = "water"\n'
 def scene(key, value):
     section, name = key.split(".")
     line = f"{name} = {value}\n"
+    if section == "packing" and name in ("particles", "cylinder_radius_m", "initial_fraction", "target_porosity"):
+        return (DEM_COAX.replace(f"{name} = ", f"#{name} = ") + line + SOLID +
+                '[boundary]\nkind = "coaxial"\naxis = "z"\nR1_m = 3e-3\nR2_m = 6e-3\n[dem]\nmax_steps = 3000\n')
+    if section == "dem" or (section == "packing" and name in DEM_PACKING):
+        base_packing = DEM_BED.replace(f"{name} = ", f"#{name} = ")
+        dem = "[dem]\n" + ("" if name == "max_steps" else "max_steps = 3000\n")
+        return (base_packing + (line if section == "packing" else "") + SOLID + SLAB.replace('axis = "z"', 'axis = "y"')
+                + dem + (line if section == "dem" else ""))
     if section == "packing":
         if name in ("dem_youngs_modulus_Pa", "dem_poisson_ratio"):
             return FILE_SCENE.replace("[packing]\n", "[packing]\n" + line + ("dem_poisson_ratio = 0.3\n" if name != "dem_poisson_ratio" else "dem_youngs_modulus_Pa = 5e7\n"))
@@ -59,6 +67,12 @@ def scene(key, value):
 
 
 FILE_SCENE = None
+DEM_PACKING = ("seed", "load_kg", "per_row", "rows", "removal_fraction", "particles", "cylinder_radius_m",
+               "initial_fraction")
+DEM_BED = ('[packing]\nsource = "dem"\ngenerator = "bed2d"\nper_row = 4\nrows = 3\nload_kg = 1.0\n'
+           'removal_fraction = 0.0\nseed = 1\n')
+DEM_COAX = ('[packing]\nsource = "dem"\ngenerator = "coaxial3d"\nparticles = 20\ncylinder_radius_m = 9e-3\n'
+            'load_kg = 0.1\n')
 VALUES = ["1e-300", "1e-30", "1e-6", "0.5", "1.0", "2.0", "1e6", "1e30", "1e300", "0.0", "-1.0"]
 INTEGER_VALUES = ["0", "-1", "1", "1000000000000000"]
 
@@ -81,11 +95,8 @@ def main():
                     "0,0,1.99e-3,1e-3\n1.99e-3,0,1.99e-3,1e-3\n0,1.99e-3,1.99e-3,1e-3\n1.99e-3,1.99e-3,1.99e-3,1e-3\n")
         FILE_SCENE = ('[packing]\nsource = "file"\npath = "bed.csv"\n' + SOLID + AIR + SLAB)
         for key, kind in keys:
-            section = key.split(".")[0]
-            if section == "dem" or key.split(".")[1] in ("timestep", "seed", "load_kg", "per_row", "rows",
-                                                         "removal_fraction", "particles", "cylinder_radius_m",
-                                                         "initial_fraction"):
-                continue  # the DEM settle's and the dump reader's keys
+            if key == "packing.timestep":
+                continue  # the LIGGGHTS dump reader's snapshot (an integer of the file, tested with the reader)
             for value in (INTEGER_VALUES if kind == "integer" else VALUES):
                 text = scene(key, value)
                 if text is None:

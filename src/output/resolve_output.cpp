@@ -74,6 +74,7 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
                       {"solve_s", l.solve_s}});
   j["levels"] = levels;
   j["total_s"] = r.total_s;
+  j["peak_rss_GB"] = r.peak_rss_GB;
   j["warnings"] = r.warnings;
   return j;
 }

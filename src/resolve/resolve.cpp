@@ -3,6 +3,8 @@
 // module), the heat through the fixed sets; then Richardson over the levels.
 #include "tpdnet/resolve/resolve.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -397,6 +399,8 @@ ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_
                              " cells per diameter: the heat flows balance to " +
                              detail::format_number(l.energy_balance, "%.2g") + " only");
   out.total_s = seconds_since(t0);
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) out.peak_rss_GB = static_cast<double>(usage.ru_maxrss) * 1024.0 / 1e9;
   return out;
 }
 

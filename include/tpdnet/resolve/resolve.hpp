@@ -88,6 +88,7 @@ struct ResolveResult {
   std::vector<double> field_T_K;
   std::vector<std::string> warnings;
   double total_s = 0.0;
+  double peak_rss_GB = 0.0;  // of the process so far (getrusage), after the finest level
   bool converged = true;
   std::string message;  // why not, when not
 };
