@@ -2,6 +2,7 @@
 #include "tpdnet/bed_network.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <numeric>
 
@@ -58,11 +59,12 @@ Network build_network(const Packing& packing, const std::vector<const Solid*>& s
     has_cold[root] |= boundary.role[i] == NodeRole::cold;
   }
   bool connected = false;
+  const bool periodic = boundary.periodic_axis >= 0;
   std::vector<int> node_of(n, -1);
   std::vector<unsigned char> counted_cluster(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t root = sets.find(i);
-    connected = connected || (has_hot[root] && has_cold[root]);
+    connected = connected || (has_hot[root] && has_cold[root]) || (periodic && has_cold[root]);
     if (has_hot[root] || has_cold[root]) {
       node_of[i] = static_cast<int>(net.particle.size());
       net.particle.push_back(static_cast<int>(i));
@@ -118,8 +120,18 @@ Network build_network(const Packing& packing, const std::vector<const Solid*>& s
     if (a < 0) continue;  // pruned component (both ends are in it)
     ++bed_edges;
     if (!net.owns(a) && !net.owns(b)) continue;  // another part's
-    net.edges.push_back({a, b, H, static_cast<int>(k)});
+    NetworkEdge edge{a, b, H, static_cast<int>(k)};
+    if (periodic) {
+      // Which image of j the contact is with: the minimum image's shift along the axis, in periods.
+      const auto ax = static_cast<std::size_t>(boundary.periodic_axis);
+      const Vec3& xi = packing.particles[static_cast<std::size_t>(contacts[k].i)].position_m;
+      const Vec3& xj = packing.particles[static_cast<std::size_t>(contacts[k].j)].position_m;
+      const double shift = (packing.box.displacement(xi, xj)[ax] - (xj[ax] - xi[ax])) / packing.box.length_m[ax];
+      edge.crossing = static_cast<int>(std::lround(shift));
+    }
+    net.edges.push_back(edge);
   }
+  if (periodic) net.period_jump_K = hot_K - cold_K;
   net.part_bed_edges = part.parts > 1 ? bed_edges : 0;
   return net;
 }

@@ -170,9 +170,19 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
     throw Error("boundary", "hot_K (" + detail::format_number(spec.hot_K, "%g") + ") must exceed cold_K (" +
                                 detail::format_number(spec.cold_K, "%g") + ")");
   if (spec.axis < 0 || spec.axis > 2) throw Error("boundary", "axis must be x, y or z");
-  if (spec.kind == BoundaryKind::periodic)
-    throw Error("[boundary] kind",
-                "periodic: the network has no periodic boundary yet; tpdnet resolve solves a periodic lattice's cell");
+  if (spec.kind == BoundaryKind::periodic) {
+    // A periodic cell under a mean gradient along the axis: every particle free but one, pinned at cold_K
+    // (the jump across the period sets the rest).
+    if (!packing.box.periodic[static_cast<std::size_t>(spec.axis)])
+      throw Error("[boundary] kind", "periodic needs a packing periodic along the axis (a periodic lattice)");
+    BoundaryAssignment out;
+    out.role.assign(packing.size(), NodeRole::free);
+    if (packing.size() == 0) throw Error("boundary", "the packing is empty");
+    out.role[0] = NodeRole::cold;
+    out.summary.cold_count = 1;
+    out.periodic_axis = spec.axis;
+    return out;
+  }
   const auto& ps = packing.particles;
   BoundaryAssignment out;
   out.role.assign(ps.size(), NodeRole::free);

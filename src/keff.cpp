@@ -11,6 +11,45 @@
 
 namespace tpdnet {
 
+namespace {
+
+// A periodic cell under a mean gradient along `ax`: Q is the heat through the period's face, carried by
+// the edges across it; k = Q L / (A dT) with L the period along the axis and A the face's area. The
+// pinned node takes in nothing at steady state: what it does take in is the balance.
+KeffResult periodic_keff(const Packing& packing, const Network& network, const std::vector<double>& rise_K, int ax,
+                         int dimension) {
+  if (network.is_part()) throw InternalError("k_eff", "a periodic network is solved whole");
+  KeffResult out;
+  out.dimension = dimension;
+  double q = 0.0, q_contact = 0.0, q_gas = 0.0, q_liquid = 0.0, pinned_in = 0.0;
+  for (const NetworkEdge& e : network.edges) {
+    // Heat from i to the image of j it touches.
+    const double drop = rise_K[static_cast<std::size_t>(e.i)] - rise_K[static_cast<std::size_t>(e.j)] +
+                        e.crossing * network.period_jump_K;
+    if (network.role[static_cast<std::size_t>(e.i)] == NodeRole::cold) pinned_in -= e.H.total_W_per_K() * drop;
+    if (network.role[static_cast<std::size_t>(e.j)] == NodeRole::cold) pinned_in += e.H.total_W_per_K() * drop;
+    if (e.crossing == 0) continue;
+    q += e.crossing * e.H.total_W_per_K() * drop;
+    q_contact += e.crossing * e.H.contact_W_per_K * drop;
+    q_gas += e.crossing * e.H.gas_W_per_K * drop;
+    q_liquid += e.crossing * e.H.liquid_W_per_K * drop;
+  }
+  if (!(q > 0.0))
+    throw Error("network", "no chain of conducting contacts crosses the period along the axis (heat flow " +
+                               detail::format_number(q, "%g") + " W)");
+  const auto a = static_cast<std::size_t>(ax);
+  out.length_m = packing.box.length_m[a];
+  out.cross_section_m2 = packing.box.length_m[(a + 1) % 3] * packing.box.length_m[(a + 2) % 3];
+  out.heat_flow_W = q;
+  out.heat_flow_cold_W = -q;
+  out.energy_balance = std::abs(pinned_in) / q;
+  out.breakdown = {q_contact / q, q_gas / q, q_liquid / q};
+  out.k_eff_W_per_mK = q * out.length_m / (out.cross_section_m2 * network.period_jump_K);
+  return out;
+}
+
+}  // namespace
+
 KeffResult compute_keff(const Packing& packing, const Network& network, const std::vector<double>& rise_K,
                         const BoundarySpec& spec, const BoundaryAssignment& boundary, int dimension,
                         const SumOverParts& sum_over_parts) {
@@ -20,6 +59,7 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
   };
   KeffResult out;
   const double dT = network.hot_K - network.cold_K;
+  if (boundary.periodic_axis >= 0) return periodic_keff(packing, network, rise_K, boundary.periodic_axis, dimension);
 
   BoundaryHeatFlows flows = boundary_heat_flows(network, rise_K);
   double parts[5] = {flows.hot_W, flows.cold_W, flows.contact_W, flows.gas_W, flows.liquid_W};

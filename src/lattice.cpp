@@ -90,4 +90,35 @@ Packing make_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m
   return packing;
 }
 
+Packing make_periodic_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m, const std::string& material,
+                              double spacing_m) {
+  if (kind == LatticeKind::hex2d) throw Error("lattice", "a periodic lattice is sc, bcc or fcc");
+  for (int d = 0; d < 3; ++d)
+    if (cells[static_cast<std::size_t>(d)] < 3)
+      throw Error("lattice",
+                  "a periodic lattice needs at least 3 cells along each axis (with fewer a particle's "
+                  "two neighbours along an axis are the same particle's images)");
+  Packing full = make_lattice(kind, cells, radius_m, material, spacing_m);  // checks the arguments
+  const double nn = spacing_m > 0.0 ? spacing_m : 2.0 * radius_m;
+  const double edge = kind == LatticeKind::sc    ? nn
+                      : kind == LatticeKind::bcc ? 2.0 * nn / std::sqrt(3.0)
+                                                 : std::sqrt(2.0) * nn;
+  Packing out;
+  out.material_names = full.material_names;
+  for (int d = 0; d < 3; ++d) {
+    out.box.periodic[static_cast<std::size_t>(d)] = true;
+    out.box.lo_m[static_cast<std::size_t>(d)] = -0.25 * edge;  // sites well inside [lo, lo + L)
+    out.box.length_m[static_cast<std::size_t>(d)] = cells[static_cast<std::size_t>(d)] * edge;
+  }
+  // The closing layers of make_lattice lie at the block's high faces: their sites are the low ones' images.
+  for (const Particle& p : full.particles) {
+    bool inside = true;
+    for (int d = 0; d < 3; ++d)
+      inside = inside &&
+               p.position_m[static_cast<std::size_t>(d)] < out.box.length_m[static_cast<std::size_t>(d)] - 0.25 * edge;
+    if (inside) out.particles.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace tpdnet

@@ -20,6 +20,13 @@ BedPorosity bed_porosity(const Packing& packing, const BoundarySpec& spec, const
     spheres_m3 += sphere_volume_m3(p.radius_m);
     circles_m2 += pi * p.radius_m * p.radius_m;
   }
+  if (spec.kind == BoundaryKind::periodic) {
+    double cell = 1.0;
+    for (int d = 0; d < 3; ++d) cell *= packing.box.length_m[static_cast<std::size_t>(d)];
+    out.porosity = 1.0 - spheres_m3 / cell;
+    out.region = "the periodic cell";
+    return out;
+  }
   const Box box = sphere_bounding_box(packing);
   if (dimension == 2) {
     int flat = 0;

@@ -234,6 +234,8 @@ void validate_scene(const Scene& s) {
                                              " m must be at least 2 radius_m = " + fmt(2.0 * s.packing.radius_m) +
                                              " m (the spheres would overlap)");
   }
+  if (s.boundary.kind == BoundaryKind::periodic && s.solve.mode != SolveMode::steady)
+    throw Error("[solve] mode", "a periodic cell is solved steady only (the explicit update has no periodic jump)");
   if (s.boundary.kind == BoundaryKind::periodic &&
       (s.packing.source != PackingSource::lattice || s.packing.lattice == LatticeKind::hex2d))
     throw Error("[boundary] kind",

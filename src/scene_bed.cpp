@@ -134,7 +134,10 @@ SceneBed make_scene_bed(const Scene& scene, const MaterialLibrary& materials, co
   SceneBed out;
   switch (p.source) {
     case PackingSource::lattice:
-      out.packing = make_lattice(p.lattice, p.cells, p.radius_m, scene.material, p.spacing_m.value_or(0.0));
+      out.packing =
+          scene.boundary.kind == BoundaryKind::periodic
+              ? make_periodic_lattice(p.lattice, p.cells, p.radius_m, scene.material, p.spacing_m.value_or(0.0))
+              : make_lattice(p.lattice, p.cells, p.radius_m, scene.material, p.spacing_m.value_or(0.0));
       break;
     case PackingSource::dem: {
       dem::GeneratedBed bed = settle_scene_bed(scene, materials, progress);

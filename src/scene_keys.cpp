@@ -532,7 +532,7 @@ std::vector<SceneKey> make_table() {
 
       // [boundary]
       {{"boundary", "kind", K::string, "", "slab", "slab | coaxial | periodic",
-        "the hot and cold sets' geometry (periodic: a lattice's cell, tpdnet resolve only)"},
+        "the hot and cold sets' geometry (periodic: a sc/bcc/fcc lattice's cells under a mean gradient along axis)"},
        [](T t, N k, Scene& s) { s.boundary.kind = enum_key(t, k, boundary_kind_from_string); },
        [](const Scene& s) -> SceneValue { return to_string(s.boundary.kind); }},
       {{"boundary", "axis", K::string, "", "z", "x | y | z", "heat flows along +axis (hot at the low end)"},

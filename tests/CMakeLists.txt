@@ -73,9 +73,12 @@ target_compile_definitions(test_liggghts PRIVATE TPDNET_LIGGGHTS="${TPDNET_LIGGG
 # fails on a signal, an internal error, a time-out, a leftover file or a non-finite number.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  # The C++ package: a consumer built against the installed tree (find_package and pkg-config).
-  add_test(NAME Install.ConsumerBuildsAgainstTheInstalledTree
-           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+  # The C++ package: a consumer built against the installed tree (find_package and pkg-config). Not under
+  # the sanitizers: an uninstrumented consumer cannot load an instrumented library (ASan must come first).
+  if(NOT TPDNET_SANITIZE)
+    add_test(NAME Install.ConsumerBuildsAgainstTheInstalledTree
+             COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/check_install.sh" "${CMAKE_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+  endif()
   # Every numeric scene key at its limits: exit 0 with finite outputs or exit 1 with the place, never 2-4.
   add_test(NAME Keys.EveryNumericKeyAtItsLimits
            COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/key_limits.py" "$<TARGET_FILE:tpdnet>")

@@ -175,3 +175,50 @@ TEST(Biot, WarnsAboveOneTenth) {
 
 }  // namespace
 }  // namespace tpdnet::test
+
+namespace {
+
+using namespace tpdnet;
+using namespace tpdnet::test;
+
+// A periodic block of a Bravais lattice with equal conductances H on its nearest-neighbour edges: the
+// affine field T = -G z solves it, so k = (H / 2V) sum_j d_z^2 over a particle's neighbours, V the volume
+// per particle: sc H/a, bcc 2H/a, fcc 4H/a (a the cubic cell's edge).
+struct PeriodicCase {
+  const char* lattice;
+  double factor;
+  double edge_over_nn;
+};
+
+TEST(PeriodicLattice, BlocksMatchTheAffineSolutionAtAnySize) {
+  for (const PeriodicCase c : {PeriodicCase{"sc", 1.0, 1.0}, PeriodicCase{"bcc", 2.0, 2.0 / std::sqrt(3.0)},
+                               PeriodicCase{"fcc", 4.0, std::sqrt(2.0)}})
+    for (const int n : {3, 4}) {
+      const std::string scene = "[packing]\nsource = \"lattice\"\nlattice = \"" + std::string(c.lattice) +
+                                "\"\ncells = [" + std::to_string(n) + ", " + std::to_string(n) + ", " +
+                                std::to_string(n) +
+                                "]\nradius_m = 1e-3\ncontact_force_N = 2.0\n[solid]\nmaterial = \"ss304\"\n"
+                                "[boundary]\nkind = \"periodic\"\naxis = \"y\"\n";
+      const RunResult r = run_text(scene);
+      ASSERT_TRUE(r.ok()) << r.failure();
+      const double H = r.conductances.per_contact.front().total_W_per_K();
+      const double a = c.edge_over_nn * 2e-3;
+      EXPECT_NEAR(r.keff.k_eff_W_per_mK / (c.factor * H / a), 1.0, 1e-10) << c.lattice << " " << n;
+      EXPECT_LT(r.keff.energy_balance, 1e-10);
+      EXPECT_NEAR(r.keff.breakdown.contact, 1.0, 1e-12);
+    }
+}
+
+TEST(PeriodicLattice, RefusesWhatItCannotSolve) {
+  const std::string base =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [2, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 2.0\n"
+      "[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"periodic\"\n";
+  EXPECT_THROW(run_text(base), Error);  // 2 cells: a particle's two neighbours would be one particle
+  const std::string apart =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\nspacing_m = 2.2e-3\n"
+      "[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"periodic\"\n";
+  EXPECT_THROW(run_text(apart), Error);  // in vacuum nothing crosses the period
+  EXPECT_THROW(parse_scene(apart + "[solve]\nmode = \"transient\"\nt_end_s = 1\n", "t.toml", "."), Error);
+}
+
+}  // namespace

@@ -14,7 +14,7 @@ namespace tpdnet {
 enum class BoundaryKind {
   slab,      // heat flows along +axis: the lowest layer of centres is hot, the highest cold
   coaxial,   // hot core r < R1_m about the axis, cold shell r > R2_m
-  periodic,  // a lattice's periodic cell under a mean gradient along +axis (tpdnet resolve only, so far)
+  periodic,  // a lattice's periodic block under a mean gradient along +axis (one particle pinned at cold_K)
 };
 BoundaryKind boundary_kind_from_string(std::string_view name);
 std::string to_string(BoundaryKind kind);
@@ -64,6 +64,7 @@ struct BoundaryAssignment {
   std::vector<NodeRole> role;  // per particle
   BoundarySummary summary;
   Vec3 axis_point_m{0.0, 0.0, 0.0};  // a point on the axis (coaxial)
+  int periodic_axis = -1;            // periodic: the gradient's axis (particle 0 is pinned as the cold set)
 };
 
 // Slab sets covering less than this fraction of the cross-section are warned about.

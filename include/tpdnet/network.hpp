@@ -25,6 +25,9 @@ struct NetworkEdge {
   int j = 0;
   EdgeConductance H;
   int contact = 0;  // index into the contact list the network was built from
+  // A periodic network's edge across the period along the axis: j's image as i sees it lies `crossing`
+  // periods up the axis (+1, -1), its temperature period_jump_K lower per period; 0 elsewhere.
+  int crossing = 0;
 };
 
 struct PruneReport {
@@ -50,6 +53,9 @@ struct Network {
   std::vector<NetworkEdge> edges;        // all of them, or a part's (see `part`)
   double hot_K = 0.0;
   double cold_K = 0.0;
+  // Periodic along an axis under a mean gradient: the temperature drop over one period (hot_K - cold_K);
+  // one node is pinned as the cold set. 0 for a bed with hot and cold sets.
+  double period_jump_K = 0.0;
   PruneReport pruned;
   NetworkPart part;
   // The nodes whose edges are all here, [owned_first, owned_end): every node unless the network is a part.

@@ -98,5 +98,9 @@ std::string to_string(LatticeKind kind);
 // by spacing / 2r; spheres farther apart than 2r do not touch.
 Packing make_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m, const std::string& material,
                      double spacing_m = 0.0);
+// The same sc, bcc or fcc lattice as one periodic block of `cells` cubic cells (sc: particles) per axis: no
+// closing layers, Packing::box periodic on all three axes with the block's edges as its periods.
+Packing make_periodic_lattice(LatticeKind kind, std::array<int, 3> cells, double radius_m, const std::string& material,
+                              double spacing_m = 0.0);
 
 }  // namespace tpdnet

@@ -598,6 +598,17 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
                         : scene.packing.lattice == LatticeKind::bcc ? 2.0 * nn / std::sqrt(3.0)
                                                                     : std::sqrt(2.0) * nn;
     set_bounds(out, 1.0 - per_cell * sphere_volume_m3(r) / (edge * edge * edge));
+    // The network of the same periodic lattice beside it (none when no chain of contacts crosses the cell).
+    try {
+      SceneRunner runner(scene, materials);
+      const RunResult net = runner.run(scene);
+      if (net.ok()) {
+        out.network_k_eff_W_per_mK = net.keff.k_eff_W_per_mK;
+        out.network_model = net.conduction_model;
+      }
+    } catch (const Error& e) {
+      out.warnings.push_back(std::string("no network value beside it: ") + e.what());
+    }
     out.scene = scene.name;
     out.domain = "the eighth of the " + to_string(scene.packing.lattice) +
                  " lattice's cubic cell between mirror planes (equivalent to the periodic cell under a mean "

@@ -164,6 +164,12 @@ void FreeSystem::fill(const Network& network) {
       c.H_W_per_K = H;
       if (c.set == NodeRole::hot) rhs_[static_cast<std::size_t>(c.free)] += H * dT;
     }
+    if (e.crossing != 0) {
+      // Across the period the neighbour's image lies `crossing` periods up the axis, that many jumps colder.
+      const double jump_W = H * e.crossing * network.period_jump_K;
+      if (a >= 0) rhs_[static_cast<std::size_t>(a)] -= jump_W;
+      if (b >= 0) rhs_[static_cast<std::size_t>(b)] += jump_W;
+    }
   }
 }
 
