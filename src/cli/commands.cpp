@@ -128,7 +128,8 @@ int run_command(const RunArgs& args) {
     if (args.vtk_path) vtk_tmp = outputs.add(*args.vtk_path);
   }
   // Over several ranks each keeps its part of the network, unless an output lists contacts or edges.
-  const bool distribute = parallel::size() > 1 && !args.contacts_path && !args.vtk_path;
+  const bool distribute = parallel::size() > 1 && !args.contacts_path && !args.vtk_path &&
+                          scene.boundary.kind != BoundaryKind::periodic;  // a periodic cell is solved whole
   const RunResult result = run_scene(scene, materials, root ? settle_progress() : dem::SettleProgressFn{},
                                      root ? time_progress(scene) : TimeProgressFn{}, distribute);
   end_progress_line();
