@@ -78,12 +78,18 @@ void resolved_contrast_sweep(double cells_per_diameter) {
       "alpha,preconditioner,cells_finest,iterations_per_level,wall_s,energy_balance_max,k_e_over_k_f,"
       "error_estimate,kushch,relative_error\n");
   const MaterialLibrary materials = MaterialLibrary::builtin();
+  // Full precision: std::to_string's six decimals moved the spacing from 1.0155621e-3 to 1.016e-3 m.
+  auto full = [](double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return std::string(buf);
+  };
   for (const double alpha : {1.0, 10.0, 100.0, 1e3, 1e4, 1e6, 1e8})
     for (const bool smg : {false, true}) {
       const std::string toml =
-          "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = " + std::to_string(r) +
-          "\nspacing_m = " + std::to_string(spacing) +
-          "\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = " + std::to_string(alpha * k_air) +
+          "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = " + full(r) +
+          "\nspacing_m = " + full(spacing) +
+          "\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = " + full(alpha * k_air) +
           "\n[fluid]\ngas = \"air\"\npressure_Pa = 1e7\ntemperature_K = 300\n[boundary]\nkind = "
           "\"periodic\"\n";
       resolve::ResolveOptions o;
