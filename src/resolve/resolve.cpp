@@ -66,12 +66,11 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     return static_cast<std::size_t>(ijk[a1]) + static_cast<std::size_t>(grid.cells[a1]) * ijk[(axis + 2) % 3];
   };
   const bool planes = g.fixed_by == FixedBy::planes;
-  auto plane_conductance = [&](std::size_t c, const std::array<int, 3>& ijk, double& low, double& high) {
+  auto plane_conductance = [&](const std::array<int, 3>& ijk, double& low, double& high) {
     low = high = 0.0;
     if (!planes) return;
     if (ijk[axis] == 0) low = disc.low_plane[layer_slot(ijk)];
     if (ijk[axis] == grid.cells[axis] - 1) high = disc.high_plane[layer_slot(ijk)];
-    (void)c;
   };
   // Calls f(neighbour, conductance) for each of c's six faces that conducts.
   auto for_faces = [&](std::size_t c, const std::array<int, 3>& ijk, auto&& f) {
@@ -93,7 +92,7 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
       if (!disc.active[c]) continue;
       const auto ijk = coords(c);
       double low = 0.0, high = 0.0;
-      plane_conductance(c, ijk, low, high);
+      plane_conductance(ijk, low, high);
       if (disc.fixed[c] != 0 || low > 0.0 || high > 0.0) {
         seen[c] = 1;
         queue.push_back(c);
@@ -141,7 +140,7 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
       if (disc.fixed[b] != 0) rhs += G * fixed_rise(b);
     });
     double low = 0.0, high = 0.0;
-    plane_conductance(c, ijk, low, high);
+    plane_conductance(ijk, low, high);
     diag += low + high;
     rhs += low * delta_T;
     sys.diagonal[c] = diag;
@@ -162,7 +161,7 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
       if (!unknown[c]) continue;
       const auto ijk = coords(c);
       double low = 0.0, high = 0.0;
-      plane_conductance(c, ijk, low, high);
+      plane_conductance(ijk, low, high);
       if (low > 0.0) low_faces.emplace_back(c, low);
       if (high > 0.0) high_faces.emplace_back(c, high);
     }
