@@ -29,6 +29,11 @@ find_package(SUNDIALS 6.4 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(HYPRE REQUIRED)
 find_package(ZLIB REQUIRED)  # gzip-compressed dumps
+# voro++ (Debian voro++-dev): the bed's radical (Laguerre) tessellation. Debian ships no CMake config.
+find_path(VORO_INCLUDE_DIR voro++/voro++.hh REQUIRED)
+find_library(VORO_LIBRARY voro++ REQUIRED)
+add_library(voro::voro UNKNOWN IMPORTED)
+set_target_properties(voro::voro PROPERTIES IMPORTED_LOCATION "${VORO_LIBRARY}" INTERFACE_INCLUDE_DIRECTORIES "${VORO_INCLUDE_DIR}")
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -129,6 +134,7 @@ add_library(tpdnet_lib SHARED
   src/output/transient_output.cpp
   src/output/vtk_output.cpp
   src/output/resolve_output.cpp
+  src/tessellation/laguerre.cpp
   src/resolve/discretize.cpp
   src/resolve/richardson.cpp
   src/resolve/resolve.cpp
@@ -142,7 +148,7 @@ target_compile_definitions(tpdnet_lib PUBLIC TPDNET_VERSION="${PROJECT_VERSION}"
 target_link_libraries(tpdnet_lib
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE OpenMP::OpenMP_CXX ZLIB::ZLIB ${CMAKE_DL_LIBS}
-  PRIVATE Eigen3::Eigen toml11::toml11
+  PRIVATE Eigen3::Eigen toml11::toml11 voro::voro
           SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixsparse_shared
           SUNDIALS::sunlinsolklu_shared SUNDIALS::sunlinsolspgmr_shared)
 set_target_properties(tpdnet_lib PROPERTIES OUTPUT_NAME tpdnet EXPORT_NAME tpdnet LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}"

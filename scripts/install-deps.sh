@@ -8,7 +8,8 @@ packages=(
   libsuitesparse-dev   # CHOLMOD (steady solve), KLU (transient)
   libopenblas-dev      # CHOLMOD is about 4x slower on the reference BLAS
   libsundials-dev      # CVODE (transient)
-  libhypre-dev         # BoomerAMG-PCG for large 3-D beds (steady)
+  libhypre-dev         # BoomerAMG-PCG for large 3-D beds (steady), PFMG-CG for the resolved solve
+  voro++-dev           # the bed's radical (Laguerre) tessellation
   libopenmpi-dev openmpi-bin  # hypre's MPI; mpirun for distributed solves
   libeigen3-dev
   libgtest-dev

@@ -41,7 +41,8 @@ set(TPDNET_TESTS
   test_validation_data
   test_validate
   test_resolve
-  test_csv)
+  test_csv
+  test_tessellation)
 foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tpdnet_apps GTest::gtest_main Eigen3::Eigen)  # the apps bring src/: tests see private headers

@@ -16,7 +16,7 @@ LAYERS = [
               "embedded_data"]),
     ("bed data", ["materials", "material_tables", "packing", "lattice", "network"]),
     ("physics, geometry and readers", ["physics/", "boundary", "porosity", "correlations", "input/"]),
-    ("the bed", ["contacts", "conductance", "bed_network", "keff", "renumber", "dem/"]),
+    ("the bed", ["contacts", "conductance", "bed_network", "keff", "renumber", "dem/", "tessellation/"]),
     ("solvers", ["solvers/"]),
     ("the scene", ["scene", "scene_keys", "scene_key_table", "scene_bed"]),
     ("runs", ["run", "sweep"]),
