@@ -303,7 +303,7 @@ std::vector<SceneKey> make_table() {
        [](const Scene& s) -> SceneValue {
          return is_coaxial3d(s) ? SceneValue(static_cast<long long>(s.packing.bed.particles)) : SceneValue();
        }},
-      {{"packing", "cylinder_radius_m", K::number, "m", "22 radius_m (11 diameters)", "> 0",
+      {{"packing", "cylinder_radius_m", K::number, "m", "22 radius_m (11 diameters)", "(3, 1e4] radius_m",
         "coaxial3d: the container"},
        [](T t, N k, Scene& s) { s.packing.bed.cylinder_radius_m = *t.positive_number(k); },
        [](const Scene& s) -> SceneValue {

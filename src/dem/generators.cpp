@@ -93,6 +93,11 @@ Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
   const double r = s.radius_m, R = s.cylinder_radius_m;
   if (s.particles < 10) throw Error("DEM bed", "particles: coaxial3d needs at least 10 particles");
   if (!(R > 3.0 * r)) throw Error("DEM bed", "cylinder_radius_m: must exceed three particle radii");
+  // The settle's cell grid numbers cells by their index along each axis: a container of 1e30 m overflowed
+  // them (undefined behaviour the sanitizers caught); no bed of spheres needs more than 1e4 radii across.
+  if (!(R <= 1e4 * r))
+    throw Error("DEM bed", "cylinder_radius_m: must not exceed 1e4 particle radii (" +
+                               detail::format_number(1e4 * r, "%g") + " m), got " + detail::format_number(R, "%g"));
   if (!(s.initial_fraction > 0.0 && s.initial_fraction <= 0.33))
     throw Error("DEM bed", "initial_fraction: random placement works up to 0.33, got " +
                                detail::format_number(s.initial_fraction, "%g"));
