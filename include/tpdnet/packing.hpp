@@ -44,6 +44,12 @@ inline double sphere_volume_m3(double radius_m) {
   return 4.0 / 3.0 * 3.14159265358979323846 * radius_m * radius_m * radius_m;
 }
 
+// The distance from sphere i's centre, along the centre line, to the radical plane of spheres i and j (where
+// both have equal power |x - c|^2 - r^2): (d^2 + r_i^2 - r_j^2) / (2 d). The face of their Laguerre cells.
+inline double radical_plane_distance_m(double centre_distance_m, double r_i_m, double r_j_m) {
+  return (centre_distance_m * centre_distance_m + r_i_m * r_i_m - r_j_m * r_j_m) / (2.0 * centre_distance_m);
+}
+
 // The box enclosing the spheres (centre +- radius) of all particles, or of the listed ones.
 struct Box {
   Vec3 lo{0.0, 0.0, 0.0};

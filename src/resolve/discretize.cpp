@@ -68,7 +68,7 @@ class Locator {
       s.length_m = d;
       for (int k = 0; k < 3; ++k) s.unit[k] = (b.centre_m[k] - a.centre_m[k]) / d;
       s.radius2 = sq(nk.radius_m);
-      s.split_m = (d * d + sq(a.radius_m) - sq(b.radius_m)) / (2.0 * d);
+      s.split_m = radical_plane_distance_m(d, a.radius_m, b.radius_m);
       s.k_i = a.conductivity_W_per_mK;
       s.k_j = b.conductivity_W_per_mK;
       // Outside both spheres the cylinder spans t in [sqrt(r_i^2 - a^2), d - sqrt(r_j^2 - a^2)].

@@ -317,7 +317,7 @@ ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_
     double d = 0.0;
     for (int k = 0; k < 3; ++k) d += (b.centre_m[k] - a.centre_m[k]) * (b.centre_m[k] - a.centre_m[k]);
     d = std::sqrt(d);
-    const double t = (d * d + a.radius_m * a.radius_m - b.radius_m * b.radius_m) / (2.0 * d) / d;
+    const double t = radical_plane_distance_m(d, a.radius_m, b.radius_m) / d;
     Vec3 p{};
     for (int k = 0; k < 3; ++k) p[k] = a.centre_m[k] + t * (b.centre_m[k] - a.centre_m[k]);
     const double h = local_width(coarse, p);
@@ -432,6 +432,9 @@ Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) 
   Geometry g;
   g.axis = scene.boundary.axis;
   g.fixed_by = FixedBy::planes;
+  if (scene.fluid.has_gas())  // the continuum gas at the fluid temperature; vacuum conducts nothing
+    g.fluid_conductivity_W_per_mK =
+        materials.gas(scene.fluid.gas).conductivity_W_per_mK.at(scene.fluid_temperature_K(), "[fluid] gas");
   g.mean_diameter_m = 2.0 * r;
   const double half = 0.5 * a;
   g.domain.lo = {0.0, 0.0, 0.0};
@@ -498,10 +501,10 @@ void set_bounds(ResolveResult& r, double porosity) {
 }
 
 Geometry bed_geometry(const Scene& scene, const MaterialLibrary& library, const RunResult& net,
-                      const ResolveOptions& options, std::vector<std::string>& warnings) {
+                      const BoundaryAssignment& boundary, const ResolveOptions& options,
+                      std::vector<std::string>& warnings) {
   const Packing& packing = *net.packing;
   const MaterialLibrary materials = with_scene_materials(library, scene);
-  const BoundaryAssignment boundary = assign_boundary(packing, scene.boundary);
   Geometry g;
   g.axis = scene.boundary.axis;
   g.fixed_by = FixedBy::spheres;
@@ -541,7 +544,7 @@ Geometry bed_geometry(const Scene& scene, const MaterialLibrary& library, const 
     const double ri = packing.particles[static_cast<std::size_t>(ct.i)].radius_m;
     const double rj = packing.particles[static_cast<std::size_t>(ct.j)].radius_m;
     const double d = ct.distance_m;
-    const double x = (d * d + ri * ri - rj * rj) / (2.0 * d);
+    const double x = radical_plane_distance_m(d, ri, rj);
     const double overlap_circle = ct.overlap_m > 0.0 ? std::sqrt(std::max(0.0, ri * ri - x * x)) : 0.0;
     if (overlap_circle > a) {
       ++wider;
@@ -577,12 +580,6 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
   if (scene.boundary.kind == BoundaryKind::periodic) {
     Geometry g = unit_cell_geometry(scene, materials);
-    g.fluid_conductivity_W_per_mK = 0.0;
-    if (scene.fluid.has_gas()) {
-      const MaterialLibrary m = with_scene_materials(materials, scene);
-      g.fluid_conductivity_W_per_mK =
-          m.gas(scene.fluid.gas).conductivity_W_per_mK.at(scene.fluid_temperature_K(), "[fluid] gas");
-    }
     if (options.omit_necks) g.necks.clear();
     const double L = g.domain.hi[g.axis] - g.domain.lo[g.axis];
     double A = 1.0;
@@ -622,7 +619,9 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   if (net.keff.dimension == 2)
     throw Error("resolve", "a bed one particle deep (2-D) has no resolved counterpart here: resolve a 3-D bed");
   std::vector<std::string> warnings;
-  const Geometry g = bed_geometry(scene, materials, net, options, warnings);
+  // The network's hot and cold sets, once: for the geometry's fixed spheres and for the rows' roles.
+  const BoundaryAssignment boundary = assign_boundary(*net.packing, scene.boundary);
+  const Geometry g = bed_geometry(scene, materials, net, boundary, options, warnings);
   if (net.fluid.mean_free_path_m > 0.0)
     warnings.push_back(
         "the fluid is the continuum gas (k_g = " + detail::format_number(g.fluid_conductivity_W_per_mK, "%.4g") +
@@ -648,7 +647,6 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   const std::vector<double>& rise = net.final_rise_K();
   for (std::size_t v = 0; v < net.network.node_count() && v < rise.size(); ++v)
     network_K[static_cast<std::size_t>(net.network.particle[v])] = scene.boundary.cold_K + rise[v];
-  const BoundaryAssignment roles = assign_boundary(packing, scene.boundary);
   out.particles.resize(packing.size());
   for (std::size_t p = 0; p < packing.size(); ++p) {
     const int row = net.input_row(static_cast<int>(p));
@@ -656,7 +654,7 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     r.particle = row;
     r.position_m = packing.particles[p].position_m;
     r.radius_m = packing.particles[p].radius_m;
-    r.role = roles.role[p] == NodeRole::hot ? "hot" : roles.role[p] == NodeRole::cold ? "cold" : "free";
+    r.role = boundary.role[p] == NodeRole::hot ? "hot" : boundary.role[p] == NodeRole::cold ? "cold" : "free";
     r.resolved_K = p < out.particle_T_K.size() ? out.particle_T_K[p] : std::numeric_limits<double>::quiet_NaN();
     r.network_K = network_K[p];
   }

@@ -96,7 +96,7 @@ LaguerreTessellation laguerre_tessellation(const Packing& packing, const Region&
           const Vec3 dv = box.displacement(pi.position_m, pj.position_m);
           const double dist = std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
           face.centre_distance_m = dist;
-          face.distance_i_m = (dist * dist + pi.radius_m * pi.radius_m - pj.radius_m * pj.radius_m) / (2.0 * dist);
+          face.distance_i_m = radical_plane_distance_m(dist, pi.radius_m, pj.radius_m);
         } else {
           // A wall: the distance from the centre to the face's plane along its normal.
           const Vec3& v0 = face.polygon_m.front();

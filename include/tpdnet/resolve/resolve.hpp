@@ -89,15 +89,14 @@ struct ResolveResult {
   std::vector<std::string> warnings;
   double total_s = 0.0;
   double peak_rss_GB = 0.0;  // of the process so far (getrusage), after the finest level
-  bool converged = true;
-  std::string message;  // why not, when not
 };
 
 // Reports a stage ("level 2 of 3: solving 1.2e6 cells") and the fraction of the work done.
 using ResolveProgressFn = std::function<void(const std::string& stage, double fraction)>;
 
 // The geometry of a scene's unit cell (`[boundary] kind = "periodic"`, sc/bcc/fcc lattices): the
-// eighth of the cubic cell between mirror planes, hot and cold faces normal to the axis.
+// eighth of the cubic cell between mirror planes, hot and cold faces normal to the axis; the scene's gas
+// as the fluid (continuum k_g at the fluid temperature; vacuum 0).
 Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& materials);
 
 // Solves `scene` resolved. Throws tpdnet::Error for a scene it cannot take (liquid bridges, a 2-D bed),
