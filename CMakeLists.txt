@@ -104,6 +104,9 @@ add_library(tpdnet_lib SHARED
   src/physics/conduction/batchelor_obrien.cpp
   src/physics/conduction/liggghts.cpp
   src/physics/conduction/lammps_radius.cpp
+  src/physics/conduction/face_tubes.cpp
+  src/physics/conduction/radical_face.cpp
+  src/physics/face_shape.cpp
   src/input/lammps_dump.cpp
   src/contacts.cpp
   src/conductance.cpp
@@ -135,6 +138,7 @@ add_library(tpdnet_lib SHARED
   src/output/vtk_output.cpp
   src/output/resolve_output.cpp
   src/tessellation/laguerre.cpp
+  src/tessellation/face_pairs.cpp
   src/resolve/discretize.cpp
   src/resolve/richardson.cpp
   src/resolve/resolve.cpp

@@ -10,6 +10,10 @@
 
 namespace tpdnet {
 
+namespace {
+constexpr double held_solid_factor = 1e6;  // as tpdnet resolve's isothermal sets
+}  // namespace
+
 ContactConductances compute_conductances(const Packing& packing, const std::vector<const Solid*>& solids,
                                          const std::vector<Contact>& pairs, const ConductanceOptions& options) {
   if (!options.model) throw Error("conductances", "no conduction model was chosen");
@@ -23,6 +27,8 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
            " (0-based input rows)";
   };
   const GasPath* gas = options.gas ? &*options.gas : nullptr;
+  if (gas && model.info().uses_faces && !(options.faces && options.faces->size() == pairs.size()))
+    throw InternalError("conductances", "the " + model.info().name + " model needs one face per pair");
   const bool known_radii = options.contact_radius_m && options.contact_radius_m->size() == pairs.size();
   // The last Hertz radius and what it came from: a lattice or a monodisperse bed under one force repeats
   // them contact after contact, and the cube root was the loop's largest cost there (same value, bit for bit).
@@ -58,8 +64,15 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
                   "Hertz contact radius " + detail::format_number(a, "%g") + " m under " +
                       detail::format_number(c.force_N, "%g") +
                       " N is not smaller than the particle radius: the load is far past Hertz's small-strain range");
-    const PairGeometry geometry{pi.radius_m, pj.radius_m, c.distance_m, a};
+    const PairGeometry geometry{
+        pi.radius_m, pj.radius_m, c.distance_m, a,
+        options.faces && options.faces->size() == pairs.size() ? &(*options.faces)[k] : nullptr};
     const PairSolids pair_solids{si.conductivity_W_per_mK, sj.conductivity_W_per_mK};
+    PairSolids tube_solids = pair_solids;
+    if (options.held && model.info().uses_faces) {
+      if ((*options.held)[static_cast<std::size_t>(c.i)]) tube_solids.conductivity_i_W_per_mK *= held_solid_factor;
+      if ((*options.held)[static_cast<std::size_t>(c.j)]) tube_solids.conductivity_j_W_per_mK *= held_solid_factor;
+    }
     EdgeConductance& H = out.per_contact[k];
     out.contact_radius_m[k] = a;
     if (touching) H.contact_W_per_K = model.solid_W_per_K(geometry, pair_solids);
@@ -67,7 +80,7 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
       const LiquidPath* liquid = touching && options.liquid ? &*options.liquid : nullptr;
       FluidConductance f;
       try {
-        f = model.fluid_W_per_K(geometry, pair_solids, gas, liquid, options.bed);
+        f = model.fluid_W_per_K(geometry, tube_solids, gas, liquid, options.bed);
       } catch (const Error& e) {
         throw Error(name(c), e.what());
       }

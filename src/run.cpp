@@ -16,6 +16,7 @@
 #include "tpdnet/correlations.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/physics/liquid_models.hpp"
+#include "tpdnet/tessellation/face_pairs.hpp"
 
 namespace tpdnet {
 
@@ -337,7 +338,22 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   model_ = make_conduction_model(base.models.conduction);
   // Near neighbours apart carry gas in the models that reach them (never in vacuum).
   std::vector<Contact> near;
-  if (model_->info().has_near_pairs && base.fluid.gas != "vacuum") {
+  if (model_->info().uses_faces && base.fluid.gas != "vacuum") {
+    if (bed_.dimension != 3)
+      throw Error(base.source + ": [conduction] model",
+                  "\"" + model_->info().name +
+                      "\" works on the faces of a 3-D bed's tessellation; this bed is one "
+                      "particle deep (choose another model for 2-D beds)");
+    tessellation::FacePairs fp = in_scene(base, [&] {
+      return tessellation::face_pairs(*bed_.packing, *bed_.contacts, tessellation::bed_region(*bed_.packing));
+    });
+    near = std::move(fp.apart);
+    bed_.faces = std::make_shared<const std::vector<FaceShape>>(std::move(fp.faces));
+    if (bed_.boundary.periodic_axis < 0) {  // a periodic cell's pinned particle is no set
+      bed_.held.resize(bed_.boundary.role.size());
+      for (std::size_t i = 0; i < bed_.held.size(); ++i) bed_.held[i] = bed_.boundary.role[i] != NodeRole::free;
+    }
+  } else if (model_->info().has_near_pairs && base.fluid.gas != "vacuum") {
     const ConductionModel& model = *model_;
     near = find_near_pairs(*bed_.packing, *bed_.contacts,
                            [&](double ri, double rj) { return model.near_cutoff_gap_m(ri, rj); });
@@ -437,6 +453,8 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     pairs = pairs_cache_.second;
   }
   options.touching_pairs = contacts->size();
+  if (options.gas) options.faces = bed_.faces.get();
+  if (!bed_.held.empty()) options.held = &bed_.held;
   if (options.gas && bed_.packing->material_names.size() == 1) {
     const std::string note =
         model_->validity_warning(solids_.front()->conductivity_W_per_mK / options.gas->conductivity_W_per_mK);

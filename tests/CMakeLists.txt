@@ -42,7 +42,8 @@ set(TPDNET_TESTS
   test_validate
   test_resolve
   test_csv
-  test_tessellation)
+  test_tessellation
+  test_face_model)
 foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tpdnet_apps GTest::gtest_main Eigen3::Eigen)  # the apps bring src/: tests see private headers

@@ -17,15 +17,15 @@ using namespace tpdnet::test;
 constexpr double pi = std::numbers::pi;
 
 TEST(ConductionRegistry, ListsEveryModelAndRefusesUnknownNames) {
-  const std::vector<std::string> expected{"vargas2002",       "voronoi_core", "gap_integral",
-                                          "batchelor_obrien", "liggghts",     "lammps_radius"};
+  const std::vector<std::string> expected{"vargas2002", "voronoi_core",  "gap_integral", "batchelor_obrien",
+                                          "liggghts",   "lammps_radius", "radical_face", "face_tubes"};
   EXPECT_EQ(conduction_model_names(), expected);
   for (const auto& name : expected) {
     const auto m = make_conduction_model(name);
     EXPECT_EQ(m->info().name, name);
     EXPECT_FALSE(m->info().source.empty()) << name;
     EXPECT_FALSE(m->info().validity.empty()) << name;
-    EXPECT_EQ(m->info().has_near_pairs, m->near_cutoff_gap_m(1e-3, 1e-3) > 0.0) << name;
+    EXPECT_EQ(m->info().has_near_pairs, m->info().uses_faces || m->near_cutoff_gap_m(1e-3, 1e-3) > 0.0) << name;
   }
   try {
     make_conduction_model("kratos");
@@ -146,8 +146,11 @@ TEST(ConductionModels, LimitsAndMonotonicity) {
       if (m->info().has_gas_path) H += m->fluid_W_per_K(p, s, &gas, nullptr, bed).gas_W_per_K;
       return H;
     };
-    // A touching pair whose overlap and contact radius agree as Hertz's do: a^2 = R* delta, R* = R/2.
-    auto touching = [&](double a) { return PairGeometry{R, R, 2.0 * R - 2.0 * a * a / R, a}; };
+    // A touching pair whose overlap and contact radius agree as Hertz's do: a^2 = R* delta, R* = R/2. The
+    // models on faces get a square face of half-side 1.1 R about the centre line (the others ignore it).
+    const double s = 1.1 * R;
+    const FaceShape face = face_shape({{-s, -s}, {s, -s}, {s, s}, {-s, s}});
+    auto touching = [&](double a) { return PairGeometry{R, R, 2.0 * R - 2.0 * a * a / R, a, &face}; };
     for (double alpha : {1.0 + 1e-9, 1.5, 10.0, 1e4}) {
       const double H = total(touching(1e-3 * R), alpha * k_f);
       EXPECT_TRUE(std::isfinite(H) && H > 0.0) << name << " alpha " << alpha << ": " << H;
@@ -160,10 +163,11 @@ TEST(ConductionModels, LimitsAndMonotonicity) {
     }
     if (!m->info().has_near_pairs) continue;
     previous = INFINITY;
-    const double cutoff = m->near_cutoff_gap_m(R, R);
+    // (The models on faces take every face's pair: their gaps are tried up to R.)
+    const double cutoff = m->info().uses_faces ? R : m->near_cutoff_gap_m(R, R);
     for (double h_ratio : {1e-6, 1e-4, 1e-2, 0.1, 0.3, 0.5, 0.9}) {
       const double h = h_ratio * cutoff;
-      const double H = total(PairGeometry{R, R, 2.0 * R + h, 0.0}, 100.0 * k_f);
+      const double H = total(PairGeometry{R, R, 2.0 * R + h, 0.0, &face}, 100.0 * k_f);
       EXPECT_GT(H, 0.0) << name << " h " << h;
       EXPECT_LT(H, previous) << name << " h " << h;
       previous = H;

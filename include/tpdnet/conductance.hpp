@@ -29,6 +29,13 @@ struct ConductanceOptions {
   // solids and hertz_radius: re-used instead of computed (a re-solve at a new pressure skips its cube
   // roots). Ignored unless it has one entry per pair.
   const std::vector<double>* contact_radius_m = nullptr;
+  // Per pair its radical face (tessellation/face_pairs.hpp), for the models that use faces; required for
+  // them when a gas is on.
+  const std::vector<FaceShape>* faces = nullptr;
+  // Per particle whether it is held at a set temperature (hot or cold): for the models on faces, whose tubes
+  // run through the solid, such a particle is isothermal throughout (its solid conducts 1e6 times better in
+  // them), as tpdnet resolve holds it. Null: none.
+  const std::vector<unsigned char>* held = nullptr;
 };
 
 struct ContactConductances {

@@ -173,6 +173,9 @@ class SceneRunner {
     std::shared_ptr<const std::vector<Contact>> contacts;
     std::optional<double> contacts_force_N;            // the uniform force *contacts carries
     std::shared_ptr<const std::vector<Contact>> near;  // near pairs of the model (empty without gas)
+    // A face model's faces: per pair of *contacts then *near (null for the other models or without gas).
+    std::shared_ptr<const std::vector<FaceShape>> faces;
+    std::vector<unsigned char> held;  // per particle: in the hot or cold set (face models only; else empty)
     BedPorosity porosity;
     int dimension = 3;
     BoundaryAssignment boundary;

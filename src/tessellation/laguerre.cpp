@@ -97,11 +97,15 @@ LaguerreTessellation laguerre_tessellation(const Packing& packing, const Region&
           const double dist = std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
           face.centre_distance_m = dist;
           face.distance_i_m = radical_plane_distance_m(dist, pi.radius_m, pj.radius_m);
+          face.foot_m = {x + face.distance_i_m * face.normal[0], y + face.distance_i_m * face.normal[1],
+                         z + face.distance_i_m * face.normal[2]};
         } else {
           // A wall: the distance from the centre to the face's plane along its normal.
           const Vec3& v0 = face.polygon_m.front();
           face.distance_i_m =
               (v0[0] - x) * face.normal[0] + (v0[1] - y) * face.normal[1] + (v0[2] - z) * face.normal[2];
+          face.foot_m = {x + face.distance_i_m * face.normal[0], y + face.distance_i_m * face.normal[1],
+                         z + face.distance_i_m * face.normal[2]};
         }
         out.faces.push_back(std::move(face));
       }

@@ -2,6 +2,8 @@
 // they can be tested against their check values and limits. SI units; conductances in W/K.
 #pragma once
 
+#include "tpdnet/physics/face_shape.hpp"
+
 namespace tpdnet::conduction {
 
 // Cheng, Yu & Zulli, Chem. Eng. Sci. 54 (1999) 4199: heat from isothermal core (radius r_c) to core
@@ -50,6 +52,34 @@ double gas_gap_quadrature_W_per_K(double radius_i_m, double radius_j_m, double d
 // The total conductance of the pair (solid and gas together).
 double batchelor_obrien_W_per_K(double effective_radius_m, double gap_m, double contact_radius_m, double solid_W_per_mK,
                                 double fluid_W_per_mK);
+
+// Parallel flux tubes over a radical face (the radical_face model): each tube runs parallel to the centre
+// line from the plane through i's centre to the plane through j's, at distance rho from the line; in
+// series through solid i, the gap and solid j, with Kennard's jump distance M added to the gap's length:
+//   1/g(rho) = L_i/k_i + (L_f + M)/k_f + L_j/k_j,  L_i = sqrt(R_i^2 - rho^2) (0 beyond R_i), L_f = d - L_i - L_j
+// (where the spheres overlap, the lens is fluid: L_i = d - sqrt(R_j^2 - rho^2), L_f = the lens's thickness).
+// Outside both spheres' shadows g = k_f/(d + M). The face's part outside the circle of radius r_lo (the
+// contact spot or the liquid bridge's cap) is integrated:
+//   uniform = g_inf (A - A(r_lo)),  excess = integral_{r_lo} (g - g_inf) dA,
+// so that the tubes conduct uniform + excess; with k_i = k_j = k_f and M = 0 the excess vanishes and the
+// face conducts k_f A / d, the two-point flux that is exact for a uniform medium.
+struct FaceTubes {
+  double uniform_W_per_K = 0.0;
+  double excess_W_per_K = 0.0;
+};
+FaceTubes face_tubes_W_per_K(const FaceShape& face, double radius_i_m, double radius_j_m, double distance_m,
+                             double r_lo_m, double solid_i_W_per_mK, double solid_j_W_per_mK, double fluid_W_per_mK,
+                             double jump_distance_m);
+
+// The solid of sphere i in the tubes over a face, integral of L_i dA (the same L_i as above; a wall's face
+// is a face with R_j = 0 at distance_m = the wall's distance from i's centre).
+double face_prism_solid_m3(const FaceShape& face, double radius_i_m, double radius_j_m, double distance_m);
+
+// The flux tubes hold the heat to straight paths with insulated sides; the true field spreads sideways
+// (in the solid towards the contact, in the fluid along shorter curved paths), so the tubes' excess
+// falls short of the resolved one. Its factor against k_s/k_f, calibrated on tpdnet resolve unit cells
+// (scripts/calibrate-radical-face.py -> data/calibration/radical_face.csv); 1 at k_s/k_f = 1.
+double radical_face_spreading_factor(double solid_to_fluid_ratio);
 
 // Radius of the circle where two spheres at centre distance d intersect (0 when they do not).
 double overlap_circle_radius_m(double radius_i_m, double radius_j_m, double distance_m);

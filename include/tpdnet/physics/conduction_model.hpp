@@ -10,14 +10,17 @@
 #include <string_view>
 #include <vector>
 
+#include "tpdnet/physics/face_shape.hpp"
+
 namespace tpdnet {
 
 // One pair of spheres as the models see it.
 struct PairGeometry {
   double radius_i_m = 0.0;
   double radius_j_m = 0.0;
-  double distance_m = 0.0;        // centre distance d
-  double contact_radius_m = 0.0;  // Hertz contact radius a from the normal force (0 when apart)
+  double distance_m = 0.0;          // centre distance d
+  double contact_radius_m = 0.0;    // Hertz contact radius a from the normal force (0 when apart)
+  const FaceShape* face = nullptr;  // the pair's radical face, for the models that use faces (else null)
   double gap_m() const { return distance_m - radius_i_m - radius_j_m; }  // h (negative: overlap)
 };
 
@@ -66,6 +69,9 @@ struct ConductionModelInfo {
   bool has_liquid_path = false;
   bool has_near_pairs = false;     // apart pairs carry gas (near_cutoff_gap_m > 0)
   bool resolves_interior = false;  // the formula itself holds the conduction inside the spheres
+  // The pairs are the bed's radical-tessellation neighbours, each with its face (PairGeometry::face);
+  // near_cutoff_gap_m is then unused.
+  bool uses_faces = false;
   InteriorModel default_interior = InteriorModel::none;
   std::string interior_note;  // why this default
 };

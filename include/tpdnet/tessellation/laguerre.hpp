@@ -20,6 +20,7 @@ struct LaguerreFace {
   double distance_i_m = 0.0;
   double centre_distance_m = 0.0;  // |c_j - c_i| by the minimum image (0 for a wall)
   Vec3 normal{0.0, 0.0, 0.0};      // unit, out of i's cell
+  Vec3 foot_m{0.0, 0.0, 0.0};      // where i's centre line meets the face (in the frame of the polygon)
   std::vector<Vec3> polygon_m;     // the face's vertices in order, around the normal
 };
 

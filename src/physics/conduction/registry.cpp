@@ -15,6 +15,8 @@ std::unique_ptr<const ConductionModel> make_gap_integral_model();
 std::unique_ptr<const ConductionModel> make_batchelor_obrien_model();
 std::unique_ptr<const ConductionModel> make_liggghts_model();
 std::unique_ptr<const ConductionModel> make_lammps_radius_model();
+std::unique_ptr<const ConductionModel> make_radical_face_model();
+std::unique_ptr<const ConductionModel> make_face_tubes_model();
 
 namespace {
 
@@ -27,6 +29,7 @@ constexpr Entry registry[] = {
     {"vargas2002", make_vargas2002_model},     {"voronoi_core", make_voronoi_core_model},
     {"gap_integral", make_gap_integral_model}, {"batchelor_obrien", make_batchelor_obrien_model},
     {"liggghts", make_liggghts_model},         {"lammps_radius", make_lammps_radius_model},
+    {"radical_face", make_radical_face_model}, {"face_tubes", make_face_tubes_model},
 };
 
 }  // namespace

@@ -1,0 +1,151 @@
+// The flux-tube integral over a radical face (conduction_formulas.hpp): Gauss-Legendre in ln(rho) on
+// pieces between the integrand's kinks (the shadows' rims, the spheres' intersection circle, the edges'
+// and vertices' distances from the foot), each piece at most one e-fold long.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <utility>
+#include <vector>
+
+#include "tpdnet/physics/conduction_formulas.hpp"
+
+namespace tpdnet::conduction {
+
+namespace {
+
+// 6-point Gauss-Legendre on [-1, 1].
+constexpr std::array<double, 6> gl_x{-0.9324695142031521, -0.6612093864662645, -0.2386191860831969,
+                                     0.2386191860831969,  0.6612093864662645,  0.9324695142031521};
+constexpr std::array<double, 6> gl_w{0.1713244923791704, 0.3607615730481386, 0.4679139345726910,
+                                     0.4679139345726910, 0.3607615730481386, 0.1713244923791704};
+
+// The kinks of the face's angle function: its edges' and vertices' distances from the foot.
+void add_face_kinks(const FaceShape& face, std::vector<double>& points) {
+  for (const FaceEdge& e : face.edges) {
+    points.push_back(e.distance_m);
+    points.push_back(e.distance_m / std::cos(e.angle_first_rad));
+    points.push_back(e.distance_m / std::cos(e.angle_second_rad));
+  }
+}
+
+// The pieces of [lo, hi] between the kinks, sorted.
+std::vector<double> pieces(double lo, double hi, std::vector<double> kinks) {
+  std::vector<double> out{lo};
+  std::sort(kinks.begin(), kinks.end());
+  for (double k : kinks)
+    if (k > out.back() * (1.0 + 1e-12) && k < hi * (1.0 - 1e-12)) out.push_back(k);
+  out.push_back(hi);
+  return out;
+}
+
+// The face's area within r (exact where the circle is inside the face).
+double area_within_m2(const FaceShape& face, double r) {
+  if (!(r > 0.0)) return 0.0;
+  double nearest = face.far_m;
+  for (const FaceEdge& e : face.edges) nearest = std::min(nearest, e.distance_m);
+  if (r <= nearest) return std::numbers::pi * r * r;
+  std::vector<double> kinks;
+  add_face_kinks(face, kinks);
+  const std::vector<double> b = pieces(0.0, r, kinks);
+  double area = 0.0;
+  for (std::size_t p = 0; p + 1 < b.size(); ++p) {
+    const double mid = 0.5 * (b[p] + b[p + 1]), half = 0.5 * (b[p + 1] - b[p]);
+    for (std::size_t q = 0; q < gl_x.size(); ++q) {
+      const double rho = mid + half * gl_x[q];
+      area += gl_w[q] * half * rho * face_angle_inside_rad(face, rho);
+    }
+  }
+  return area;
+}
+
+}  // namespace
+
+double face_prism_solid_m3(const FaceShape& face, double Ri, double Rj, double d) {
+  const double top = std::min(Ri, face.far_m);
+  if (!(top > 0.0)) return 0.0;
+  // In u = sqrt(R_i^2 - rho^2) (rho d rho = -u du) the shadow's rim is no longer a square-root end point.
+  std::vector<double> kinks{Rj, overlap_circle_radius_m(Ri, Rj, d)};
+  add_face_kinks(face, kinks);
+  std::vector<double> u_kinks;
+  for (double k : kinks)
+    if (k > 0.0 && k < top) u_kinks.push_back(std::sqrt(Ri * Ri - k * k));
+  const std::vector<double> b = pieces(std::sqrt(std::max(0.0, Ri * Ri - top * top)), Ri, u_kinks);
+  double volume = 0.0;
+  for (std::size_t p = 0; p + 1 < b.size(); ++p) {
+    const double mid = 0.5 * (b[p] + b[p + 1]), half = 0.5 * (b[p + 1] - b[p]);
+    for (std::size_t q = 0; q < gl_x.size(); ++q) {
+      const double u = mid + half * gl_x[q];
+      const double rho = std::sqrt(std::max(0.0, Ri * Ri - u * u));
+      const double sj = rho < Rj ? std::sqrt(Rj * Rj - rho * rho) : 0.0;
+      const double Li = u + sj > d ? d - sj : u;
+      volume += gl_w[q] * half * u * Li * face_angle_inside_rad(face, rho);
+    }
+  }
+  return volume;
+}
+
+FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double d, double r_lo, double ki, double kj,
+                             double kf, double M) {
+  FaceTubes out;
+  const double g_inf = kf / (d + M);
+  out.uniform_W_per_K = g_inf * std::max(0.0, face.area_m2 - area_within_m2(face, r_lo));
+  const double top = std::min(std::max(Ri, Rj), face.far_m);
+  const double ki_share = kf + face.solid_share_i * (ki - kf), kj_share = kf + face.solid_share_j * (kj - kf);
+  // Near the axis a tube's resistance is w0/k_f (in fluid lengths) and the gap opens as rho^2/(2 R_h): the
+  // excess times rho^2 rises from 0 over rho_c = sqrt(2 R_h w0); below 1e-3 rho_c (and 1e-6 of the top) its
+  // share is below 1e-6: left out.
+  const double si0 = std::sqrt(std::max(0.0, Ri * Ri - r_lo * r_lo)),
+               sj0 = std::sqrt(std::max(0.0, Rj * Rj - r_lo * r_lo));
+  const double w0 = kf * (si0 / ki_share + sj0 / kj_share) + std::abs(d - si0 - sj0) + M;
+  const double rho_c = std::sqrt(2.0 * w0 / (1.0 / Ri + 1.0 / Rj));
+  const double lo = std::max({r_lo, 1e-3 * rho_c, 1e-6 * top});
+  if (!(top > lo)) return out;
+  auto excess = [&](double rho) {
+    const double si = rho < Ri ? std::sqrt(Ri * Ri - rho * rho) : 0.0;
+    const double sj = rho < Rj ? std::sqrt(Rj * Rj - rho * rho) : 0.0;
+    double Li = si, Lj = sj, Lf = d - si - sj;
+    if (Lf < 0.0) Li = d - sj, Lj = d - si, Lf = -Lf;  // the lens of overlapping spheres is fluid
+    return 1.0 / (Li / ki_share + Lj / kj_share + (Lf + M) / kf) - g_inf;
+  };
+  std::vector<double> kinks{Ri, Rj, overlap_circle_radius_m(Ri, Rj, d)};
+  add_face_kinks(face, kinks);
+  const std::vector<double> b = pieces(lo, top, kinks);
+  double sum = 0.0;
+  for (std::size_t p = 0; p + 1 < b.size(); ++p) {
+    const double s0 = std::log(b[p]), s1 = std::log(b[p + 1]);
+    const int n = std::max(1, static_cast<int>(std::ceil(s1 - s0)));
+    const double h = (s1 - s0) / n;
+    for (int m = 0; m < n; ++m) {
+      const double mid = s0 + (m + 0.5) * h;
+      for (std::size_t q = 0; q < gl_x.size(); ++q) {
+        const double rho = std::exp(mid + 0.5 * h * gl_x[q]);
+        sum += gl_w[q] * 0.5 * h * excess(rho) * rho * rho * face_angle_inside_rad(face, rho);
+      }
+    }
+  }
+  out.excess_W_per_K = sum;
+  return out;
+}
+
+}  // namespace tpdnet::conduction
+
+namespace tpdnet::conduction {
+
+// Least squares (relative k_eff error) at each contrast over the twelve unit cells of
+// scripts/calibrate-radical-face.py (sc c = 0.3, 0.45, 0.5, 0.52; bcc 0.3, 0.5, 0.6, 0.66; fcc 0.3, 0.5,
+// 0.6, 0.7) against tpdnet resolve; data/calibration/radical_face.csv holds the rows. Linear in ln alpha
+// between the nodes, 1 at alpha <= 1, the last value beyond 1e4.
+double radical_face_spreading_factor(double alpha) {
+  constexpr std::array<std::pair<double, double>, 7> nodes{
+      {{1.0, 1.0}, {1.5, 1.0163}, {3.0, 1.0521}, {10.0, 1.1009}, {100.0, 1.0844}, {1e3, 1.0478}, {1e4, 1.0394}}};
+  if (!(alpha > nodes.front().first)) return nodes.front().second;
+  for (std::size_t k = 1; k < nodes.size(); ++k)
+    if (alpha <= nodes[k].first) {
+      const double t = std::log(alpha / nodes[k - 1].first) / std::log(nodes[k].first / nodes[k - 1].first);
+      return nodes[k - 1].second + t * (nodes[k].second - nodes[k - 1].second);
+    }
+  return nodes.back().second;
+}
+
+}  // namespace tpdnet::conduction
