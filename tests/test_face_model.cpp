@@ -67,6 +67,19 @@ TEST(FaceTubes, EqualConductivitiesGiveTheTwoPointFluxExactly) {
   }
 }
 
+TEST(FaceTubes, ContactSpotOfAFootOutsideTheFaceCutsNothingFromIt) {
+  // The spot (radius 0.1 about the foot) lies outside a unit square centred 3 away: the uniform part keeps
+  // the whole face, k A / d (the spot's disc was once subtracted as pi r^2 whatever the foot's side).
+  const FaceShape f = square(0.5, 3.0);
+  EXPECT_NEAR(face_angle_inside_rad(f, 0.1), 0.0, 1e-15);
+  const conduction::FaceTubes t = conduction::face_tubes_W_per_K(f, 1.0, 1.0, 2.0, 0.1, 0.5, 0.5, 0.5, 0.0);
+  EXPECT_NEAR(t.uniform_W_per_K, 0.5 * 1.0 / 2.0, 1e-15);
+  // With the foot inside, the spot's disc is cut out.
+  const FaceShape g = square(0.5);
+  const conduction::FaceTubes u = conduction::face_tubes_W_per_K(g, 1.0, 1.0, 2.0, 0.1, 0.5, 0.5, 0.5, 0.0);
+  EXPECT_NEAR(u.uniform_W_per_K, 0.5 * (1.0 - pi * 0.01) / 2.0, 1e-15);
+}
+
 TEST(FaceTubes, SolidInACubeFacesPrismIsHalfTheSphere) {
   // The prism from the centre over a cube face of half-side a/2 >= R holds half the sphere; a smaller face
   // (a/2 < R, spheres overlapping the prism's sides) holds the sphere's part inside |y|, |z| < a/2.

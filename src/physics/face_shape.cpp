@@ -34,6 +34,11 @@ FaceShape face_shape(const std::vector<std::array<double, 2>>& v) {
   if (twice_area < 0.0)
     for (FaceEdge& e : out.edges) e.orientation = -e.orientation;
   out.area_m2 = 0.5 * std::abs(twice_area);
+  out.nearest_m = out.far_m;
+  for (const FaceEdge& e : out.edges) {
+    out.nearest_m = std::min(out.nearest_m, e.distance_m);
+    out.angle_near_rad += e.orientation * (e.angle_second_rad - e.angle_first_rad);
+  }
   return out;
 }
 
@@ -54,6 +59,7 @@ double arccos_unit(double x) {
 }  // namespace
 
 double face_angle_inside_rad(const FaceShape& face, double rho_m) {
+  if (!(rho_m > face.nearest_m)) return face.angle_near_rad;  // no edge crossed: the loop's own sum
   double angle = 0.0;
   for (const FaceEdge& e : face.edges) {
     double inside = e.angle_second_rad - e.angle_first_rad;

@@ -64,23 +64,29 @@ Region bed_region(const Packing& packing) {
 
 FacePairs face_pairs(const Packing& packing, const std::vector<Contact>& contacts, const Region& region) {
   const LaguerreTessellation tess = laguerre_tessellation(packing, region);
-  // Each sphere's solid in the prisms over its cell's faces (walls too), for the faces' solid shares.
-  std::vector<double> prism_solid_m3(packing.size(), 0.0);
+  // Each sphere's solid in the prisms over its cell's faces (walls too), for the faces' solid shares: each
+  // face's outline and its two sides' prism solid in parallel, summed per sphere in face order.
   std::vector<FaceShape> shapes(tess.faces.size());
-  for (std::size_t k = 0; k < tess.faces.size(); ++k) {
+  std::vector<std::array<double, 2>> face_prism_m3(tess.faces.size(), {0.0, 0.0});
+  const auto face_count = static_cast<std::ptrdiff_t>(tess.faces.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (std::ptrdiff_t n = 0; n < face_count; ++n) {
+    const auto k = static_cast<std::size_t>(n);
     const LaguerreFace& f = tess.faces[k];
     shapes[k] = outline(f);
     const double Ri = packing.particles[static_cast<std::size_t>(f.i)].radius_m;
     if (f.j < 0) {
-      prism_solid_m3[static_cast<std::size_t>(f.i)] +=
-          conduction::face_prism_solid_m3(shapes[k], Ri, 0.0, f.distance_i_m);
+      face_prism_m3[k][0] = conduction::face_prism_solid_m3(shapes[k], Ri, 0.0, f.distance_i_m);
       continue;
     }
     const double Rj = packing.particles[static_cast<std::size_t>(f.j)].radius_m;
-    prism_solid_m3[static_cast<std::size_t>(f.i)] +=
-        conduction::face_prism_solid_m3(shapes[k], Ri, Rj, f.centre_distance_m);
-    prism_solid_m3[static_cast<std::size_t>(f.j)] +=
-        conduction::face_prism_solid_m3(shapes[k], Rj, Ri, f.centre_distance_m);
+    face_prism_m3[k][0] = conduction::face_prism_solid_m3(shapes[k], Ri, Rj, f.centre_distance_m);
+    face_prism_m3[k][1] = conduction::face_prism_solid_m3(shapes[k], Rj, Ri, f.centre_distance_m);
+  }
+  std::vector<double> prism_solid_m3(packing.size(), 0.0);
+  for (std::size_t k = 0; k < tess.faces.size(); ++k) {
+    prism_solid_m3[static_cast<std::size_t>(tess.faces[k].i)] += face_prism_m3[k][0];
+    if (tess.faces[k].j >= 0) prism_solid_m3[static_cast<std::size_t>(tess.faces[k].j)] += face_prism_m3[k][1];
   }
   auto share = [&](int i) {
     const double r = packing.particles[static_cast<std::size_t>(i)].radius_m;

@@ -20,7 +20,9 @@ struct FaceEdge {
 
 struct FaceShape {
   double area_m2 = 0.0;
-  double far_m = 0.0;  // the largest distance of a vertex from the foot
+  double far_m = 0.0;           // the largest distance of a vertex from the foot
+  double nearest_m = 0.0;       // the smallest distance of an edge's line from the foot
+  double angle_near_rad = 0.0;  // the angle inside within nearest_m: 2 pi (foot inside) or 0 (outside)
   std::vector<FaceEdge> edges;
   // The prisms over a cell's faces (from its centre's plane to the face, as the flux tubes run) overlap
   // where the cell is not a cube, so that together they hold more than the sphere's solid. Each side's

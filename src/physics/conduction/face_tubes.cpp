@@ -42,9 +42,7 @@ std::vector<double> pieces(double lo, double hi, std::vector<double> kinks) {
 // The face's area within r (exact where the circle is inside the face).
 double area_within_m2(const FaceShape& face, double r) {
   if (!(r > 0.0)) return 0.0;
-  double nearest = face.far_m;
-  for (const FaceEdge& e : face.edges) nearest = std::min(nearest, e.distance_m);
-  if (r <= nearest) return std::numbers::pi * r * r;
+  if (r <= face.nearest_m) return 0.5 * face.angle_near_rad * r * r;  // pi r^2, or 0 for a foot outside
   std::vector<double> kinks;
   add_face_kinks(face, kinks);
   const std::vector<double> b = pieces(0.0, r, kinks);
