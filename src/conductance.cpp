@@ -102,7 +102,8 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     }
     EdgeConductance& H = out.per_contact[k];
     try {
-      if (touching) H.contact_W_per_K = model.solid_W_per_K(geometry, pair_solids);
+      // A held (isothermal) sphere adds no resistance of its own to a face model's contact either.
+      if (touching) H.contact_W_per_K = model.solid_W_per_K(geometry, hold_sets ? tube_solids : pair_solids);
       if (gas || (touching && options.liquid)) {
         const LiquidPath* liquid = touching && options.liquid ? &*options.liquid : nullptr;
         FluidConductance f = model.fluid_W_per_K(geometry, tube_solids, gas, liquid, options.bed);

@@ -220,6 +220,12 @@ void validate_scene(const Scene& s) {
       throw Error("[conduction] model",
                   "\"" + info.name + "\" has no gas path (" + info.validity +
                       "): run it in vacuum, or choose a model with a gas path (tpdnet models lists them)");
+    if (s.models.face_factor_base.has_value() != s.models.face_factor_outside.has_value())
+      throw Error(s.models.face_factor_base ? "[conduction] face_factor_base" : "[conduction] face_factor_outside",
+                  "face_factor_base and face_factor_outside go together (C = base + outside * share)");
+    if (s.models.face_factor_base && info.name != "radical_face")
+      throw Error("[conduction] face_factor_base",
+                  "holds radical_face's spreading factor; the model is \"" + info.name + "\"");
     if (s.fluid.liquid && !info.has_liquid_path)
       throw Error("[conduction] model",
                   "\"" + info.name + "\" has no liquid path: choose vargas2002 or gap_integral for liquid bridges");

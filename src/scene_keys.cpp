@@ -482,6 +482,16 @@ std::vector<SceneKey> make_table() {
         "the particle's own resistance in series"},
        [](T t, N k, Scene& s) { s.models.interior = enum_key(t, k, interior_model_from_string); },
        [](const Scene& s) -> SceneValue { return to_string(s.models.interior); }},
+      {{"conduction", "face_factor_base", K::number, "", "the calibrated table", "> 0",
+        "radical_face: its spreading factor's C0 held at every k_s/k_f (with face_factor_outside)"},
+       [](T t, N k, Scene& s) { s.models.face_factor_base = t.positive_number(k); },
+       [](const Scene& s) { return optional_number(s.models.face_factor_base); },
+       [](Scene& s) { s.models.face_factor_base.reset(); }},
+      {{"conduction", "face_factor_outside", K::number, "", "the calibrated table", ">= 0",
+        "radical_face: its C1 (per share of the face outside the shadows), with face_factor_base"},
+       [](T t, N k, Scene& s) { s.models.face_factor_outside = t.non_negative_number(k); },
+       [](const Scene& s) { return optional_number(s.models.face_factor_outside); },
+       [](Scene& s) { s.models.face_factor_outside.reset(); }},
 
       // [fluid]: the gas before its pressure
       {{"fluid", "gas", K::string, "", "vacuum", "vacuum | a gas of data/fluids.toml or a [gas.NAME]",

@@ -78,14 +78,14 @@ TEST_F(FigureSet, EveryFigureHasItsPngAndTheReportLinksThem) {
   const std::string report((std::istreambuf_iterator<char>(in)), {});
   for (const char* png : {"fig4_temperature_2d.png", "fig4_temperature_3d_slice.png", "fig5_pressure_2d.png",
                           "fig6_pressure_3d.png", "fig7_saturation_3d.png", "fig8_load_2d.png", "fig9_fractions_2d.png",
-                          "models_3d.png", "validation/fig10_validation.png"}) {
+                          "models_bed_3d.png", "validation/fig10_validation.png"}) {
     EXPECT_GT(std::filesystem::file_size(out(png)), 5000u) << png;
     EXPECT_NE(report.find(png), std::string::npos) << png;
   }
 }
 
 TEST_F(FigureSet, ModelsFigureHasEveryGasModelAndTheBounds) {
-  const Table t = read_table(out("models_3d.csv"));
+  const Table t = read_table(out("models_bed_3d.csv"));
   for (const char* model : {"vargas2002", "voronoi_core", "gap_integral", "batchelor_obrien", "zbs", "hadley",
                             "hashin_shtrikman_lower", "hashin_shtrikman_upper"}) {
     const auto s = series(t, "model", model, "k_s_over_k_f", "k_eff_over_k_f");

@@ -69,8 +69,11 @@ struct FluidOptions {
 
 // The named physics models (every default is the seed's).
 struct ModelChoice {
-  std::string conduction = "vargas2002";             // [conduction] model, a name of conduction_model_names()
-  InteriorModel interior = InteriorModel::none;      // [conduction] interior; default: the model's own
+  std::string conduction = "vargas2002";         // [conduction] model, a name of conduction_model_names()
+  InteriorModel interior = InteriorModel::none;  // [conduction] interior; default: the model's own
+  // [conduction] face_factor_base and face_factor_outside (both or neither; radical_face only): its
+  // spreading factor held at base + outside * (the face's share outside the shadows) at every contrast.
+  std::optional<double> face_factor_base, face_factor_outside;
   HertzRadius hertz_radius = HertzRadius::textbook;  // [solid] hertz_radius
   KennardForm kennard = KennardForm::kennard;        // [fluid] kennard
 };

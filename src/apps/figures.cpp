@@ -72,7 +72,7 @@ class Figures {
     fig6_pressure_3d();
     fig7_saturation_3d();
     fig8_9_load_2d();
-    fig_models_3d();
+    fig_models_bed_3d();
     fig10_validation();
     report();
     fs::remove_all(work_);
@@ -349,7 +349,7 @@ class Figures {
   // The conduction models side by side: k_eff/k_f against k_s/k_f on the shipped 3-D bed in air at 1 atm
   // (the solid's conductivity varied, the glass bed's geometry and forces kept), with ZBS, Hadley and the
   // Hashin-Shtrikman bounds at the bed's porosity.
-  void fig_models_3d() {
+  void fig_models_bed_3d() {
     say("models: k_eff/k_f against k_s/k_f on the 3-D bed, every model with a gas path");
     const std::string stem = bed3d_stem(10.0);
     const fs::path glass_bed = glass_copy(stem);
@@ -404,8 +404,8 @@ class Figures {
     }
     for (auto* s : {&zbs, &hadley, &lo, &hi}) plot.series.push_back(*s);
     models_ratios_ = ratios;
-    write_csv(o_.out_dir / "models_3d.csv", csv.str());
-    write_plot(plot, o_.out_dir / "models_3d.png");
+    write_csv(o_.out_dir / "models_bed_3d.csv", csv.str());
+    write_plot(plot, o_.out_dir / "models_bed_3d.png");
   }
 
   // Seed fig. 10 from the cached validation beds (tpdnet validate settles missing ones; here they are
@@ -448,11 +448,12 @@ class Figures {
        << "Bridges on steel push the contact Biot number past the network model's small-Biot assumption, so the "
        << "wet steel values are over-predicted (runs warn).\n\n";
     md << "## Load, 2-D bed (seed figs. 8 and 9)\n\n![fig8](fig8_load_2d.png)\n\n![fig9](fig9_fractions_2d.png)\n\n";
-    md << "## Conduction models (beyond the seed)\n\n![models](models_3d.png)\n\n"
+    md << "## Conduction models (beyond the seed)\n\n![models](models_bed_3d.png)\n\n"
        << "The shipped 3-D bed (10 kg; its geometry and forces, the solid's conductivity varied) in air at 1 atm, "
        << "k_eff/k_f for every model with a gas path (`tpdnet models`), with ZBS, Hadley and the Hashin-Shtrikman "
        << "bounds at the bed's porosity " << detail::format_number(models_porosity_, "%.3f")
-       << " (in the cylinder the spheres fill). Figures 4-9 use vargas2002, the seed's model.\n\n| k_s/k_f |";
+       << " (in the cylinder the spheres fill). Figures 4-9 use vargas2002, the seed's model. The same models "
+       << "against the resolved solve on unit cells: models_3d.png (scripts/models-figure.py).\n\n| k_s/k_f |";
     for (const auto& [name, v] : models_) md << " " << name << " |";
     md << "\n|---|";
     for (std::size_t k = 0; k < models_.size(); ++k) md << "---|";

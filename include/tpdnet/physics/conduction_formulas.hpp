@@ -56,30 +56,59 @@ double batchelor_obrien_W_per_K(double effective_radius_m, double gap_m, double 
 // Parallel flux tubes over a radical face (the radical_face model): each tube runs parallel to the centre
 // line from the plane through i's centre to the plane through j's, at distance rho from the line; in
 // series through solid i, the gap and solid j, with Kennard's jump distance M added to the gap's length:
-//   1/g(rho) = L_i/k_i + (L_f + M)/k_f + L_j/k_j,  L_i = sqrt(R_i^2 - rho^2) (0 beyond R_i), L_f = d - L_i - L_j
+//   1/g(rho) = r_i + (L_f + M)/k_f + r_j,  L_i = sqrt(R_i^2 - rho^2) (0 beyond R_i), L_f = d - L_i - L_j
 // (where the spheres overlap, the lens is fluid: L_i = d - sqrt(R_j^2 - rho^2), L_f = the lens's thickness).
+// A column alone (spreading = 0) has r_i = L_i/k_i. Near the centre line the solid feeds the narrow gap as
+// it feeds a spot of radius rho (two half-spaces conduct 2 k rho through a disc of radius rho, which tubes
+// of solid length (pi/2) rho reproduce): with spreading = c the solid's length is e_i = min(L_i, c rho) where
+// the solid conducts much better than the fluid, the column where it does not:
+//   r_i = (L_i - w (L_i - e_i)) / k_i,  w = (1 - k_f/k_i)^2   (L_i/k_i at k_i = k_f: a uniform medium stays exact).
+// The tubes where e < L on either side are the spreading part, whose heat crosses the spheres as a contact
+// spot's does (radical_face puts the two in series with the spheres' own resistance).
 // Outside both spheres' shadows g = k_f/(d + M). The face's part outside the circle of radius r_lo (the
 // contact spot or the liquid bridge's cap) is integrated:
 //   uniform = g_inf (A - A(r_lo)),  excess = integral_{r_lo} (g - g_inf) dA,
 // so that the tubes conduct uniform + excess; with k_i = k_j = k_f and M = 0 the excess vanishes and the
-// face conducts k_f A / d, the two-point flux that is exact for a uniform medium.
+// face conducts k_f A / d, the two-point flux that is exact for a uniform medium. Beside them, the face's
+// area outside both spheres' shadows (rho > max(R_i, R_j)), where the tubes are pure fluid.
 struct FaceTubes {
   double uniform_W_per_K = 0.0;
   double excess_W_per_K = 0.0;
+  double spreading_excess_W_per_K = 0.0;  // the part of the excess from tubes where e < L
+  double outside_shadows_m2 = 0.0;
 };
 FaceTubes face_tubes_W_per_K(const FaceShape& face, double radius_i_m, double radius_j_m, double distance_m,
                              double r_lo_m, double solid_i_W_per_mK, double solid_j_W_per_mK, double fluid_W_per_mK,
-                             double jump_distance_m);
+                             double jump_distance_m, double spreading = 0.0);
 
 // The solid of sphere i in the tubes over a face, integral of L_i dA (the same L_i as above; a wall's face
 // is a face with R_j = 0 at distance_m = the wall's distance from i's centre).
 double face_prism_solid_m3(const FaceShape& face, double radius_i_m, double radius_j_m, double distance_m);
 
-// The flux tubes hold the heat to straight paths with insulated sides; the true field spreads sideways
-// (in the solid towards the contact, in the fluid along shorter curved paths), so the tubes' excess
-// falls short of the resolved one. Its factor against k_s/k_f, calibrated on tpdnet resolve unit cells
-// (scripts/calibrate-radical-face.py -> data/calibration/radical_face.csv); 1 at k_s/k_f = 1.
-double radical_face_spreading_factor(double solid_to_fluid_ratio);
+// radical_face's spreading length per rho (pi/2: the spot's, above).
+inline constexpr double radical_face_spreading_length_per_radius = 1.5707963267948966;
+
+// The flux tubes still hold the heat to straight paths with insulated sides; the true field also spreads
+// sideways in the fluid (beyond the shadows towards the spheres, along shorter curved paths), by more where
+// more of the face lies outside the shadows. The excess's factor C = C0(k_s/k_f) + C1(k_s/k_f) *
+// (outside_shadows / A), fitted by least squares within the Hashin-Shtrikman bounds on eighteen tpdnet
+// resolve unit cells (scripts/calibrate-radical-face.py -> data/calibration/radical_face_fit.csv, the rows in
+// data/calibration/radical_face.csv); C0 = 1 and C1 = 0 at k_s/k_f <= 1.
+struct SpreadingFactor {
+  double base = 1.0;               // C0
+  double per_outside_share = 0.0;  // C1
+};
+SpreadingFactor radical_face_spreading_factor(double solid_to_fluid_ratio);
+
+// A contact spot's conductance with each sphere's own resistance in series:
+//   H_c = 1 / (1/(2 k_s a) + 1/(2 k_i R_i) + 1/(2 k_j R_j)),
+// 2 k_s a being the spot's constriction in two half-spaces (the seed's eq. 4). The network's node is the
+// whole sphere at one temperature; the heat reaching the spot crosses the sphere, which adds about 1/(k R)
+// (the sphere's own resistance, of the order of a column 2R long of its cross-section). Against tpdnet
+// resolve on touching sc cells in vacuum (a/R = 0.02, 0.05, 0.1) 2 k_s a alone is 4%, 10%, 16% high and this
+// 0.0%, -0.1%, -2.4%.
+double contact_with_spheres_W_per_K(double spot_W_per_K, double radius_i_m, double radius_j_m, double solid_i_W_per_mK,
+                                    double solid_j_W_per_mK);
 
 // Radius of the circle where two spheres at centre distance d intersect (0 when they do not).
 double overlap_circle_radius_m(double radius_i_m, double radius_j_m, double distance_m);

@@ -108,5 +108,9 @@ std::string range_warning(const std::string& model, double solid_to_fluid_ratio,
 std::vector<std::string> conduction_model_names();
 // Throws tpdnet::Error listing the known names.
 std::unique_ptr<const ConductionModel> make_conduction_model(std::string_view name);
+// radical_face with its spreading factor held at base + per_outside_share * (outside share) at every
+// contrast instead of the calibrated table ([conduction] face_factor_base and face_factor_outside: for
+// calibration and sensitivity studies).
+std::unique_ptr<const ConductionModel> make_radical_face_model(double factor_base, double factor_per_outside_share);
 
 }  // namespace tpdnet

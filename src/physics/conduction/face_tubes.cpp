@@ -39,6 +39,13 @@ std::vector<double> pieces(double lo, double hi, std::vector<double> kinks) {
   return out;
 }
 
+// How far the solid's spreading length replaces its column: w = (1 - k_f/k)^2, 0 at k = k_f (no spreading in
+// a uniform medium), 1 for k >> k_f (conduction_formulas.hpp).
+double spreading_weight(double fluid_over_solid) {
+  const double w = std::max(0.0, 1.0 - fluid_over_solid);
+  return w * w;
+}
+
 // The face's area within r (exact where the circle is inside the face).
 double area_within_m2(const FaceShape& face, double r) {
   if (!(r > 0.0)) return 0.0;
@@ -84,7 +91,7 @@ double face_prism_solid_m3(const FaceShape& face, double Ri, double Rj, double d
 }
 
 FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double d, double r_lo, double ki, double kj,
-                             double kf, double M) {
+                             double kf, double M, double spreading) {
   FaceTubes out;
   const double g_inf = kf / (d + M);
   out.uniform_W_per_K = g_inf * std::max(0.0, face.area_m2 - area_within_m2(face, r_lo));
@@ -98,18 +105,29 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
   const double w0 = kf * (si0 / ki_share + sj0 / kj_share) + std::abs(d - si0 - sj0) + M;
   const double rho_c = std::sqrt(2.0 * w0 / (1.0 / Ri + 1.0 / Rj));
   const double lo = std::max({r_lo, 1e-3 * rho_c, 1e-6 * top});
-  if (!(top > lo)) return out;
+  if (!(top > lo)) {
+    out.outside_shadows_m2 = std::max(0.0, face.area_m2 - area_within_m2(face, std::max(Ri, Rj)));
+    return out;
+  }
   auto excess = [&](double rho) {
     const double si = rho < Ri ? std::sqrt(Ri * Ri - rho * rho) : 0.0;
     const double sj = rho < Rj ? std::sqrt(Rj * Rj - rho * rho) : 0.0;
     double Li = si, Lj = sj, Lf = d - si - sj;
     if (Lf < 0.0) Li = d - sj, Lj = d - si, Lf = -Lf;  // the lens of overlapping spheres is fluid
-    return 1.0 / (Li / ki_share + Lj / kj_share + (Lf + M) / kf) - g_inf;
+    // Each side's solid: its spreading length e = min(L, spreading rho) at the solid's conductivity, the rest
+    // of the column at the fluid's (so that k = k_f still gives the column).
+    const double ei = spreading > 0.0 ? std::min(Li, spreading * rho) : Li;
+    const double ej = spreading > 0.0 ? std::min(Lj, spreading * rho) : Lj;
+    const double wi = spreading_weight(kf / ki_share), wj = spreading_weight(kf / kj_share);
+    const double ri = (Li - wi * (Li - ei)) / ki_share, rj = (Lj - wj * (Lj - ej)) / kj_share;
+    return std::pair{1.0 / (ri + rj + (Lf + M) / kf) - g_inf, ei < Li || ej < Lj};
   };
   std::vector<double> kinks{Ri, Rj, overlap_circle_radius_m(Ri, Rj, d)};
+  if (spreading > 0.0)  // where the spreading length meets each column (equal spheres: R / sqrt(1 + c^2))
+    for (double R : {Ri, Rj}) kinks.push_back(R / std::sqrt(1.0 + spreading * spreading));
   add_face_kinks(face, kinks);
   const std::vector<double> b = pieces(lo, top, kinks);
-  double sum = 0.0;
+  double sum = 0.0, near = 0.0, within = 0.0;  // the excess, its spreading part; the area between lo and top
   for (std::size_t p = 0; p + 1 < b.size(); ++p) {
     const double s0 = std::log(b[p]), s1 = std::log(b[p + 1]);
     const int n = std::max(1, static_cast<int>(std::ceil(s1 - s0)));
@@ -118,11 +136,18 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
       const double mid = s0 + (m + 0.5) * h;
       for (std::size_t q = 0; q < gl_x.size(); ++q) {
         const double rho = std::exp(mid + 0.5 * h * gl_x[q]);
-        sum += gl_w[q] * 0.5 * h * excess(rho) * rho * rho * face_angle_inside_rad(face, rho);
+        const double weight = gl_w[q] * 0.5 * h * rho * rho * face_angle_inside_rad(face, rho);
+        const auto [g, spread] = excess(rho);
+        sum += weight * g;
+        if (spread) near += weight * g;
+        within += weight;
       }
     }
   }
   out.excess_W_per_K = sum;
+  out.spreading_excess_W_per_K = near;
+  // top is the shadows' rim unless the face ends inside it (then nothing lies outside).
+  if (top < face.far_m) out.outside_shadows_m2 = std::max(0.0, face.area_m2 - area_within_m2(face, lo) - within);
   return out;
 }
 
@@ -132,18 +157,32 @@ namespace tpdnet::conduction {
 
 // Least squares (relative k_eff error) at each contrast over the twelve unit cells of
 // scripts/calibrate-radical-face.py (sc c = 0.3, 0.45, 0.5, 0.52; bcc 0.3, 0.5, 0.6, 0.66; fcc 0.3, 0.5,
-// 0.6, 0.7) against tpdnet resolve; data/calibration/radical_face.csv holds the rows. Linear in ln alpha
-// between the nodes, 1 at alpha <= 1, the last value beyond 1e4.
-double radical_face_spreading_factor(double alpha) {
-  constexpr std::array<std::pair<double, double>, 7> nodes{
-      {{1.0, 1.0}, {1.5, 1.0163}, {3.0, 1.0521}, {10.0, 1.1009}, {100.0, 1.0844}, {1e3, 1.0478}, {1e4, 1.0394}}};
-  if (!(alpha > nodes.front().first)) return nodes.front().second;
+// 0.6, 0.7) against tpdnet resolve: data/calibration/radical_face_fit.csv (test_face_model checks that this
+// table is that file). Linear in ln alpha between the nodes, (1, 0) at alpha <= 1, the last node beyond 1e4.
+SpreadingFactor radical_face_spreading_factor(double alpha) {
+  struct Node {
+    double alpha, base, per_outside_share;
+  };
+  constexpr std::array<Node, 7> nodes{{{1.0, 1.0, 0.0},
+                                       {1.5, 1.0011, 0.1674},
+                                       {3.0, 1.0042, 0.4527},
+                                       {10.0, 0.9814, 0.7933},
+                                       {100.0, 0.9725, 0.8295},
+                                       {1e3, 0.9831, 0.8294},
+                                       {1e4, 0.9861, 0.8252}}};
+  if (!(alpha > nodes.front().alpha)) return {nodes.front().base, nodes.front().per_outside_share};
   for (std::size_t k = 1; k < nodes.size(); ++k)
-    if (alpha <= nodes[k].first) {
-      const double t = std::log(alpha / nodes[k - 1].first) / std::log(nodes[k].first / nodes[k - 1].first);
-      return nodes[k - 1].second + t * (nodes[k].second - nodes[k - 1].second);
+    if (alpha <= nodes[k].alpha) {
+      const double t = std::log(alpha / nodes[k - 1].alpha) / std::log(nodes[k].alpha / nodes[k - 1].alpha);
+      return {nodes[k - 1].base + t * (nodes[k].base - nodes[k - 1].base),
+              nodes[k - 1].per_outside_share + t * (nodes[k].per_outside_share - nodes[k - 1].per_outside_share)};
     }
-  return nodes.back().second;
+  return {nodes.back().base, nodes.back().per_outside_share};
+}
+
+double contact_with_spheres_W_per_K(double spot_W_per_K, double Ri, double Rj, double ki, double kj) {
+  if (!(spot_W_per_K > 0.0)) return 0.0;
+  return 1.0 / (1.0 / spot_W_per_K + 0.5 / (ki * Ri) + 0.5 / (kj * Rj));
 }
 
 }  // namespace tpdnet::conduction

@@ -1,7 +1,9 @@
 // radical_face: pair conductances on the bed's radical (Laguerre) faces: flux tubes over the face in
-// series through solid, gap and solid, the contact spot in parallel (issue 28; MODELS.md section 8).
+// series through solid, gap and solid; near the centre line the solid spreads heat to the gap as to a spot,
+// and those tubes with the contact spot cross the spheres' own resistance (issue 28; MODELS.md section 8).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "tpdnet/error.hpp"
 #include "tpdnet/physics/conduction_formulas.hpp"
@@ -12,11 +14,13 @@ namespace tpdnet {
 
 namespace {
 
-// Solid: the contact spot 2 k_s a. Gas: the flux tubes of conduction::face_tubes_W_per_K over the face
-// outside the spot (or the bridge's cap), their excess over the uniform medium times the spreading factor
-// (radical_face_spreading_factor); the gap's Kennard jump by each tube's own gap, so vacuum, the
-// transition regime and the continuum follow from the local gap. Liquid: the seed's pendular bridge
-// (eqs. 14-18). Unequal solids: each tube sees each sphere's own k.
+// Solid: the contact spot 2 k_s a in series with the spheres' own resistance (contact_with_spheres_W_per_K).
+// Gas: the flux tubes of conduction::face_tubes_W_per_K over the face outside the spot (or the bridge's
+// cap), their excess over the uniform medium times the spreading factor (radical_face_spreading_factor);
+// the tubes where the solid spreads (spreading length pi/2 rho) and the spot together cross the spheres'
+// resistance, and the gas's conductance is what those tubes add to the spot's. The gap's Kennard jump by
+// each tube's own gap, so vacuum, the transition regime and the continuum follow from the local gap.
+// Liquid: the seed's pendular bridge (eqs. 14-18). Unequal solids: each tube sees each sphere's own k.
 ConductionModelInfo face_model_info(const char* name, const char* summary, const char* source, const char* validity) {
   return {.name = name,
           .summary = summary,
@@ -33,26 +37,35 @@ ConductionModelInfo face_model_info(const char* name, const char* summary, const
 class RadicalFace final : public ConductionModel {
  public:
   // spread: the calibrated spreading factor on the tubes' excess (radical_face), or none (face_tubes).
-  explicit RadicalFace(bool spread) : spread_(spread) {}
+  explicit RadicalFace(bool spread, std::optional<conduction::SpreadingFactor> held = std::nullopt)
+      : spread_(spread), held_(held) {}
   const ConductionModelInfo& info() const override {
     static const ConductionModelInfo calibrated = face_model_info(
         "radical_face",
-        "H = 2 k_s a + [k_f A/(d+M) + C(k_s/k_f) integral over the face of (g(rho) - k_f/(d+M)) dA], g = "
-        "1/(L_i/k_i + (L_f + M)/k_f + L_j/k_j) per flux tube along the centre line",
-        "tpdnet (issue 28): two-point fluxes on the radical tessellation (voro++); spreading factor C "
-        "calibrated on tpdnet resolve unit cells (scripts/calibrate-radical-face.py, "
-        "data/calibration/radical_face.csv)",
+        "H = 1/(1/(H_spot + C S) + R_spheres) + k_f A/(d+M) + C (E - S); H_spot = 2 k_s a, R_spheres = "
+        "1/(2 k_i R_i) + 1/(2 k_j R_j), E = integral over the face of (g(rho) - k_f/(d+M)) dA with g = 1/(r_i + "
+        "(L_f + M)/k_f + r_j) per flux tube along the centre line (solid length min(L, pi rho/2) where the solid "
+        "spreads), S its spreading part, C = C0(k_s/k_f) + C1(k_s/k_f) * (face share outside the shadows)",
+        "tpdnet (issue 28): two-point fluxes on the radical tessellation (voro++); C0, C1 fitted on 18 tpdnet "
+        "resolve unit cells within the Hashin-Shtrikman bounds (scripts/calibrate-radical-face.py, "
+        "data/calibration/radical_face_fit.csv)",
         "any k_s/k_f, 3-D beds (box or periodic cells; a coaxial bed's region is its box); k_s = k_f gives k_f "
-        "exactly; measured against tpdnet resolve: bcc and fcc unit cells -2% to +9%, sc -16% to 0%, the "
-        "shipped DEM bed (glass, air 10 MPa) -6%; each tube takes the gas's rarefaction by its own gap");
+        "exactly; measured against tpdnet resolve: sc, bcc and fcc unit cells from c = 0.3 to gaps of 0.1% of R "
+        "-2.8% to +8.1% (bcc and fcc -2.8% to +2.3% from c = 0.5), Kushch's values within 2.4%, touching "
+        "sc and fcc cells with their necks +3% to +15% (over), the shipped DEM bed (air 10 MPa, normalized by "
+        "k_s = k_f) within 4% up to k_s/k_f = 30; each tube takes the gas's rarefaction by its own gap");
     static const ConductionModelInfo tubes = face_model_info(
         "face_tubes",
-        "radical_face without its spreading factor (C = 1): H = 2 k_s a + integral over the face of g(rho) dA, "
-        "insulated flux tubes",
+        "radical_face without its fitted factor (C = 1): its spreading tubes, contact spot and the spheres' "
+        "resistance, the rest insulated flux tubes",
         "tpdnet (issue 28); the tubes alone, the calibration's baseline",
-        "as radical_face; a lower bound on sc cells (their face prisms are the cells): -22% to 0% of the resolved "
-        "k_eff; bcc and fcc -9% to +5%");
+        "as radical_face; below on sc cells (their face prisms are the cells, the tubes' insulated sides a lower "
+        "bound): -17% to 0% of the resolved k_eff; bcc and fcc -2% to +5%");
     return spread_ ? calibrated : tubes;
+  }
+  double solid_W_per_K(const PairGeometry& p, const PairSolids& s) const override {
+    return conduction::contact_with_spheres_W_per_K(ConductionModel::solid_W_per_K(p, s), p.radius_i_m, p.radius_j_m,
+                                                    s.conductivity_i_W_per_mK, s.conductivity_j_W_per_mK);
   }
   FluidConductance fluid_W_per_K(const PairGeometry& p, const PairSolids& s, const GasPath* gas,
                                  const LiquidPath* liquid, const BedContext&) const override {
@@ -67,23 +80,44 @@ class RadicalFace final : public ConductionModel {
       r_lo = g.cap_radius_m;
     }
     if (gas && gas->conductivity_W_per_mK > 0.0 && p.face->area_m2 > 0.0) {
-      const conduction::FaceTubes t = conduction::face_tubes_W_per_K(
-          *p.face, p.radius_i_m, p.radius_j_m, p.distance_m, r_lo, s.conductivity_i_W_per_mK, s.conductivity_j_W_per_mK,
-          gas->conductivity_W_per_mK, gas->jump_distance_m);
-      const double alpha = s.pair_conductivity_W_per_mK() / gas->conductivity_W_per_mK;
-      const double factor = spread_ ? conduction::radical_face_spreading_factor(alpha) : 1.0;
-      out.gas_W_per_K = std::max(0.0, t.uniform_W_per_K + factor * t.excess_W_per_K);
+      const double ki = s.conductivity_i_W_per_mK, kj = s.conductivity_j_W_per_mK;
+      const double spreading = conduction::radical_face_spreading_length_per_radius;
+      const conduction::FaceTubes t =
+          conduction::face_tubes_W_per_K(*p.face, p.radius_i_m, p.radius_j_m, p.distance_m, r_lo, ki, kj,
+                                         gas->conductivity_W_per_mK, gas->jump_distance_m, spreading);
+      double factor = 1.0;
+      if (spread_) {
+        const conduction::SpreadingFactor C = held_ ? *held_
+                                                    : conduction::radical_face_spreading_factor(
+                                                          s.pair_conductivity_W_per_mK() / gas->conductivity_W_per_mK);
+        factor = C.base + C.per_outside_share * t.outside_shadows_m2 / p.face->area_m2;
+      }
+      // The spreading tubes and the contact spot draw their heat through the spheres: together in series with
+      // the spheres' own resistance; the gas's share is what it adds to the spot's conductance.
+      const double spot = ConductionModel::solid_W_per_K(p, s);
+      const double near = spot + factor * t.spreading_excess_W_per_K;
+      const double with_spheres =
+          near > 0.0 ? conduction::contact_with_spheres_W_per_K(near, p.radius_i_m, p.radius_j_m, ki, kj)
+                     : factor * t.spreading_excess_W_per_K;
+      const double gas_near =
+          with_spheres - conduction::contact_with_spheres_W_per_K(spot, p.radius_i_m, p.radius_j_m, ki, kj);
+      out.gas_W_per_K =
+          std::max(0.0, t.uniform_W_per_K + factor * (t.excess_W_per_K - t.spreading_excess_W_per_K) + gas_near);
     }
     return out;
   }
 
  private:
   bool spread_ = true;
+  std::optional<conduction::SpreadingFactor> held_;  // instead of the table
 };
 
 }  // namespace
 
 std::unique_ptr<const ConductionModel> make_radical_face_model() { return std::make_unique<RadicalFace>(true); }
 std::unique_ptr<const ConductionModel> make_face_tubes_model() { return std::make_unique<RadicalFace>(false); }
+std::unique_ptr<const ConductionModel> make_radical_face_model(double factor_base, double factor_per_outside_share) {
+  return std::make_unique<RadicalFace>(true, conduction::SpreadingFactor{factor_base, factor_per_outside_share});
+}
 
 }  // namespace tpdnet
