@@ -206,6 +206,32 @@ TEST(RadicalFace, ContactCarriesTheSpheresOwnResistance) {
   EXPECT_NEAR(network.keff.k_eff_W_per_mK / resolved.k_eff.value, 1.0, 0.03);
 }
 
+TEST(RadicalFace, TouchingCellsAgainstTheResolvedSolve) {
+  // Touching sc cells with necks of a/R = 0.05 in air at 10 MPa against the resolve (an independent method;
+  // 96 cells per diameter, 4 across the neck): measured -2.3% at k_s/k_f = 10 and -0.8% at 100 (before the
+  // spot's shadow on the gas and the spheres' resistance: +3% and +15%). And the neck never lowers the
+  // pair's conductance: the same cell with a vanishing contact force conducts no more (Rayleigh; at 10 the floor
+  // holds).
+  for (const auto& [alpha, tolerance] : std::vector<std::pair<double, double>>{{10.0, 0.04}, {100.0, 0.04}}) {
+    auto touching = [alpha](double force_N) {
+      return "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 0.5e-3\n"
+             "spacing_m = 1.0e-3\ncontact_force_N = " +
+             num(force_N) + "\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = " + num(alpha * air_k_300K) +
+             "\n[fluid]\ngas = \"air\"\npressure_Pa = 1e7\ntemperature_K = 300\n[conduction]\nmodel = "
+             "\"radical_face\"\n[boundary]\nkind = \"periodic\"\n";
+    };
+    resolve::ResolveOptions options;
+    options.cells_per_diameter = 96.0;
+    options.neck_min_cells = 4.0;
+    const double resolved =
+        resolve::resolve_scene(parse_scene(touching(2.75), "test.toml", "."), MaterialLibrary::builtin(), options)
+            .k_eff.value;
+    const double network = run_text(touching(2.75)).keff.k_eff_W_per_mK;
+    EXPECT_NEAR(network / resolved, 1.0, tolerance) << "alpha = " << alpha;
+    EXPECT_GE(network, run_text(touching(2.75e-9)).keff.k_eff_W_per_mK * (1.0 - 1e-6)) << "alpha = " << alpha;
+  }
+}
+
 TEST(RadicalFace, HeldFactorsReplaceTheTable) {
   // [conduction] face_factor_base = 1, face_factor_outside = 0 is face_tubes (C = 1), bit for bit; the keys
   // go together and belong to radical_face.

@@ -76,10 +76,16 @@ struct FaceTubes {
   double excess_W_per_K = 0.0;
   double spreading_excess_W_per_K = 0.0;  // the part of the excess from tubes where e < L
   double outside_shadows_m2 = 0.0;
+  // With a contact spot of radius a: the tubes' conductance weighted by the spot's share of the surface
+  // temperature at rho, (2/pi) asin(a/rho) (the classical isothermal disc on a half-space, as in Carslaw &
+  // Jaeger, Conduction of Heat in Solids), its uniform and excess parts: the heat the spot's own
+  // constriction field takes from the gas around it, for radical_face to subtract.
+  double spot_shadow_uniform_W_per_K = 0.0;
+  double spot_shadow_excess_W_per_K = 0.0;
 };
 FaceTubes face_tubes_W_per_K(const FaceShape& face, double radius_i_m, double radius_j_m, double distance_m,
                              double r_lo_m, double solid_i_W_per_mK, double solid_j_W_per_mK, double fluid_W_per_mK,
-                             double jump_distance_m, double spreading = 0.0);
+                             double jump_distance_m, double spreading = 0.0, double spot_m = 0.0);
 
 // The solid of sphere i in the tubes over a face, integral of L_i dA (the same L_i as above; a wall's face
 // is a face with R_j = 0 at distance_m = the wall's distance from i's centre).

@@ -91,11 +91,13 @@ double face_prism_solid_m3(const FaceShape& face, double Ri, double Rj, double d
 }
 
 FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double d, double r_lo, double ki, double kj,
-                             double kf, double M, double spreading) {
+                             double kf, double M, double spreading, double spot_m) {
   FaceTubes out;
   const double g_inf = kf / (d + M);
   out.uniform_W_per_K = g_inf * std::max(0.0, face.area_m2 - area_within_m2(face, r_lo));
   const double top = std::min(std::max(Ri, Rj), face.far_m);
+  // With a contact spot the shadow of its field reaches the face's edge (the excess itself ends at top).
+  const double end = spot_m > 0.0 ? face.far_m : top;
   const double ki_share = kf + face.solid_share_i * (ki - kf), kj_share = kf + face.solid_share_j * (kj - kf);
   // Near the axis a tube's resistance is w0/k_f (in fluid lengths) and the gap opens as rho^2/(2 R_h): the
   // excess times rho^2 rises from 0 over rho_c = sqrt(2 R_h w0); below 1e-3 rho_c (and 1e-6 of the top) its
@@ -105,7 +107,7 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
   const double w0 = kf * (si0 / ki_share + sj0 / kj_share) + std::abs(d - si0 - sj0) + M;
   const double rho_c = std::sqrt(2.0 * w0 / (1.0 / Ri + 1.0 / Rj));
   const double lo = std::max({r_lo, 1e-3 * rho_c, 1e-6 * top});
-  if (!(top > lo)) {
+  if (!(end > lo)) {
     out.outside_shadows_m2 = std::max(0.0, face.area_m2 - area_within_m2(face, std::max(Ri, Rj)));
     return out;
   }
@@ -122,12 +124,15 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
     const double ri = (Li - wi * (Li - ei)) / ki_share, rj = (Lj - wj * (Lj - ej)) / kj_share;
     return std::pair{1.0 / (ri + rj + (Lf + M) / kf) - g_inf, ei < Li || ej < Lj};
   };
-  std::vector<double> kinks{Ri, Rj, overlap_circle_radius_m(Ri, Rj, d)};
+  // The spot's share of the surface temperature at rho (an isothermal disc on a half-space: (2/pi) asin(a/rho)).
+  auto spot_field = [&](double rho) { return rho > spot_m ? std::asin(spot_m / rho) / (0.5 * std::numbers::pi) : 1.0; };
+  std::vector<double> kinks{Ri, Rj, overlap_circle_radius_m(Ri, Rj, d), top};
   if (spreading > 0.0)  // where the spreading length meets each column (equal spheres: R / sqrt(1 + c^2))
     for (double R : {Ri, Rj}) kinks.push_back(R / std::sqrt(1.0 + spreading * spreading));
   add_face_kinks(face, kinks);
-  const std::vector<double> b = pieces(lo, top, kinks);
+  const std::vector<double> b = pieces(lo, end, kinks);
   double sum = 0.0, near = 0.0, within = 0.0;  // the excess, its spreading part; the area between lo and top
+  double shadow_uniform = 0.0, shadow_excess = 0.0;
   for (std::size_t p = 0; p + 1 < b.size(); ++p) {
     const double s0 = std::log(b[p]), s1 = std::log(b[p + 1]);
     const int n = std::max(1, static_cast<int>(std::ceil(s1 - s0)));
@@ -137,15 +142,26 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
       for (std::size_t q = 0; q < gl_x.size(); ++q) {
         const double rho = std::exp(mid + 0.5 * h * gl_x[q]);
         const double weight = gl_w[q] * 0.5 * h * rho * rho * face_angle_inside_rad(face, rho);
+        if (rho > top) {  // beyond the shadows: uniform fluid, only the spot's field to count
+          shadow_uniform += weight * g_inf * spot_field(rho);
+          continue;
+        }
         const auto [g, spread] = excess(rho);
         sum += weight * g;
         if (spread) near += weight * g;
         within += weight;
+        if (spot_m > 0.0) {
+          const double f = spot_field(rho);
+          shadow_uniform += weight * g_inf * f;
+          shadow_excess += weight * g * f;
+        }
       }
     }
   }
   out.excess_W_per_K = sum;
   out.spreading_excess_W_per_K = near;
+  out.spot_shadow_uniform_W_per_K = shadow_uniform;
+  out.spot_shadow_excess_W_per_K = shadow_excess;
   // top is the shadows' rim unless the face ends inside it (then nothing lies outside).
   if (top < face.far_m) out.outside_shadows_m2 = std::max(0.0, face.area_m2 - area_within_m2(face, lo) - within);
   return out;

@@ -18,7 +18,8 @@ namespace {
 // Gas: the flux tubes of conduction::face_tubes_W_per_K over the face outside the spot (or the bridge's
 // cap), their excess over the uniform medium times the spreading factor (radical_face_spreading_factor);
 // the tubes where the solid spreads (spreading length pi/2 rho) and the spot together cross the spheres'
-// resistance, and the gas's conductance is what those tubes add to the spot's. The gap's Kennard jump by
+// resistance, and the gas's conductance is what those tubes add to the spot's, less the heat the spot's
+// constriction field takes from the gas around it (never below the pair without its spot). The gap's Kennard jump by
 // each tube's own gap, so vacuum, the transition regime and the continuum follow from the local gap.
 // Liquid: the seed's pendular bridge (eqs. 14-18). Unequal solids: each tube sees each sphere's own k.
 ConductionModelInfo face_model_info(const char* name, const char* summary, const char* source, const char* validity) {
@@ -42,7 +43,8 @@ class RadicalFace final : public ConductionModel {
   const ConductionModelInfo& info() const override {
     static const ConductionModelInfo calibrated = face_model_info(
         "radical_face",
-        "H = 1/(1/(H_spot + C S) + R_spheres) + k_f A/(d+M) + C (E - S); H_spot = 2 k_s a, R_spheres = "
+        "H = 1/(1/(H_spot + C S) + R_spheres) + k_f A/(d+M) + C (E - S) - (the spot's shadow on the gas, "
+        "at most what the spot adds); H_spot = 2 k_s a, R_spheres = "
         "1/(2 k_i R_i) + 1/(2 k_j R_j), E = integral over the face of (g(rho) - k_f/(d+M)) dA with g = 1/(r_i + "
         "(L_f + M)/k_f + r_j) per flux tube along the centre line (solid length min(L, pi rho/2) where the solid "
         "spreads), S its spreading part, C = C0(k_s/k_f) + C1(k_s/k_f) * (face share outside the shadows)",
@@ -52,8 +54,9 @@ class RadicalFace final : public ConductionModel {
         "any k_s/k_f, 3-D beds (box or periodic cells; a coaxial bed's region is its box); k_s = k_f gives k_f "
         "exactly; measured against tpdnet resolve: sc, bcc and fcc unit cells from c = 0.3 to gaps of 0.1% of R "
         "-2.8% to +8.1% (bcc and fcc -2.8% to +2.3% from c = 0.5), Kushch's values within 2.4%, touching "
-        "sc and fcc cells with their necks +3% to +15% (over), the shipped DEM bed (air 10 MPa, normalized by "
-        "k_s = k_f) within 4% up to k_s/k_f = 30; each tube takes the gas's rarefaction by its own gap");
+        "sc and fcc cells with their necks -2.5% to +3.4% (fcc +11% at k_s/k_f = 1000), the shipped DEM bed "
+        "(air 10 MPa, normalized by k_s = k_f) within 3% up to k_s/k_f = 30; each tube takes the gas's "
+        "rarefaction by its own gap");
     static const ConductionModelInfo tubes = face_model_info(
         "face_tubes",
         "radical_face without its fitted factor (C = 1): its spreading tubes, contact spot and the spheres' "
@@ -82,9 +85,11 @@ class RadicalFace final : public ConductionModel {
     if (gas && gas->conductivity_W_per_mK > 0.0 && p.face->area_m2 > 0.0) {
       const double ki = s.conductivity_i_W_per_mK, kj = s.conductivity_j_W_per_mK;
       const double spreading = conduction::radical_face_spreading_length_per_radius;
+      // A dry contact's spot shadows the gas around it (a bridge's cap replaces the spot).
+      const double shadowing_spot_m = liquid ? 0.0 : p.contact_radius_m;
       const conduction::FaceTubes t =
           conduction::face_tubes_W_per_K(*p.face, p.radius_i_m, p.radius_j_m, p.distance_m, r_lo, ki, kj,
-                                         gas->conductivity_W_per_mK, gas->jump_distance_m, spreading);
+                                         gas->conductivity_W_per_mK, gas->jump_distance_m, spreading, shadowing_spot_m);
       double factor = 1.0;
       if (spread_) {
         const conduction::SpreadingFactor C = held_ ? *held_
@@ -95,14 +100,27 @@ class RadicalFace final : public ConductionModel {
       // The spreading tubes and the contact spot draw their heat through the spheres: together in series with
       // the spheres' own resistance; the gas's share is what it adds to the spot's conductance.
       const double spot = ConductionModel::solid_W_per_K(p, s);
-      const double near = spot + factor * t.spreading_excess_W_per_K;
-      const double with_spheres =
-          near > 0.0 ? conduction::contact_with_spheres_W_per_K(near, p.radius_i_m, p.radius_j_m, ki, kj)
-                     : factor * t.spreading_excess_W_per_K;
-      const double gas_near =
-          with_spheres - conduction::contact_with_spheres_W_per_K(spot, p.radius_i_m, p.radius_j_m, ki, kj);
-      out.gas_W_per_K =
-          std::max(0.0, t.uniform_W_per_K + factor * (t.excess_W_per_K - t.spreading_excess_W_per_K) + gas_near);
+      const double H_c = conduction::contact_with_spheres_W_per_K(spot, p.radius_i_m, p.radius_j_m, ki, kj);
+      auto gas_of = [&](const conduction::FaceTubes& tubes, double spot_W_per_K, double H_spot) {
+        const double near = spot_W_per_K + factor * tubes.spreading_excess_W_per_K;
+        const double with_spheres =
+            near > 0.0 ? conduction::contact_with_spheres_W_per_K(near, p.radius_i_m, p.radius_j_m, ki, kj)
+                       : factor * tubes.spreading_excess_W_per_K;
+        return tubes.uniform_W_per_K + factor * (tubes.excess_W_per_K - tubes.spreading_excess_W_per_K) + with_spheres -
+               H_spot;
+      };
+      double gas_W_per_K = gas_of(t, spot, H_c);
+      if (shadowing_spot_m > 0.0 && spot > 0.0) {
+        // The spot's constriction field lowers the temperature difference the gas around it sees, by the share
+        // of the pair's difference across the constriction (1/(2 k_s a) of 1/H_c). Yet a solid neck cannot
+        // lower a bed's conductance (Rayleigh): the pair conducts at least what it would without the spot.
+        gas_W_per_K -= H_c / spot * (t.spot_shadow_uniform_W_per_K + factor * t.spot_shadow_excess_W_per_K);
+        const conduction::FaceTubes bare =
+            conduction::face_tubes_W_per_K(*p.face, p.radius_i_m, p.radius_j_m, p.distance_m, 0.0, ki, kj,
+                                           gas->conductivity_W_per_mK, gas->jump_distance_m, spreading);
+        gas_W_per_K = std::max(gas_W_per_K, gas_of(bare, 0.0, 0.0) - H_c);
+      }
+      out.gas_W_per_K = std::max(0.0, gas_W_per_K);
     }
     return out;
   }
