@@ -29,7 +29,8 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
            " (0-based input rows)";
   };
   const GasPath* gas = options.gas ? &*options.gas : nullptr;
-  if (gas && model.info().uses_faces && !(options.faces && options.faces->size() == pairs.size()))
+  const bool faces_per_pair = options.faces && options.faces->size() == pairs.size();
+  if (gas && model.info().uses_faces && !faces_per_pair)
     throw InternalError("conductances", "the " + model.info().name + " model needs one face per pair");
   const bool known_radii = options.contact_radius_m && options.contact_radius_m->size() == pairs.size();
   // The last Hertz radius and what it came from: a lattice or a monodisperse bed under one force repeats
@@ -80,7 +81,6 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
   // 2. The model's conductances, pair by pair and independent of each other: in parallel (the face models
   // cost microseconds a pair). The first failing pair's error in pair order is the one reported, whatever
   // the team size.
-  const bool faces_per_pair = options.faces && options.faces->size() == pairs.size();
   const bool hold_sets = options.held && model.info().uses_faces;
   const auto count = static_cast<std::ptrdiff_t>(pairs.size());
   std::ptrdiff_t failed_at = count;
@@ -103,7 +103,7 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     EdgeConductance& H = out.per_contact[k];
     try {
       // A held (isothermal) sphere adds no resistance of its own to a face model's contact either.
-      if (touching) H.contact_W_per_K = model.solid_W_per_K(geometry, hold_sets ? tube_solids : pair_solids);
+      if (touching) H.contact_W_per_K = model.solid_W_per_K(geometry, tube_solids);
       if (gas || (touching && options.liquid)) {
         const LiquidPath* liquid = touching && options.liquid ? &*options.liquid : nullptr;
         FluidConductance f = model.fluid_W_per_K(geometry, tube_solids, gas, liquid, options.bed);

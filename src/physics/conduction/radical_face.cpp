@@ -100,7 +100,7 @@ class RadicalFace final : public ConductionModel {
       // The spreading tubes and the contact spot draw their heat through the spheres: together in series with
       // the spheres' own resistance; the gas's share is what it adds to the spot's conductance.
       const double spot = ConductionModel::solid_W_per_K(p, s);
-      const double H_c = conduction::contact_with_spheres_W_per_K(spot, p.radius_i_m, p.radius_j_m, ki, kj);
+      const double H_c = solid_W_per_K(p, s);  // the spot with the spheres in series
       auto gas_of = [&](const conduction::FaceTubes& tubes, double spot_W_per_K, double H_spot) {
         const double near = spot_W_per_K + factor * tubes.spreading_excess_W_per_K;
         const double with_spheres =
