@@ -104,6 +104,18 @@ TEST(FaceTubes, ExcessAtHighContrastApproachesTheGapIntegral) {
   EXPECT_NEAR((t.uniform_W_per_K + t.excess_W_per_K) / (lens + outside), 1.0, 2e-4);
 }
 
+TEST(FaceTubes, IsothermalSphereOnACubeFaceIntegratesInClosedForm) {
+  // Touching spheres (d = 2R) on a cube face of half-side R, k = 1 except an isothermal sphere i: the tubes
+  // run from i's surface, length 2R - u (u = sqrt(R^2 - rho^2)) over the disc and 2R over the corners:
+  //   2 pi int_0^R u du / (2R - u) + (4 - pi) R^2 / (2R) = 2 pi R (2 ln 2 - 1) + (4 - pi) R / 2.
+  // The integrand ends in a square root at the rim rho = R, which the quadrature's flat-ended pieces take
+  // (plain Gauss-Legendre pieces: 3e-4 off).
+  const double R = 1e-3;
+  const conduction::FaceTubes t = conduction::face_tubes_W_per_K(square(R), R, R, 2.0 * R, 0.0, 1e12, 1.0, 1.0, 0.0);
+  const double exact = 2.0 * pi * R * (2.0 * std::log(2.0) - 1.0) + (4.0 - pi) * R / 2.0;
+  EXPECT_NEAR((t.uniform_W_per_K + t.excess_W_per_K) / exact, 1.0, 1e-6);  // the axis below 1e-3 R is left out
+}
+
 // A periodic 3^3 block of `kind` at solid fraction c with spheres of k = alpha k_air in air at 10 MPa.
 std::string cell_scene(const std::string& kind, double c, double alpha, const std::string& model, double r = 0.5e-3) {
   const double n = kind == "sc" ? 1.0 : kind == "bcc" ? 2.0 : 4.0;

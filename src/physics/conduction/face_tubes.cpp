@@ -1,6 +1,7 @@
 // The flux-tube integral over a radical face (conduction_formulas.hpp): Gauss-Legendre in ln(rho) on
 // pieces between the integrand's kinks (the shadows' rims, the spheres' intersection circle, the edges'
-// and vertices' distances from the foot), each piece at most one e-fold long.
+// and vertices' distances from the foot), each piece at most one e-fold long and mapped flat at both ends
+// (where the integrand may end in a square root: a sphere's rim, an edge's distance).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -138,10 +139,12 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
     const int n = std::max(1, static_cast<int>(std::ceil(s1 - s0)));
     const double h = (s1 - s0) / n;
     for (int m = 0; m < n; ++m) {
-      const double mid = s0 + (m + 0.5) * h;
       for (std::size_t q = 0; q < gl_x.size(); ++q) {
-        const double rho = std::exp(mid + 0.5 * h * gl_x[q]);
-        const double weight = gl_w[q] * 0.5 * h * rho * rho * face_angle_inside_rad(face, rho);
+        // ln rho = s0 + h (m + phi(t)), phi = 3t^2 - 2t^3 flat at both ends: the square-root ends of the
+        // integrand (a sphere's rim, an edge's distance) become smooth in t.
+        const double t = 0.5 * (1.0 + gl_x[q]);
+        const double rho = std::exp(s0 + h * (m + t * t * (3.0 - 2.0 * t)));
+        const double weight = gl_w[q] * 0.5 * h * 6.0 * t * (1.0 - t) * rho * rho * face_angle_inside_rad(face, rho);
         if (rho > top) {  // beyond the shadows: uniform fluid, only the spot's field to count
           shadow_uniform += weight * g_inf * spot_field(rho);
           continue;
