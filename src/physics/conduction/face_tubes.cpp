@@ -183,12 +183,12 @@ SpreadingFactor radical_face_spreading_factor(double alpha) {
     double alpha, base, per_outside_share;
   };
   constexpr std::array<Node, 7> nodes{{{1.0, 1.0, 0.0},
-                                       {1.5, 1.0011, 0.1674},
-                                       {3.0, 1.0042, 0.4527},
-                                       {10.0, 0.9814, 0.7933},
-                                       {100.0, 0.9725, 0.8295},
-                                       {1e3, 0.9831, 0.8294},
-                                       {1e4, 0.9861, 0.8252}}};
+                                       {1.5, 1.0010, 0.1702},
+                                       {3.0, 1.0042, 0.4547},
+                                       {10.0, 0.9814, 0.7946},
+                                       {100.0, 0.9725, 0.8303},
+                                       {1e3, 0.9830, 0.8302},
+                                       {1e4, 0.9860, 0.8260}}};
   if (!(alpha > nodes.front().alpha)) return {nodes.front().base, nodes.front().per_outside_share};
   for (std::size_t k = 1; k < nodes.size(); ++k)
     if (alpha <= nodes[k].alpha) {
