@@ -131,6 +131,7 @@ add_library(tpdnet_lib SHARED
   src/scene_bed.cpp
   src/run.cpp
   src/sweep.cpp
+  src/uniform_medium.cpp
   src/output/results.cpp
   src/output/plot.cpp
   src/output/sweep_output.cpp

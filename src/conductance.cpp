@@ -12,10 +12,6 @@
 
 namespace tpdnet {
 
-namespace {
-constexpr double held_solid_factor = 1e6;  // as tpdnet resolve's isothermal sets
-}  // namespace
-
 ContactConductances compute_conductances(const Packing& packing, const std::vector<const Solid*>& solids,
                                          const std::vector<Contact>& pairs, const ConductanceOptions& options) {
   if (!options.model) throw Error("conductances", "no conduction model was chosen");

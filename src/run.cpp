@@ -17,6 +17,7 @@
 #include "tpdnet/error.hpp"
 #include "tpdnet/physics/liquid_models.hpp"
 #include "tpdnet/tessellation/face_pairs.hpp"
+#include "tpdnet/uniform_medium.hpp"
 
 namespace tpdnet {
 
@@ -367,6 +368,12 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   }
   bed_.near = std::make_shared<const std::vector<Contact>>(std::move(near));
   bed_.times.near_pairs_s = clock.lap();
+  if (base.boundary.normalize) {  // a property of the bed and its sets: once for every point of a sweep
+    const KnownFaces known = bed_.faces ? KnownFaces{bed_.near.get(), bed_.faces.get()} : KnownFaces{};
+    bed_.uniform_medium_ratio = in_scene(
+        base, [&] { return uniform_medium_ratio(*bed_.packing, *bed_.contacts, base.boundary, bed_.boundary, known); });
+    bed_.times.uniform_medium_s = clock.lap();
+  }
 }
 
 std::unique_ptr<SceneRunner> SceneRunner::sibling(const Scene& base) const {
@@ -439,6 +446,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.warnings = bed_.warnings;
   out.interior = scene.models.interior;
   out.porosity = bed_.porosity;
+  out.uniform_medium_ratio = bed_.uniform_medium_ratio;
   ConductanceOptions options = resolve_fluid(scene, materials_, *bed_.packing, *contacts, out.fluid, out.warnings);
   if (!with_fluid) {
     options.gas.reset();
@@ -668,6 +676,7 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
     out.times.packing_s = bed_.times.packing_s;
     out.times.contacts_s = bed_.times.contacts_s;
     out.times.near_pairs_s = bed_.times.near_pairs_s;
+    out.times.uniform_medium_s = bed_.times.uniform_medium_s;
     setup_reported_ = true;
   }
 
@@ -745,7 +754,7 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
     }
   }
   out.times.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() +
-                      out.times.packing_s + out.times.contacts_s + out.times.near_pairs_s;
+                      out.times.packing_s + out.times.contacts_s + out.times.near_pairs_s + out.times.uniform_medium_s;
   return out;
 }
 

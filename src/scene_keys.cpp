@@ -190,10 +190,7 @@ std::vector<SceneKey> make_table() {
        [](const Scene& s) -> SceneValue { return s.packing.contact_tolerance; }},
       {{"packing", "renumber", K::boolean, "", "true", "true | false",
         "Morton-order the particles for locality (outputs keep input rows)"},
-       [](T t, N k, Scene& s) {
-         if (!t.raw(k).is_boolean()) throw Error(t.place(k), "expected true or false");
-         s.packing.renumber = t.raw(k).as_boolean();
-       },
+       [](T t, N k, Scene& s) { s.packing.renumber = t.required_boolean(k); },
        [](const Scene& s) -> SceneValue { return s.packing.renumber; }},
       {{"packing", "path", K::string, "", "required for file", "a file (relative to the scene file)",
         "file: the packing CSV or atom dump"},
@@ -579,6 +576,10 @@ std::vector<SceneKey> make_table() {
         "slab: layers from the bed's end centre or each column's"},
        [](T t, N k, Scene& s) { s.boundary.layer_rule = enum_key(t, k, layer_rule_from_string); },
        [](const Scene& s) -> SceneValue { return to_string(s.boundary.layer_rule); }},
+      {{"boundary", "normalize", K::boolean, "", "false", "true | false",
+        "also k_eff divided by what a uniform medium gives between the same sets (3-D beds)"},
+       [](T t, N k, Scene& s) { s.boundary.normalize = t.required_boolean(k); },
+       [](const Scene& s) -> SceneValue { return s.boundary.normalize; }},
 
       // [correlations]
       {{"correlations", "zbs_shape_factor", K::number, "", "1.25", "> 0", "ZBS C_f (spheres)"},
@@ -662,10 +663,7 @@ std::vector<SceneKey> make_table() {
        [](Scene& s) { s.solve.t_end_s = 0.0; }},
       {{"solve", "until_steady", K::boolean, "", "false", "true | false",
         "stop when the hot and cold heat flows agree and stop changing"},
-       [](T t, N k, Scene& s) {
-         if (!t.raw(k).is_boolean()) throw Error(t.place(k), "expected true or false");
-         s.solve.until_steady = t.raw(k).as_boolean();
-       },
+       [](T t, N k, Scene& s) { s.solve.until_steady = t.required_boolean(k); },
        [](const Scene& s) -> SceneValue { return s.solve.until_steady; }},
       {{"solve", "steady_tol", K::number, "", "1e-4", "> 0", "of until_steady"},
        [](T t, N k, Scene& s) { s.solve.steady_tol = *t.positive_number(k); },

@@ -91,6 +91,12 @@ class TableView {
     return x;
   }
 
+  bool required_boolean(const std::string& key) const {
+    const auto& v = raw(key);
+    if (!v.is_boolean()) throw Error(place(key), "expected true or false, got " + type_name(v));
+    return v.as_boolean();
+  }
+
   // An integer in [lo, hi].
   std::optional<long long> integer(const std::string& key, long long lo, long long hi) const {
     if (!has(key)) return std::nullopt;

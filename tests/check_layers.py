@@ -19,7 +19,7 @@ LAYERS = [
     ("the bed", ["contacts", "conductance", "bed_network", "keff", "renumber", "dem/", "tessellation/"]),
     ("solvers", ["solvers/"]),
     ("the scene", ["scene", "scene_keys", "scene_key_table", "scene_bed"]),
-    ("runs", ["run", "sweep"]),
+    ("runs", ["run", "sweep", "uniform_medium"]),
     ("the resolved solve", ["resolve/"]),
     ("writers", ["output/"]),
     ("applications", ["apps/", "cli/", "python/", "tools/"]),

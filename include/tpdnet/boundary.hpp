@@ -44,6 +44,9 @@ struct BoundarySpec {
   // coaxial: radii about the axis, which passes through the centre of the bed's bounding box.
   double R1_m = 0.0;
   double R2_m = 0.0;
+  // Also report k_eff divided by what a uniform medium gives on the same bed between the same sets
+  // (uniform_medium.hpp): the sets' geometry divided out.
+  bool normalize = false;
 };
 
 // What the hot and cold sets came out as (counts, layers, rules, coverage), for the result.

@@ -15,6 +15,10 @@
 
 namespace tpdnet {
 
+// How much better a held particle's solid conducts than its material in the face models' tubes (isothermal,
+// as tpdnet resolve holds its sets).
+inline constexpr double held_solid_factor = 1e6;
+
 struct ConductanceOptions {
   const ConductionModel* model = nullptr;            // the scene's [conduction] model (required)
   InteriorModel interior = InteriorModel::none;      // particle interior in series on the gas/liquid path

@@ -37,7 +37,8 @@ struct StageTimes {
   double analyze_s = 0.0;     // free-node system, its ordering and the symbolic analysis (0 when re-used)
   double factorize_s = 0.0;
   double solve_s = 0.0;
-  double keff_s = 0.0;  // k_eff and correlations
+  double keff_s = 0.0;            // k_eff and correlations
+  double uniform_medium_s = 0.0;  // [boundary] normalize: the uniform medium on the bed's faces, once a bed
   double total_s = 0.0;
 };
 
@@ -101,6 +102,9 @@ struct RunResult {
   Network network;
   SteadySolution steady;  // status, residual, rise_K per node
   KeffResult keff;        // valid when steady.ok()
+  // [boundary] normalize: k_eff / k of a uniform medium on this bed between the same sets (uniform_medium.hpp).
+  std::optional<double> uniform_medium_ratio;
+  double k_eff_normalized_W_per_mK() const { return keff.k_eff_W_per_mK / uniform_medium_ratio.value_or(1.0); }
   FluidReport fluid;
   CorrelationReport correlations;
   double max_biot = 0.0;
@@ -179,6 +183,7 @@ class SceneRunner {
     BedPorosity porosity;
     int dimension = 3;
     BoundaryAssignment boundary;
+    std::optional<double> uniform_medium_ratio;  // [boundary] normalize
     StageTimes times;
     std::vector<std::string> warnings;  // about the bed, repeated in every result
   };

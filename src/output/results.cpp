@@ -214,6 +214,10 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
   const KeffResult& k = r.keff;
   if (r.has_keff()) {
     j["k_eff_W_per_mK"] = k.k_eff_W_per_mK;
+    if (r.uniform_medium_ratio) {
+      j["uniform_medium_ratio"] = *r.uniform_medium_ratio;
+      j["k_eff_normalized_W_per_mK"] = r.k_eff_normalized_W_per_mK();
+    }
     j["heat_flow_W"] = k.heat_flow_W;
     j["heat_flow_cold_W"] = k.heat_flow_cold_W;
     j["energy_balance"] = k.energy_balance;
@@ -265,7 +269,8 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
   j["timings_s"] = {
       {"packing", r.times.packing_s}, {"contacts", r.times.contacts_s}, {"near_pairs", r.times.near_pairs_s},
       {"network", r.times.network_s}, {"analyze", r.times.analyze_s},   {"factorize", r.times.factorize_s},
-      {"solve", r.times.solve_s},     {"keff", r.times.keff_s},         {"total", r.times.total_s}};
+      {"solve", r.times.solve_s},     {"keff", r.times.keff_s},         {"uniform_medium", r.times.uniform_medium_s},
+      {"total", r.times.total_s}};
   j["scene"] = scene_to_json(scene);
   return j;
 }
@@ -323,6 +328,12 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
   std::snprintf(buf, sizeof buf, "k_eff        %.6g W/(m K)   (%d-D %s)\n", k.k_eff_W_per_mK, k.dimension,
                 to_string(scene.boundary.kind).c_str());
   os << buf;
+  if (r.uniform_medium_ratio) {
+    std::snprintf(buf, sizeof buf,
+                  "normalized   %.6g W/(m K)   (k_eff / %.6g: a uniform medium gives %.6g k between these sets)\n",
+                  r.k_eff_normalized_W_per_mK(), *r.uniform_medium_ratio, *r.uniform_medium_ratio);
+    os << buf;
+  }
   std::snprintf(buf, sizeof buf, "heat flow    %.6g W at dT = %.6g K; energy balance %.2e\n", k.heat_flow_W,
                 scene.boundary.hot_K - scene.boundary.cold_K, k.energy_balance);
   os << buf;
