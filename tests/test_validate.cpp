@@ -57,13 +57,28 @@ TEST(Validate, OneRowEndToEnd) {
   detail::CsvReader csv(o.out_dir / "validation.csv");
   std::vector<std::string> models;
   const int model = csv.required_column("model"), pred = csv.required_column("k_eff_predicted_W_per_mK"),
-            meas = csv.required_column("k_eff_measured_W_per_mK");
+            meas = csv.required_column("k_eff_measured_W_per_mK"), ratio = csv.required_column("uniform_medium_ratio"),
+            normalized = csv.required_column("k_eff_normalized_W_per_mK");
   std::map<std::string, double> predicted;
+  std::vector<double> ratios;
   while (csv.next()) {
     models.emplace_back(csv.fields()[static_cast<std::size_t>(model)]);
     predicted[models.back()] = csv.number(pred, "predicted");
     EXPECT_EQ(csv.number(meas, "measured"), 0.1572);
+    // Network models: k_eff over the uniform medium's ratio between the bed's isothermal sets, above 1 (whole
+    // spheres held reach past R1 and R2); the correlations have no sets.
+    const bool network = models.back() != "zbs" && models.back() != "hadley";
+    const double r_um = csv.number(ratio, "ratio");
+    if (network) {
+      EXPECT_GT(r_um, 1.05) << models.back();
+      ratios.push_back(r_um);
+    } else {
+      EXPECT_EQ(r_um, 1.0) << models.back();
+    }
+    EXPECT_NEAR(csv.number(normalized, "normalized") * r_um / predicted[models.back()], 1.0, 1e-12) << models.back();
   }
+  // The ratio belongs to the bed and its sets, not to the model.
+  for (double r_um : ratios) EXPECT_DOUBLE_EQ(r_um, ratios.front());
   std::vector<std::string> expected;
   for (const auto& m : conduction_model_names())
     if (make_conduction_model(m)->info().has_gas_path) expected.push_back(m);
@@ -75,7 +90,8 @@ TEST(Validate, OneRowEndToEnd) {
   EXPECT_NEAR(predicted["hadley"], *correlations::hadley_W_per_mK(1.0, 0.0262, std::stod(e)), 1e-12);
   std::ifstream in(o.out_dir / "report.md");
   const std::string report((std::istreambuf_iterator<char>(in)), {});
-  for (const char* piece : {"mean abs log10", "row-air", "row-h2: no accommodation", "fig10_validation.png"})
+  for (const char* piece : {"mean abs log10", "row-air", "row-h2: no accommodation", "fig10_validation.png",
+                            "network models normalized", "Best network model on the stagnant rows, normalized"})
     EXPECT_NE(report.find(piece), std::string::npos) << piece;
   EXPECT_GT(std::filesystem::file_size(o.out_dir / "fig10_validation.png"), 5000u);
   EXPECT_FALSE(std::filesystem::exists(o.out_dir / "work"));

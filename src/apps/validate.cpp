@@ -83,6 +83,9 @@ class Validation {
   struct Prediction {
     std::string id, model;
     double predicted_W_per_mK = 0.0, measured_W_per_mK = 0.0, ratio_s_f = 0.0;
+    // The network models' k_eff divided by the uniform medium's ratio between the bed's isothermal sets
+    // ([boundary] normalize); the correlations have no sets, theirs is the prediction itself.
+    double normalized_W_per_mK = 0.0, uniform_medium_ratio = 1.0;
     bool extrapolated = false, sphere = false;
   };
 
@@ -227,8 +230,8 @@ class Validation {
         row.id + "\"\nheat_capacity_J_per_kgK = \"glass\"\n";
     const std::string fluid = "[fluid]\ngas = \"" + row.fluid + "\"\npressure_Pa = " + num(row.pressure_Pa) +
                               "\ntemperature_K = " + num(row.temperature_K) + "\n";
-    const std::string boundary =
-        "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = " + num(1.5 * d) + "\nR2_m = " + num(3.5 * d) + "\n";
+    const std::string boundary = "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = " + num(1.5 * d) +
+                                 "\nR2_m = " + num(3.5 * d) + "\nnormalize = true\n";
     const double k_g = gas.conductivity_W_per_mK.at(row.temperature_K, row.fluid + " conductivity");
     Prediction base;
     base.id = row.id;
@@ -251,6 +254,8 @@ class Validation {
       Prediction p = base;
       p.model = model;
       p.predicted_W_per_mK = r.keff.k_eff_W_per_mK;
+      p.uniform_medium_ratio = r.uniform_medium_ratio.value_or(1.0);
+      p.normalized_W_per_mK = r.k_eff_normalized_W_per_mK();
       preds.push_back(p);
     }
     // The correlations at the row's own porosity and diameter.
@@ -264,12 +269,12 @@ class Validation {
                                             gas.molar_mass_kg_per_mol, k_g, gas.heat_capacity_J_per_kgK);
     Prediction zbs = base;
     zbs.model = "zbs";
-    zbs.predicted_W_per_mK = correlations::zbs_W_per_mK(z);
+    zbs.predicted_W_per_mK = zbs.normalized_W_per_mK = correlations::zbs_W_per_mK(z);
     preds.push_back(zbs);
     if (const auto h = correlations::hadley_W_per_mK(row.solid_W_per_mK, k_g, row.porosity)) {
       Prediction had = base;
       had.model = "hadley";
-      had.predicted_W_per_mK = *h;
+      had.predicted_W_per_mK = had.normalized_W_per_mK = *h;
       preds.push_back(had);
     }
     predictions_.insert(predictions_.end(), preds.begin(), preds.end());
@@ -278,10 +283,12 @@ class Validation {
 
   void write_outputs(const std::vector<Measurement>& rows) {
     std::ostringstream csv;
-    csv << "id,model,k_eff_predicted_W_per_mK,k_eff_measured_W_per_mK,k_s_over_k_f,extrapolated,sphere\n";
+    csv << "id,model,k_eff_predicted_W_per_mK,k_eff_measured_W_per_mK,k_s_over_k_f,extrapolated,sphere,"
+           "uniform_medium_ratio,k_eff_normalized_W_per_mK\n";
     for (const auto& p : predictions_)
       csv << detail::csv_field(p.id) << "," << detail::csv_field(p.model) << "," << num(p.predicted_W_per_mK) << ","
-          << num(p.measured_W_per_mK) << "," << num(p.ratio_s_f) << "," << p.extrapolated << "," << p.sphere << "\n";
+          << num(p.measured_W_per_mK) << "," << num(p.ratio_s_f) << "," << p.extrapolated << "," << p.sphere << ","
+          << num(p.uniform_medium_ratio) << "," << num(p.normalized_W_per_mK) << "\n";
     write(o_.out_dir / "validation.csv", csv.str());
 
     std::vector<std::string> names = models_;
@@ -328,11 +335,11 @@ class Validation {
     std::string worst_id;
   };
   template <class Keep>
-  Stats stats(const std::string& model, Keep keep) const {
+  Stats stats(const std::string& model, Keep keep, bool normalized = false) const {
     Stats s;
     for (const auto& p : predictions_) {
       if (p.model != model || !keep(p)) continue;
-      const double e = std::log10(p.predicted_W_per_mK / p.measured_W_per_mK);
+      const double e = std::log10((normalized ? p.normalized_W_per_mK : p.predicted_W_per_mK) / p.measured_W_per_mK);
       ++s.n;
       s.mean_abs += std::abs(e);
       s.rms += e * e;
@@ -351,17 +358,17 @@ class Validation {
        << "(within " << porosity_tolerance << "), scaled to the row's diameter (3 mm where none is given), with the "
        << "row's k_s and glass's other properties, solved with every model with a gas path. ZBS and Hadley at the "
        << "row's porosity. Error: log10(predicted / measured).\n\n![fig10](fig10_validation.png)\n\n";
-    auto table = [&](const std::string& title, auto keep) {
+    auto table = [&](const std::string& title, auto keep, bool normalized) {
       md << "### " << title << "\n\n";
       bool any = false;
-      for (const auto& name : names) any = any || stats(name, keep).n > 0;
+      for (const auto& name : names) any = any || stats(name, keep, normalized).n > 0;
       if (!any) {
         md << "No rows.\n\n";
         return;
       }
       md << "| model | rows | mean abs log10 | RMS log10 | worst (row, log10) |\n|---|---|---|---|---|\n";
       for (const auto& name : names) {
-        const Stats s = stats(name, keep);
+        const Stats s = stats(name, keep, normalized);
         if (s.n == 0) continue;
         md << "| " << name << " | " << s.n << " | " << detail::format_number(s.mean_abs, "%.3f") << " | "
            << detail::format_number(s.rms, "%.3f") << " | " << s.worst_id << ", "
@@ -369,35 +376,57 @@ class Validation {
       }
       md << "\n";
     };
-    md << "## Stagnant rows\n\n";
-    table("all stagnant rows", [](const Prediction& p) { return !p.extrapolated; });
-    table("k_s/k_f < 10", [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f < 10.0; });
-    table("k_s/k_f 10-100",
-          [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f >= 10.0 && p.ratio_s_f <= 100.0; });
-    table("k_s/k_f > 100", [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f > 100.0; });
-    // The best network model on the stagnant rows against the two correlations.
-    {
-      auto stagnant = [](const Prediction& p) { return !p.extrapolated; };
+    auto stagnant = [](const Prediction& p) { return !p.extrapolated; };
+    for (const bool normalized : {false, true}) {
+      if (!normalized) {
+        md << "## Stagnant rows\n\n";
+      } else {
+        double r_lo = INFINITY, r_hi = 0.0;
+        for (const auto& p : predictions_)
+          if (p.uniform_medium_ratio != 1.0)
+            r_lo = std::min(r_lo, p.uniform_medium_ratio), r_hi = std::max(r_hi, p.uniform_medium_ratio);
+        md << "## Stagnant rows, network models normalized\n\n"
+           << "Each network model's k_eff divided by what a uniform medium gives on the same bed between the same "
+           << "isothermal sets ([boundary] normalize, README \"Normalized k_eff\"): the sets are whole spheres held "
+           << "isothermal, which shortens the path by the factor r";
+        if (r_hi > 0.0) md << " (here " << short_num(r_lo) << " to " << short_num(r_hi) << ")";
+        md << ", and the apparatus measured has no such spheres. Geometry only: no measured value enters. ZBS and "
+           << "Hadley unchanged.\n\n";
+      }
+      table("all stagnant rows", stagnant, normalized);
+      table(
+          "k_s/k_f < 10", [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f < 10.0; }, normalized);
+      table(
+          "k_s/k_f 10-100",
+          [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f >= 10.0 && p.ratio_s_f <= 100.0; },
+          normalized);
+      table(
+          "k_s/k_f > 100", [](const Prediction& p) { return !p.extrapolated && p.ratio_s_f > 100.0; }, normalized);
+      // The best network model on the stagnant rows against the two correlations.
       std::string best;
       double best_error = INFINITY;
       for (const auto& m : models_) {
-        const Stats s = stats(m, stagnant);
+        const Stats s = stats(m, stagnant, normalized);
         if (s.n > 0 && s.mean_abs < best_error) best = m, best_error = s.mean_abs;
       }
       const Stats z = stats("zbs", stagnant), h = stats("hadley", stagnant);
       if (!best.empty()) {
         std::ostringstream line;
-        line << "Best network model on the stagnant rows: **" << best << "**, mean abs log10 error "
-             << detail::format_number(best_error, "%.3f") << " against ZBS "
+        line << "Best network model on the stagnant rows" << (normalized ? ", normalized" : "") << ": **" << best
+             << "**, mean abs log10 error " << detail::format_number(best_error, "%.3f") << " against ZBS "
              << detail::format_number(z.mean_abs, "%.3f") << " and Hadley " << detail::format_number(h.mean_abs, "%.3f")
              << " (" << (best_error < z.mean_abs && best_error < h.mean_abs ? "below both" : "not below both")
              << ", over " << stats(best, stagnant).n << " rows).";
-        stagnant_summary_ = line.str();
-        md << stagnant_summary_ << "\n\n";
+        if (!stagnant_summary_.empty()) stagnant_summary_ += " ";
+        stagnant_summary_ += line.str();
+        md << line.str() << "\n\n";
       }
     }
     md << "## Rows extrapolated from flow experiments\n\n";
-    table("all extrapolated rows", [](const Prediction& p) { return p.extrapolated; });
+    table(
+        "all extrapolated rows", [](const Prediction& p) { return p.extrapolated; }, false);
+    table(
+        "all extrapolated rows, network models normalized", [](const Prediction& p) { return p.extrapolated; }, true);
     md << "## Rows not built\n\n";
     if (summary_.skipped.empty()) md << "None.\n";
     for (const auto& s : summary_.skipped) md << "- " << s << "\n";

@@ -25,7 +25,8 @@ struct ValidationSummary {
   std::size_t rows_built = 0;
   std::vector<std::string> skipped;  // "id: reason" for every row that could not be built
   std::vector<std::filesystem::path> files;
-  std::string stagnant_summary;  // the best network model on the stagnant rows against ZBS and Hadley
+  std::string
+      stagnant_summary;  // the best network model on the stagnant rows, raw and normalized, against ZBS and Hadley
   double seconds = 0.0;
 };
 
