@@ -99,6 +99,7 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     p.row.ok = r.ok();
     p.row.message = r.steady.message;
     p.row.keff = r.keff;
+    p.row.uniform_medium_ratio = r.uniform_medium_ratio;
     p.row.fluid = r.fluid;
     p.row.correlations = r.correlations;
     p.row.relative_residual = r.steady.relative_residual;

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "csv.hpp"
 #include "test_support.hpp"
 #include "tpdnet/error.hpp"
 #include "tpdnet/output/sweep_output.hpp"
@@ -139,6 +140,27 @@ TEST(Sweep, CsvHasOneRowPerPoint) {
     const double k = std::stod(line.substr(line.find(',') + 1));
     EXPECT_GT(k, previous);  // k_eff rises with pressure
     previous = k;
+  }
+  EXPECT_EQ(rows, 3);
+}
+
+TEST(Sweep, NormalizedColumnsCarryTheBedsOneRatio) {
+  // [boundary] normalize: the uniform medium's ratio is the bed's, computed once; each point's k_eff over it.
+  std::string text = lattice_scene("sc", "[3, 3, 5]", 1e-3, 1.0, "z") + "[fluid]\ngas = \"air\"\npressure_Pa = 100\n";
+  text.insert(text.find("[boundary]\n") + 11, "normalize = true\n");
+  TempDir dir;
+  const SweepResult sweep = run_sweep(parse_scene(text, "t.toml", "."), MaterialLibrary::builtin(),
+                                      SweepSpec{"fluid.pressure_Pa", SweepSpacing::log, {10.0, 1e3, 1e5}});
+  write_sweep_csv(sweep, dir.path() / "s.csv");
+  detail::CsvReader csv(dir.path() / "s.csv");
+  const int k = csv.required_column("k_eff_W_per_mK"), r = csv.required_column("uniform_medium_ratio"),
+            n = csv.required_column("k_eff_normalized_W_per_mK");
+  int rows = 0;
+  while (csv.next()) {
+    ++rows;
+    EXPECT_NEAR(csv.number(r, "r") / *sweep.rows.front().uniform_medium_ratio, 1.0, 1e-10);  // 12 digits
+    EXPECT_GT(csv.number(r, "r"), 1.0);  // the isothermal end layers reach past their centres
+    EXPECT_NEAR(csv.number(n, "n") * csv.number(r, "r") / csv.number(k, "k"), 1.0, 1e-10);
   }
   EXPECT_EQ(rows, 3);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -36,6 +37,7 @@ struct SweepRow {
   bool ok = false;
   std::string message;  // when !ok
   KeffResult keff;
+  std::optional<double> uniform_medium_ratio;  // [boundary] normalize: the bed's, the same at every point
   FluidReport fluid;
   CorrelationReport correlations;
   double relative_residual = 0.0;

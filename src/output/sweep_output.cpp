@@ -1,6 +1,7 @@
 // Sweep CSV and PNG output.
 #include "tpdnet/output/sweep_output.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "atomic_file.hpp"
@@ -44,9 +45,12 @@ std::string sweep_axis_label(const std::string& key) {
 
 void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
   const bool ms = any_masamune(s), corr = any_correlations(s), liquid = wet(s);
+  const bool normalized =
+      std::any_of(s.rows.begin(), s.rows.end(), [](const SweepRow& r) { return r.uniform_medium_ratio.has_value(); });
   write_file_atomically(path, [&](std::ostream& os) {
-    os << s.key
-       << ",k_eff_W_per_mK,contact_fraction,gas_fraction,liquid_fraction,energy_balance,relative_residual,"
+    os << s.key << ",k_eff_W_per_mK";
+    if (normalized) os << ",uniform_medium_ratio,k_eff_normalized_W_per_mK";
+    os << ",contact_fraction,gas_fraction,liquid_fraction,energy_balance,relative_residual,"
           "max_biot";
     if (liquid) os << ",filling_angle_deg,saturation";
     if (corr) os << ",zbs_W_per_mK,hashin_shtrikman_lower_W_per_mK,hashin_shtrikman_upper_W_per_mK";
@@ -55,9 +59,14 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
     for (const auto& r : s.rows) {
       os << num(r.value);
       if (r.ok) {
-        os << ',' << num(r.keff.k_eff_W_per_mK) << ',' << num(r.keff.breakdown.contact) << ','
-           << num(r.keff.breakdown.gas) << ',' << num(r.keff.breakdown.liquid) << ',' << num(r.keff.energy_balance)
-           << ',' << num(r.relative_residual) << ',' << num(r.max_biot);
+        os << ',' << num(r.keff.k_eff_W_per_mK);
+        if (normalized) {
+          const double ratio = r.uniform_medium_ratio.value_or(1.0);
+          os << ',' << num(ratio) << ',' << num(r.keff.k_eff_W_per_mK / ratio);
+        }
+        os << ',' << num(r.keff.breakdown.contact) << ',' << num(r.keff.breakdown.gas) << ','
+           << num(r.keff.breakdown.liquid) << ',' << num(r.keff.energy_balance) << ',' << num(r.relative_residual)
+           << ',' << num(r.max_biot);
         if (liquid) os << ',' << num(r.fluid.filling_angle_deg) << ',' << num(r.fluid.saturation);
         if (corr) {
           const auto& c = r.correlations;
@@ -72,6 +81,7 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
         os << ",ok\n";
       } else {
         os << ",,,,,,,";
+        if (normalized) os << ",,";
         if (liquid) os << ",,";
         if (corr) os << ",,,";
         if (ms) os << ',';
