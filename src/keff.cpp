@@ -94,25 +94,28 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
     out.k_eff_W_per_mK = q_hot * out.length_m / (out.cross_section_m2 * dT);
   } else {
     // Effective isotherm radii: the mean radial position of the Dirichlet particles that touch a free
-    // particle (the layer the heat actually leaves from or enters).
-    std::vector<unsigned char> touches_free(network.node_count(), 0);
+    // particle (the layer the heat actually leaves from or enters): by the bed's contacts where the sets'
+    // layers are marked (mark_set_layers), on each side that has such a particle; else by the network's edges.
+    std::vector<unsigned char> by_edges(network.node_count(), 0);
     for (const auto& e : network.edges) {
-      if (network.role[static_cast<std::size_t>(e.j)] == NodeRole::free)
-        touches_free[static_cast<std::size_t>(e.i)] = 1;
-      if (network.role[static_cast<std::size_t>(e.i)] == NodeRole::free)
-        touches_free[static_cast<std::size_t>(e.j)] = 1;
+      if (network.role[static_cast<std::size_t>(e.j)] == NodeRole::free) by_edges[static_cast<std::size_t>(e.i)] = 1;
+      if (network.role[static_cast<std::size_t>(e.i)] == NodeRole::free) by_edges[static_cast<std::size_t>(e.j)] = 1;
     }
     // Each part counts its own nodes (whose edges it holds all of); the parts add up.
-    double sums[4] = {0.0, 0.0, 0.0, 0.0};  // r_hot, n_hot, r_cold, n_cold
+    // r_hot, n_hot, r_cold, n_cold by the contacts, then the same by the edges
+    double sums[8] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (std::size_t v = 0; v < network.node_count(); ++v) {
-      if (!touches_free[v] || !network.owns(static_cast<int>(v))) continue;
-      const double r = radial_distance_m(packing.particles[static_cast<std::size_t>(network.particle[v])].position_m,
-                                         boundary.axis_point_m, ax);
-      if (network.role[v] == NodeRole::hot) sums[0] += r, sums[1] += 1.0;
-      if (network.role[v] == NodeRole::cold) sums[2] += r, sums[3] += 1.0;
+      if (!network.owns(static_cast<int>(v)) || network.role[v] == NodeRole::free) continue;
+      const auto particle = static_cast<std::size_t>(network.particle[v]);
+      const double r = radial_distance_m(packing.particles[particle].position_m, boundary.axis_point_m, ax);
+      const int side = network.role[v] == NodeRole::hot ? 0 : 2;
+      if (!boundary.touches_free.empty() && boundary.touches_free[particle]) sums[side] += r, sums[side + 1] += 1.0;
+      if (by_edges[v]) sums[4 + side] += r, sums[4 + side + 1] += 1.0;
     }
-    sum(sums, 4);
-    const double r_hot = sums[0], n_hot = sums[1], r_cold = sums[2], n_cold = sums[3];
+    sum(sums, 8);
+    const bool hot_by_contacts = sums[1] > 0.0, cold_by_contacts = sums[3] > 0.0;
+    const double r_hot = hot_by_contacts ? sums[0] : sums[4], n_hot = hot_by_contacts ? sums[1] : sums[5];
+    const double r_cold = cold_by_contacts ? sums[2] : sums[6], n_cold = cold_by_contacts ? sums[3] : sums[7];
     if (n_hot == 0 || n_cold == 0)
       throw Error("coaxial k_eff", "no free particle lies between the hot core and the cold shell");
     out.inner_radius_m = r_hot / n_hot;
@@ -126,6 +129,15 @@ KeffResult compute_keff(const Packing& packing, const Network& network, const st
         q_hot * std::log(out.outer_radius_m / out.inner_radius_m) / (2.0 * std::numbers::pi * out.height_m * dT);
   }
   return out;
+}
+
+void mark_set_layers(BoundaryAssignment& assignment, const std::vector<Contact>& contacts) {
+  assignment.touches_free.assign(assignment.role.size(), 0);
+  for (const Contact& c : contacts) {
+    const auto i = static_cast<std::size_t>(c.i), j = static_cast<std::size_t>(c.j);
+    if (assignment.role[i] != NodeRole::free && assignment.role[j] == NodeRole::free) assignment.touches_free[i] = 1;
+    if (assignment.role[j] != NodeRole::free && assignment.role[i] == NodeRole::free) assignment.touches_free[j] = 1;
+  }
 }
 
 }  // namespace tpdnet

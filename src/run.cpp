@@ -331,6 +331,7 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   bed_.contacts = std::make_shared<const std::vector<Contact>>(std::move(contacts));
   bed_.contacts_force_N = base.packing.contact_force_N;
   bed_.boundary = in_scene(base, [&] { return assign_boundary(*bed_.packing, base.boundary); });
+  if (base.boundary.kind == BoundaryKind::coaxial) mark_set_layers(bed_.boundary, *bed_.contacts);
   if (base.boundary.kind == BoundaryKind::slab)
     for (const auto& [name, cover] :
          {std::pair{"hot", bed_.boundary.summary.hot_coverage}, std::pair{"cold", bed_.boundary.summary.cold_coverage}})
@@ -357,14 +358,16 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
     });
     near = std::move(fp.apart);
     bed_.faces = std::make_shared<const std::vector<FaceShape>>(std::move(fp.faces));
-    if (bed_.boundary.periodic_axis < 0) {  // a periodic cell's pinned particle is no set
-      bed_.held.resize(bed_.boundary.role.size());
-      for (std::size_t i = 0; i < bed_.held.size(); ++i) bed_.held[i] = bed_.boundary.role[i] != NodeRole::free;
-    }
   } else if (model_->info().has_near_pairs && base.fluid.gas != "vacuum") {
     const ConductionModel& model = *model_;
     near = find_near_pairs(*bed_.packing, *bed_.contacts,
                            [&](double ri, double rj) { return model.near_cutoff_gap_m(ri, rj); });
+  }
+  // A face model's sets conduct as if isothermal (as the resolve holds them), in vacuum as in a gas: their
+  // contacts carry no resistance of the held sphere's own. A periodic cell's pinned particle is no set.
+  if (model_->info().uses_faces && bed_.boundary.periodic_axis < 0) {
+    bed_.held.resize(bed_.boundary.role.size());
+    for (std::size_t i = 0; i < bed_.held.size(); ++i) bed_.held[i] = bed_.boundary.role[i] != NodeRole::free;
   }
   bed_.near = std::make_shared<const std::vector<Contact>>(std::move(near));
   bed_.times.near_pairs_s = clock.lap();

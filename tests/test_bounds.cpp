@@ -65,7 +65,7 @@ TEST(HashinShtrikman, EveryCoveredModelStaysWithinTheBounds) {
   TempDir dir;
   const auto cases = beds(dir.path());
   for (const ModelRange& m :
-       {ModelRange{"gap_integral", 30.0}, ModelRange{"voronoi_core", 10.0}, ModelRange{"batchelor_obrien", 100.0}}) {
+       {ModelRange{"gap_integral", 30.0}, ModelRange{"voronoi_core", 30.0}, ModelRange{"batchelor_obrien", 100.0}}) {
     // The validity note states the range the bounds test covers.
     EXPECT_NE(
         make_conduction_model(m.model)->info().validity.find(">= " + std::to_string(static_cast<int>(m.min_ratio))),
@@ -89,6 +89,34 @@ TEST(HashinShtrikman, EveryCoveredModelStaysWithinTheBounds) {
           EXPECT_GT(r.near_pairs->size(), 0u) << m.model;
         }
       }
+  }
+}
+
+TEST(HashinShtrikman, RadicalFaceOnTheShippedBedNormalizedByItsOwnUniformValue) {
+  // The bed's isothermal sets put a geometric factor into k_eff (1.13 k_f at k_s = k_f here), so the bounds
+  // hold for k(alpha) / k(1) k_f, as for the resolved solve. Inside from k_s/k_f = 3 on; at 1.5 the band is
+  // 0.35% wide and the layers next to the sets, looser than the bed's porosity, lower the ratio: the resolve's
+  // own 1.2584 is 0.55% below the lower bound 1.2653 (README, the resolved reference), radical_face's 0.12%.
+  TempDir dir;
+  const auto cases = beds(dir.path());
+  const BedCase& bed = cases.back();
+  ASSERT_EQ(bed.name, "dem");
+  auto run = [&](double alpha) {
+    const RunResult r =
+        run_text(bed.packing + beads(alpha * air_k_300K) + "[conduction]\nmodel = \"radical_face\"\n" + bed.boundary,
+                 dir.path());
+    EXPECT_TRUE(r.ok()) << alpha;
+    return r;
+  };
+  const double k1 = run(1.0).keff.k_eff_W_per_mK / air_k_300K;
+  EXPECT_GT(k1, 1.05);  // the sets' geometry
+  for (double alpha : {1.5, 3.0, 10.0, 100.0, 1e3, 1e4}) {
+    const RunResult r = run(alpha);
+    const double k = r.keff.k_eff_W_per_mK / k1;  // W/(m K), the bed's own k_s = k_f value made k_f
+    const double e = r.porosity.porosity, k_s = alpha * air_k_300K;
+    const double slack = alpha < 3.0 ? 2e-3 : 0.0;
+    EXPECT_GE(k, correlations::hashin_shtrikman_lower_W_per_mK(k_s, air_k_300K, e) * (1.0 - slack)) << alpha;
+    EXPECT_LE(k, correlations::hashin_shtrikman_upper_W_per_mK(k_s, air_k_300K, e)) << alpha;
   }
 }
 

@@ -151,6 +151,40 @@ TEST(Coaxial, FineLatticeApproachesSlabValue) {
   EXPECT_GT(fine.keff.outer_radius_m, fine.keff.inner_radius_m);
 }
 
+TEST(Coaxial, LayersAreTheBedsContactsWhateverTheModelAndTheGas) {
+  // A 3-D bcc block about its axis (its second neighbours, apart, share radical faces). A model's gas edges apart (near
+  // pairs, a face model's faces) reach set particles deeper than the contacts do; the layers, and with them k_eff's
+  // geometry, must not follow them: R1 and R2 are the same for every model and from vacuum to a gas, so k_eff is
+  // continuous as the gas fades (here to 1e-3 Pa, where it carries a few parts in 1e4 of the heat).
+  const std::string bed =
+      "[packing]\nsource = \"lattice\"\nlattice = \"bcc\"\ncells = [8, 8, 3]\nradius_m = 1e-3\n"
+      "contact_force_N = 2.0\n";
+  const std::string sets = "[boundary]\nkind = \"coaxial\"\naxis = \"z\"\nR1_m = 0.003\nR2_m = 0.0075\n";
+  auto run = [&](const std::string& model, const std::string& fluid) {
+    return run_text(bed + fluid + "[conduction]\nmodel = \"" + model + "\"\n" + sets);
+  };
+  const RunResult seed = run("vargas2002", "");
+  ASSERT_TRUE(seed.ok());
+  for (const char* model : {"voronoi_core", "radical_face"}) {
+    const RunResult vacuum = run(model, "");
+    const RunResult faint = run(model, "[fluid]\ngas = \"air\"\npressure_Pa = 1e-3\n");
+    ASSERT_TRUE(vacuum.ok() && faint.ok()) << model;
+    ASSERT_GT(faint.near_pairs->size(), 0u) << model;
+    EXPECT_EQ(faint.keff.inner_radius_m, seed.keff.inner_radius_m) << model;
+    EXPECT_EQ(faint.keff.outer_radius_m, seed.keff.outer_radius_m) << model;
+    EXPECT_EQ(vacuum.keff.inner_radius_m, seed.keff.inner_radius_m) << model;
+    EXPECT_LT(faint.keff.breakdown.gas, 1e-3) << model;
+    EXPECT_NEAR(faint.keff.k_eff_W_per_mK / vacuum.keff.k_eff_W_per_mK, 1.0, 1e-3) << model;
+  }
+  // Spheres apart have no contacts: the layers are then the set particles with an edge to a free one.
+  const RunResult apart = run_text(
+      "[packing]\nsource = \"lattice\"\nlattice = \"bcc\"\ncells = [8, 8, 3]\nradius_m = 1e-3\nspacing_m = 2.2e-3\n"
+      "[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n[conduction]\nmodel = \"voronoi_core\"\n" +
+      sets);
+  ASSERT_TRUE(apart.ok()) << apart.steady.message;
+  EXPECT_GT(apart.keff.outer_radius_m, apart.keff.inner_radius_m);
+}
+
 TEST(HertzRadiusOption, GeometricMeanRaisesContactRadiusByCubeRootOfTwo) {
   // Equal spheres: the seed's geometric-mean reading puts r into the Hertz law instead of r/2.
   std::string text = lattice_scene("sc", "[3, 3, 4]", 3e-3, 2.0, "z");

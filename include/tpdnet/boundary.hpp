@@ -68,6 +68,9 @@ struct BoundaryAssignment {
   BoundarySummary summary;
   Vec3 axis_point_m{0.0, 0.0, 0.0};  // a point on the axis (coaxial)
   int periodic_axis = -1;            // periodic: the gradient's axis (particle 0 is pinned as the cold set)
+  // Coaxial: per particle, 1 for a hot or cold one that touches a free particle in the bed's contacts (the
+  // layer the heat leaves or enters, mark_set_layers); empty: every edge of the network counts as a touch.
+  std::vector<unsigned char> touches_free;
 };
 
 // Slab sets covering less than this fraction of the cross-section are warned about.

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tpdnet/boundary.hpp"
+#include "tpdnet/contacts.hpp"
 #include "tpdnet/network.hpp"
 #include "tpdnet/packing.hpp"
 
@@ -28,12 +29,18 @@ struct KeffResult {
   //       bounding box of the spheres (centre extent + one diameter for equal spheres).
   double length_m = 0.0;
   double cross_section_m2 = 0.0;
-  // coaxial: mean radial centre position of the hot (cold) particles that touch a free particle, and
-  //          the bed's length along the axis.
+  // coaxial: mean radial centre position of the hot (cold) particles that touch a free particle (the bed's
+  //          contacts, mark_set_layers; else the network's edges), and the bed's length along the axis.
   double inner_radius_m = 0.0;
   double outer_radius_m = 0.0;
   double height_m = 0.0;
 };
+
+// Marks the hot and cold particles that touch a free one in the bed's `contacts` (assignment.touches_free):
+// the coaxial k_eff's layers, a property of the bed and its sets. Without it the layers are the set particles
+// with any edge to a free one, and a model's gas edges apart (near pairs, a face model's faces) reach deeper
+// into the sets than its contacts: R1 and R2 would move between vacuum and the faintest gas.
+void mark_set_layers(BoundaryAssignment& assignment, const std::vector<Contact>& contacts);
 
 // Sums values in place over the processes that hold the parts of a network (MPI_Allreduce under mpirun).
 using SumOverParts = std::function<void(double* values, int count)>;

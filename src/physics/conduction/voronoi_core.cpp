@@ -30,8 +30,9 @@ class VoronoiCore final : public ConductionModel {
             "Cheng, Yu & Zulli, Chem. Eng. Sci. 54 (1999) 4199; face rule Yang, Zou & Yu, Phys. Rev. E 65 (2002) "
             "041302",
         .validity =
-            "k_s/k_f >= 10 (the core is isothermal only for k_s >> k_f; measured within the Hashin-Shtrikman bounds on "
-            "sc, fcc and the shipped DEM bed from there on); near-equal spheres; pairs apart while h < 1.0 R",
+            "k_s/k_f >= 30 (the core is isothermal only for k_s >> k_f; measured within the Hashin-Shtrikman bounds on "
+            "sc, fcc and the shipped DEM bed from there on; at 10 the bed is 2.5% under the lower bound); near-equal "
+            "spheres; pairs apart while h < 1.0 R",
         .has_gas_path = true,
         .has_near_pairs = true,
         .resolves_interior = true,
@@ -53,7 +54,7 @@ class VoronoiCore final : public ConductionModel {
   }
   double near_cutoff_gap_m(double Ri, double Rj) const override { return cutoff_ratio * 0.5 * (Ri + Rj); }
   std::string validity_warning(double alpha) const override {
-    return alpha >= 10.0 ? std::string() : range_warning("voronoi_core", alpha, 10.0);
+    return alpha >= 30.0 ? std::string() : range_warning("voronoi_core", alpha, 30.0);
   }
 };
 
