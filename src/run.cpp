@@ -24,10 +24,10 @@ namespace tpdnet {
 namespace {
 
 // The scene's conduction model, with radical_face's factor held where the scene holds it.
-std::unique_ptr<const ConductionModel> scene_conduction_model(const ModelChoice& m) {
+std::unique_ptr<const ConductionModel> scene_conduction_model(const ModelChoice& m, int dimension) {
   if (m.face_factor_base && m.face_factor_outside)
     return make_radical_face_model(*m.face_factor_base, *m.face_factor_outside);
-  return make_conduction_model(m.conduction);
+  return make_conduction_model(conduction_model_for(m.conduction, dimension));
 }
 
 class Stopwatch {
@@ -344,7 +344,7 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   bed_.times.contacts_s = clock.lap();
   bed_.dimension = bed_dimension(*bed_.packing);
   bed_.porosity = bed_porosity(*bed_.packing, base.boundary, bed_.boundary, bed_.dimension);
-  model_ = scene_conduction_model(base.models);
+  model_ = scene_conduction_model(base.models, bed_.dimension);
   // Near neighbours apart carry gas in the models that reach them (never in vacuum).
   std::vector<Contact> near;
   if (model_->info().uses_faces && base.fluid.gas != "vacuum") {
@@ -383,7 +383,7 @@ std::unique_ptr<SceneRunner> SceneRunner::sibling(const Scene& base) const {
   std::unique_ptr<SceneRunner> s(new SceneRunner());
   s->materials_ = materials_;
   s->solids_ = resolve_solids(*bed_.packing, s->materials_, base);  // into its own library
-  s->model_ = scene_conduction_model(base.models);
+  s->model_ = scene_conduction_model(base.models, bed_.dimension);
   s->bed_ = bed_;
   s->expected_solves_ = expected_solves_;
   s->setup_reported_ = true;  // the set-up's times belong to this runner's results

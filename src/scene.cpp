@@ -214,7 +214,9 @@ Scene detail::parse_scene_table(const toml::value& root, const std::string& sour
 void validate_scene(const Scene& s) {
   auto fmt = [](double x) { return TableView::format(x); };
   {
-    const auto model = make_conduction_model(s.models.conduction);
+    // "auto" stands for radical_face or vargas2002, which have the same paths: vargas2002's are checked.
+    const bool automatic = s.models.conduction == auto_conduction_model;
+    const auto model = make_conduction_model(automatic ? std::string("vargas2002") : s.models.conduction);
     const ConductionModelInfo& info = model->info();
     if (s.fluid.has_gas() && !info.has_gas_path)
       throw Error("[conduction] model",
@@ -223,9 +225,10 @@ void validate_scene(const Scene& s) {
     if (s.models.face_factor_base.has_value() != s.models.face_factor_outside.has_value())
       throw Error(s.models.face_factor_base ? "[conduction] face_factor_base" : "[conduction] face_factor_outside",
                   "face_factor_base and face_factor_outside go together (C = base + outside * share)");
-    if (s.models.face_factor_base && info.name != "radical_face")
-      throw Error("[conduction] face_factor_base",
-                  "holds radical_face's spreading factor; the model is \"" + info.name + "\"");
+    if (s.models.face_factor_base && (automatic || info.name != "radical_face"))
+      throw Error("[conduction] face_factor_base", "holds radical_face's spreading factor; the model is \"" +
+                                                       s.models.conduction +
+                                                       "\" (set [conduction] model = \"radical_face\")");
     if (s.fluid.liquid && !info.has_liquid_path)
       throw Error("[conduction] model",
                   "\"" + info.name + "\" has no liquid path: choose vargas2002 or gap_integral for liquid bridges");

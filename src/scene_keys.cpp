@@ -461,11 +461,18 @@ std::vector<SceneKey> make_table() {
        [](Scene& s) { clear_override(s, "friction_coefficient"); }},
 
       // [conduction]: the model first (it sets the interior's default)
-      {{"conduction", "model", K::string, "", "vargas2002",
-        "vargas2002 | voronoi_core | gap_integral | batchelor_obrien | liggghts | lammps_radius",
-        "the conduction model (tpdnet models lists them); sets interior to the model's default"},
+      {{"conduction", "model", K::string, "", "auto",
+        "auto | vargas2002 | voronoi_core | gap_integral | batchelor_obrien | liggghts | lammps_radius | "
+        "radical_face | face_tubes",
+        "the conduction model (tpdnet models lists them; auto: radical_face on 3-D beds, vargas2002 on beds one "
+        "particle deep); sets interior to the model's default"},
        [](T t, N k, Scene& s) {
          const std::string name = t.required_string(k);
+         if (name == auto_conduction_model) {  // both models it stands for have no interior of their own
+           s.models.conduction = name;
+           s.models.interior = InteriorModel::none;
+           return;
+         }
          try {
            const auto model = make_conduction_model(name);
            s.models.conduction = model->info().name;

@@ -123,7 +123,7 @@ TEST(HashinShtrikman, RadicalFaceOnTheShippedBedNormalizedByItsOwnUniformValue) 
 TEST(HashinShtrikman, TheSeedsModelWarnsAboveTheUpperBound) {
   // Glass-like beads (k_s/k_f = 7) on the sc lattice: vargas2002's lens with nothing in series for the
   // particle gives k_eff far above the upper bound, and says so.
-  const RunResult r = run_text(lattice("sc", 6) + beads(7.0 * air_k_300K) +
+  const RunResult r = run_text(lattice("sc", 6) + beads(7.0 * air_k_300K) + "[conduction]\nmodel = \"vargas2002\"\n" +
                                "[boundary]\nkind = \"slab\"\naxis = \"z\"\nhot_K = 310.0\ncold_K = 300.0\n");
   ASSERT_TRUE(r.ok());
   ASSERT_TRUE(r.correlations.applicable);

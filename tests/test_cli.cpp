@@ -31,8 +31,8 @@ TEST(Cli, DefaultSceneJsonToStdout) {
   EXPECT_EQ(j["solver"], "pcg-ic");  // the rule's choice for a 2-D bed of about 1 000 free nodes
   EXPECT_EQ(j["scene"]["packing"]["source"], "file");
   EXPECT_EQ(j["particles"], 1095);
-  EXPECT_EQ(j["conduction_model"], "vargas2002");  // the default stays the seed's
-  EXPECT_EQ(j["scene"]["conduction"]["model"], "vargas2002");
+  EXPECT_EQ(j["conduction_model"], "vargas2002");  // auto's choice on a bed one particle deep: the seed's
+  EXPECT_EQ(j["scene"]["conduction"]["model"], "auto");
   EXPECT_EQ(j["near_pairs"], 0);
   // The human summary went to stderr.
   EXPECT_NE(slurp(dir.path() / "err").find("k_eff"), std::string::npos);

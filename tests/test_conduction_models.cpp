@@ -31,7 +31,7 @@ TEST(ConductionRegistry, ListsEveryModelAndRefusesUnknownNames) {
     make_conduction_model("kratos");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("known: vargas2002, voronoi_core"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("known: auto, vargas2002, voronoi_core"), std::string::npos) << e.what();
   }
 }
 
@@ -213,7 +213,7 @@ TEST(ConductionScene, PeerLawsRefuseAGasAndUnknownModelsAreNamed) {
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.toml:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("known: vargas2002"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("known: auto, vargas2002"), std::string::npos) << e.what();
   }
   const Scene s = parse_scene(sc_scene("[conduction]\nmodel = \"gap_integral\"\n"), "gi.toml", ".");
   EXPECT_EQ(s.models.conduction, "gap_integral");
@@ -221,7 +221,18 @@ TEST(ConductionScene, PeerLawsRefuseAGasAndUnknownModelsAreNamed) {
   const Scene t =
       parse_scene(sc_scene("[conduction]\nmodel = \"gap_integral\"\ninterior = \"none\"\n"), "gi.toml", ".");
   EXPECT_EQ(t.models.interior, InteriorModel::none);
-  EXPECT_EQ(parse_scene(sc_scene(""), "v.toml", ".").models.conduction, "vargas2002");
+  EXPECT_EQ(parse_scene(sc_scene(""), "v.toml", ".").models.conduction, "auto");
+  // auto: radical_face where the bed has a 3-D tessellation, the seed's model on a bed one particle deep.
+  EXPECT_EQ(conduction_model_for("auto", 3), "radical_face");
+  EXPECT_EQ(conduction_model_for("auto", 2), "vargas2002");
+  EXPECT_EQ(conduction_model_for("gap_integral", 2), "gap_integral");
+  EXPECT_EQ(run_text(sc_scene("")).conduction_model, "radical_face");
+  try {  // the face model's factors need the face model named
+    parse_scene(sc_scene("[conduction]\nface_factor_base = 1.0\nface_factor_outside = 0.8\n"), "f.toml", ".");
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("model = \"radical_face\""), std::string::npos) << e.what();
+  }
 }
 
 // Vacuum: every model but the peers' reduces to the contact spot 2 k_s a, so the sc lattice gives

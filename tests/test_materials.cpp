@@ -131,7 +131,7 @@ TEST(Materials, BadTablesAreErrorsNamingTheKey) {
 std::string chain_scene(const std::string& solid) {
   return "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = "
          "1.0\n" +
-         solid + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
+         solid + "[conduction]\nmodel = \"vargas2002\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
 }
 
 TEST(SceneMaterials, DefinedSolidsAndOverrides) {

@@ -104,11 +104,15 @@ inline std::string num(double x) {
   return s;
 }
 
+// With the seed's model unless told (the default, auto, takes radical_face in 3-D): the exact values these
+// scenes are tested against (H / (2r), series chains, the seed's gas lens) are vargas2002's.
 inline std::string lattice_scene(const std::string& lattice, const std::string& cells, double radius_m, double force_N,
-                                 const std::string& axis, const std::string& material = "ss304") {
+                                 const std::string& axis, const std::string& material = "ss304",
+                                 const std::string& model = "vargas2002") {
   return "[packing]\nsource = \"lattice\"\nlattice = \"" + lattice + "\"\ncells = " + cells +
          "\nradius_m = " + num(radius_m) + "\ncontact_force_N = " + num(force_N) + "\n[solid]\nmaterial = \"" +
-         material + "\"\n[boundary]\nkind = \"slab\"\naxis = \"" + axis + "\"\nhot_K = 310\ncold_K = 300\n";
+         material + "\"\n[conduction]\nmodel = \"" + model + "\"\n[boundary]\nkind = \"slab\"\naxis = \"" + axis +
+         "\"\nhot_K = 310\ncold_K = 300\n";
 }
 
 }  // namespace tpdnet::test

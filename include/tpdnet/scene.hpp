@@ -69,7 +69,8 @@ struct FluidOptions {
 
 // The named physics models (every default is the seed's).
 struct ModelChoice {
-  std::string conduction = "vargas2002";         // [conduction] model, a name of conduction_model_names()
+  std::string conduction = "auto";               // [conduction] model: a name of conduction_model_names(), or "auto"
+                                                 // (conduction_model_for: radical_face in 3-D, vargas2002 in 2-D)
   InteriorModel interior = InteriorModel::none;  // [conduction] interior; default: the model's own
   // [conduction] face_factor_base and face_factor_outside (both or neither; radical_face only): its
   // spreading factor held at base + outside * (the face's share outside the shadows) at every contrast.

@@ -373,6 +373,9 @@ int validate_command(const ValidateArgs& args) {
 }
 
 int models_command() {
+  std::printf(
+      "auto (default)\n  radical_face on a 3-D bed, vargas2002 (the seed's) on a bed one particle deep, which has no\n"
+      "  3-D tessellation; the result's conduction_model says which ran (README: The default model)\n\n");
   for (const auto& name : conduction_model_names()) {
     const auto model = make_conduction_model(name);
     const ConductionModelInfo& i = model->info();
@@ -382,8 +385,11 @@ int models_command() {
           std::pair{i.has_liquid_path, "liquid bridge"}, std::pair{i.has_near_pairs, "near pairs apart"}})
       if (has) paths += (paths.empty() ? "" : ", ") + std::string(path);
     std::printf("%s%s\n  formula   %s\n  paths     %s\n  interior  %s\n  validity  %s\n  source    %s\n\n",
-                name.c_str(), name == "vargas2002" ? " (default)" : "", i.summary.c_str(), paths.c_str(),
-                i.interior_note.c_str(), i.validity.c_str(), i.source.c_str());
+                name.c_str(),
+                name == "radical_face" ? " (auto on 3-D beds)"
+                : name == "vargas2002" ? " (auto on 2-D beds)"
+                                       : "",
+                i.summary.c_str(), paths.c_str(), i.interior_note.c_str(), i.validity.c_str(), i.source.c_str());
   }
   std::printf(
       "Choose one with [conduction] model = \"NAME\"; [conduction] interior = \"none\" | \"cylinder\" overrides the\n"

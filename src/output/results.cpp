@@ -344,9 +344,10 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
                 r.steady.relative_residual, 1e3 * r.times.total_s);
   os << buf;
   if (!r.solver_reason.empty()) os << "             (" << r.solver_reason << ")\n";
-  std::snprintf(buf, sizeof buf, "model        %s (interior %s), %zu contacts, %zu near pairs; porosity %.4g\n",
-                r.conduction_model.c_str(), to_string(r.interior).c_str(), r.contacts->size(),
-                r.near_pairs ? r.near_pairs->size() : std::size_t{0}, r.porosity.porosity);
+  const bool automatic = scene.models.conduction != r.conduction_model;  // "auto" chose it for this bed
+  std::snprintf(buf, sizeof buf, "model        %s (%sinterior %s), %zu contacts, %zu near pairs; porosity %.4g\n",
+                r.conduction_model.c_str(), automatic ? "auto, " : "", to_string(r.interior).c_str(),
+                r.contacts->size(), r.near_pairs ? r.near_pairs->size() : std::size_t{0}, r.porosity.porosity);
   os << buf;
   std::snprintf(buf, sizeof buf, "max Biot     %.3g\n", r.max_biot);
   os << buf;

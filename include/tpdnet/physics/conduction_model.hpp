@@ -104,6 +104,12 @@ double in_series_W_per_K(double conductance_W_per_K, double interior_i_W_per_K, 
 // "MODEL holds for k_s/k_f >= MIN (tpdnet models); at k_s/k_f = ALPHA it is outside its range".
 std::string range_warning(const std::string& model, double solid_to_fluid_ratio, double min_ratio);
 
+// [conduction] model = "auto", the default: radical_face on a 3-D bed, the seed's vargas2002 on a bed one
+// particle deep, which has no 3-D tessellation (README, "The default model": what decided it).
+inline constexpr std::string_view auto_conduction_model = "auto";
+// The model `name` stands for on a bed of `dimension` (2 or 3): itself, unless it is "auto".
+std::string conduction_model_for(std::string_view name, int dimension);
+
 // The registry: the known models in the order `tpdnet models` lists them.
 std::vector<std::string> conduction_model_names();
 // Throws tpdnet::Error listing the known names.

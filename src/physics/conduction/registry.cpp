@@ -40,13 +40,19 @@ std::vector<std::string> conduction_model_names() {
   return names;
 }
 
+std::string conduction_model_for(std::string_view name, int dimension) {
+  if (name != auto_conduction_model) return std::string(name);
+  return dimension == 3 ? "radical_face" : "vargas2002";
+}
+
 std::unique_ptr<const ConductionModel> make_conduction_model(std::string_view name) {
   std::string known;
   for (const auto& e : registry) {
     if (name == e.name) return e.make();
     known += (known.empty() ? "" : ", ") + std::string(e.name);
   }
-  throw Error("conduction model \"" + std::string(name) + "\"", "unknown model (known: " + known + ")");
+  throw Error("conduction model \"" + std::string(name) + "\"",
+              "unknown model (known: " + std::string(auto_conduction_model) + ", " + known + ")");
 }
 
 double PairSolids::pair_conductivity_W_per_mK() const {
