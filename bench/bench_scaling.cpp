@@ -132,8 +132,9 @@ int main(int argc, char** argv) {
     const fs::path scene = work / "scene.toml";
     std::ofstream(scene) << "[packing]\nsource = \"file\"\npath = \"" << bed.string()
                          << "\"\ncontact_tolerance = 1e-6\nrenumber = " << (c.renumber ? "true" : "false")
-                         << "\n[boundary]\nkind = \"slab\"\naxis = \"" << (c.dim == 3 ? "z" : "y")
-                         << "\"\n[solve]\nsolver = \"" << c.solver << "\"\nordering = \"" << c.ordering << "\"\n";
+                         << "\n[conduction]\nmodel = \"vargas2002\"\n[boundary]\nkind = \"slab\"\naxis = \""
+                         << (c.dim == 3 ? "z" : "y") << "\"\n[solve]\nsolver = \"" << c.solver << "\"\nordering = \""
+                         << c.ordering << "\"\n";
     const Run r = run_tpdnet(exe, scene, work / "result.json");
     const auto& t = r.result["timings_s"];
     const std::string solver = r.result["solver"];

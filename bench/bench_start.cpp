@@ -125,7 +125,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   const std::string lattice =
       "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [22, 22, 21]\nradius_m = 2.5e-3\n"
-      "contact_force_N = 3.7\n[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
+      "contact_force_N = 3.7\n[solid]\nmaterial = \"ss304\"\n[conduction]\nmodel = \"vargas2002\"\n"
+      "[boundary]\nkind = \"slab\"\naxis = \"z\"\n";  // the solvers' bench: the seed's model, as before auto
   auto scene = [&](const std::string& name, const std::string& text) {
     const auto path = dir / name;
     std::ofstream(path) << text;

@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   const std::string sc =
       "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [22, 22, 22]\nradius_m = 3e-3\n"
       "contact_force_N = 3.0\n" +
-      air + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
+      air + "[conduction]\nmodel = \"vargas2002\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\n";
   beds.push_back({"sc3d-10648", network_of(sc), false});
   Network stiff = network_of(sc);
   std::mt19937 rng(1);
