@@ -440,6 +440,11 @@ PYBIND11_MODULE(_tpdnet, m) {
                                if (!r.result.has_keff()) return py::none();
                                return py::float_(r.result.keff.k_eff_W_per_mK);
                              })
+      .def_property_readonly("k_eff_normalized_W_per_mK",
+                             [](const PyResult& r) -> py::object {
+                               if (!r.result.has_keff() || !r.result.uniform_medium_ratio) return py::none();
+                               return py::float_(r.result.k_eff_normalized_W_per_mK());
+                             })
       .def_property_readonly("temperatures_K",
                              [](const PyResult& r) { return by_input_row(r.result, r.result.final_rise_K()); })
       .def_property_readonly("particles", [](const PyResult& r) { return particles_dict(r.result); })
@@ -465,10 +470,13 @@ PYBIND11_MODULE(_tpdnet, m) {
       py::gil_scoped_release release;
       r = run_sweep(scene, library(), spec);
     }
-    std::vector<double> k, contact, gas, liquid;
+    std::vector<double> k, normalized, contact, gas, liquid;
     py::list ok, messages;
     for (const SweepRow& row : r.rows) {
       k.push_back(row.ok ? row.keff.k_eff_W_per_mK : std::numeric_limits<double>::quiet_NaN());
+      if (row.uniform_medium_ratio)
+        normalized.push_back(row.ok ? row.keff.k_eff_W_per_mK / *row.uniform_medium_ratio
+                                    : std::numeric_limits<double>::quiet_NaN());
       contact.push_back(row.keff.breakdown.contact), gas.push_back(row.keff.breakdown.gas);
       liquid.push_back(row.keff.breakdown.liquid);
       ok.append(row.ok), messages.append(row.message);
@@ -477,6 +485,7 @@ PYBIND11_MODULE(_tpdnet, m) {
     d["key"] = key;
     d["values"] = array_of(values);
     d["k_eff_W_per_mK"] = array_of(k);
+    if (normalized.size() == k.size() && !k.empty()) d["k_eff_normalized_W_per_mK"] = array_of(normalized);
     d["contact_fraction"] = array_of(contact);
     d["gas_fraction"] = array_of(gas);
     d["liquid_fraction"] = array_of(liquid);

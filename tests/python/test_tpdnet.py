@@ -150,6 +150,17 @@ def test_sweep_equals_the_model():
     assert all(sw["ok"]) and sw["analyses"] == 1
 
 
+def test_normalized_k_eff_is_k_eff_over_the_beds_uniform_medium_ratio():
+    scene = tpdnet.Scene(LATTICE).set("boundary.normalize", True)
+    r = tpdnet.run(scene)
+    ratio = r["uniform_medium_ratio"]
+    assert ratio > 1.0  # whole isothermal spheres at both ends of the slab
+    assert r.k_eff_normalized_W_per_mK == pytest.approx(r.k_eff_W_per_mK / ratio, rel=1e-14)
+    assert tpdnet.run(tpdnet.Scene(LATTICE)).k_eff_normalized_W_per_mK is None
+    sw = tpdnet.sweep(scene, "fluid.pressure_Pa", [10.0, 1e5])
+    np.testing.assert_allclose(sw["k_eff_normalized_W_per_mK"], sw["k_eff_W_per_mK"] / ratio, rtol=1e-12)
+
+
 def test_transient_and_explicit_reach_the_steady_state():
     scene = tpdnet.Scene(LATTICE)
     steady = tpdnet.run(scene).k_eff_W_per_mK

@@ -166,6 +166,11 @@ class Result:
         return self._r.k_eff_W_per_mK
 
     @property
+    def k_eff_normalized_W_per_mK(self):
+        """k_eff / uniform_medium_ratio with [boundary] normalize = true (README: Normalized k_eff), else None."""
+        return self._r.k_eff_normalized_W_per_mK
+
+    @property
     def temperatures_K(self):
         """Final temperature per input row (NaN for particles left out of the network)."""
         return self._r.temperatures_K
@@ -239,7 +244,8 @@ class Model:
 
 def sweep(scene, key, values):
     """k_eff over values of one sweepable key, on one bed: a dict of numpy arrays (values, k_eff_W_per_mK,
-    contact/gas/liquid fractions) with ok and message per point."""
+    k_eff_normalized_W_per_mK with [boundary] normalize, contact/gas/liquid fractions) with ok and message
+    per point."""
     return _tpdnet.sweep(scene._s, key, [float(v) for v in values])
 
 
