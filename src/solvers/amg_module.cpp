@@ -4,6 +4,9 @@
 #include <mpi.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <system_error>
 
 #include "solvers/amg_solver.hpp"
 #include "solvers/parallel.hpp"
@@ -14,8 +17,21 @@ namespace tpdnet {
 
 namespace {
 
+// Open MPI's singletons all name their session directory <tmp>/ompi.<host>.<uid>/jf.0, and one that ends
+// removes it under another that is starting: "A call to mkdir was unable to create the desired directory
+// ... orte_init failed" (seen once in CI between two test processes). Each process that starts MPI alone
+// gets a directory of its own as Open MPI's tmpdir base, removed after MPI_Finalize.
+std::string private_session_base() {
+  std::error_code ec;
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path(ec);
+  std::string pattern = (ec ? std::filesystem::path("/tmp") : tmp).string() + "/tpdnet-mpi-XXXXXX";
+  if (!mkdtemp(pattern.data())) return {};  // then Open MPI's default, as before
+  return pattern;
+}
+
 struct Guard {
   bool we_started = false;
+  std::string session_base;  // ours to remove
   Guard() {
     int initialized = 0;
     MPI_Initialized(&initialized);
@@ -27,6 +43,10 @@ struct Guard {
         setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
         setenv("OMPI_MCA_pml", "ob1", 0);
         setenv("OMPI_MCA_btl", "self", 0);
+        if (!std::getenv("OMPI_MCA_orte_tmpdir_base")) {
+          session_base = private_session_base();
+          if (!session_base.empty()) setenv("OMPI_MCA_orte_tmpdir_base", session_base.c_str(), 1);
+        }
       }
       MPI_Init(nullptr, nullptr);
       we_started = true;
@@ -38,6 +58,10 @@ struct Guard {
     int finalized = 0;
     MPI_Finalized(&finalized);
     if (we_started && !finalized) MPI_Finalize();
+    if (!session_base.empty()) {
+      std::error_code ec;  // nothing to report at exit: a leftover folder in the temp directory at worst
+      std::filesystem::remove_all(session_base, ec);
+    }
   }
 };
 
