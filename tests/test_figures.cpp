@@ -78,7 +78,7 @@ TEST_F(FigureSet, EveryFigureHasItsPngAndTheReportLinksThem) {
   const std::string report((std::istreambuf_iterator<char>(in)), {});
   for (const char* png : {"fig4_temperature_2d.png", "fig4_temperature_3d_slice.png", "fig5_pressure_2d.png",
                           "fig6_pressure_3d.png", "fig7_saturation_3d.png", "fig8_load_2d.png", "fig9_fractions_2d.png",
-                          "models_bed_3d.png", "validation/fig10_validation.png"}) {
+                          "models_bed_3d.png", "models_pressure_3d.png", "validation/fig10_validation.png"}) {
     EXPECT_GT(std::filesystem::file_size(out(png)), 5000u) << png;
     EXPECT_NE(report.find(png), std::string::npos) << png;
   }
@@ -130,6 +130,23 @@ TEST_F(FigureSet, ThreeDimensionalPressureSeriesAtEachLoad) {
   }
   EXPECT_LT(at_1atm[0], at_1atm[1]);  // a heavier load, larger contacts
   EXPECT_LT(at_1atm[1], at_1atm[2]);
+}
+
+TEST_F(FigureSet, TheDefaultModelsAgainstPressureOnTheThreeDimensionalBed) {
+  const Table t = read_table(out("models_pressure_3d.csv"));
+  ASSERT_EQ(t.rows.size(), 2u * 13u);
+  std::map<std::string, double> half;
+  for (const char* model : {"vargas2002", "radical_face"}) {
+    const auto s = series(t, "model", model, "pressure_Pa", "k_eff_W_per_mK");
+    ASSERT_EQ(s.size(), 13u);
+    for (std::size_t k = 1; k < s.size(); ++k) EXPECT_GE(s[k].second, s[k - 1].second * (1 - 1e-10)) << model;
+    half[model] = half_rise_pressure(s);
+  }
+  half["zbs"] = half_rise_pressure(series(t, "model", "radical_face", "pressure_Pa", "zbs_W_per_mK"));
+  // The transition has no resolved reference: radical_face's lies nearer ZBS's (an independent correlation
+  // with the Smoluchowski jump) than the seed's lens does (measured from 0.1 Pa to 1 atm: 40, 200, 350 Pa).
+  EXPECT_LT(std::abs(std::log(half["radical_face"] / half["zbs"])),
+            std::abs(std::log(half["vargas2002"] / half["zbs"])));
 }
 
 TEST_F(FigureSet, LiquidRaisesKeffSteeplyAtLowSaturation) {

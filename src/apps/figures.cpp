@@ -73,6 +73,7 @@ class Figures {
     fig7_saturation_3d();
     fig8_9_load_2d();
     fig_models_bed_3d();
+    fig_models_pressure_3d();
     fig10_validation();
     report();
     fs::remove_all(work_);
@@ -91,11 +92,11 @@ class Figures {
 
   // A scene reading a packing and its contact forces, with a fluid and a boundary.
   Scene scene(const fs::path& bed, const fs::path& forces, const Fluid& fluid, const std::string& boundary,
-              const std::string& name) const {
+              const std::string& name, const std::string& model = "vargas2002") const {
     if (!fs::exists(bed)) throw Error(bed.string(), "missing packing: run scripts/make-packings.sh");
     const std::string text = "name = \"" + name + "\"\n[packing]\nsource = \"file\"\npath = \"" + bed.generic_string() +
                              "\"\ncontacts = \"" + forces.generic_string() + "\"\n[fluid]\n" + fluid.toml +
-                             "[conduction]\nmodel = \"vargas2002\"\n" +
+                             "[conduction]\nmodel = \"" + model + "\"\n" +
                              boundary;  // the seed's figures: the seed's model
     return parse_scene(text, name + " (figures)", work_);
   }
@@ -234,14 +235,27 @@ class Figures {
     write_plot(plot, o_.out_dir / "fig5_pressure_2d.png");
   }
 
-  // Seed fig. 6: the 3-D bed against air pressure at three loads.
-  void fig6_pressure_3d() {
-    say("fig. 6: 3-D bed against air pressure at three loads");
+  // k_eff against air pressure on a log axis.
+  static LinePlot against_air_pressure(const std::string& title) {
     LinePlot plot;
-    plot.title = "Fig. 6 analogue: 3-D SS-304 co-axial bed in air against pressure, three loads";
+    plot.title = title;
     plot.x_label = "air pressure (Pa)";
     plot.y_label = "k_{eff} (W/(m K))";
     plot.log_x = true;
+    return plot;
+  }
+  // A sweep's ZBS values as a dashed line.
+  static PlotSeries zbs_line(const std::string& label, const SweepResult& sw) {
+    PlotSeries zbs{label, {}, "lines lw 1 dt 2 lc rgb 'black'"};
+    for (const auto& r : sw.rows) zbs.points.emplace_back(r.value, r.correlations.zbs_W_per_mK);
+    return zbs;
+  }
+
+  // Seed fig. 6: the 3-D bed against air pressure at three loads.
+  void fig6_pressure_3d() {
+    say("fig. 6: 3-D bed against air pressure at three loads");
+    LinePlot plot =
+        against_air_pressure("Fig. 6 analogue: 3-D SS-304 co-axial bed in air against pressure, three loads");
     std::ostringstream csv;
     csv << "load_kg,pressure_Pa,k_eff_W_per_mK,contact,gas_fraction,zbs_W_per_mK\n";
     for (double kg : figure_loads_3d_kg()) {
@@ -255,14 +269,36 @@ class Figures {
             << "," << num(r.keff.breakdown.gas) << "," << num(r.correlations.zbs_W_per_mK) << "\n";
       }
       plot.series.push_back(net);
-      if (kg == 10.0) {
-        PlotSeries zbs{"ZBS (no load dependence)", {}, "lines lw 1 dt 2 lc rgb 'black'"};
-        for (const auto& r : sw.rows) zbs.points.emplace_back(r.value, r.correlations.zbs_W_per_mK);
-        plot.series.push_back(zbs);
-      }
+      if (kg == 10.0) plot.series.push_back(zbs_line("ZBS (no load dependence)", sw));
     }
     write_csv(o_.out_dir / "fig6_pressure_3d.csv", csv.str());
     write_plot(plot, o_.out_dir / "fig6_pressure_3d.png");
+  }
+
+  // The seed's 3-D trend with pressure (fig. 6, 10 kg) by the two models auto chooses from, with ZBS: the
+  // transition regime has no resolved reference (the resolve's gas is the continuum), so the trend is shown.
+  void fig_models_pressure_3d() {
+    say("models against air pressure, 3-D bed");
+    LinePlot plot = against_air_pressure(
+        "3-D SS-304 co-axial bed (10 kg) in air against pressure: vargas2002 (the seed's) and radical_face");
+    std::ostringstream csv;
+    csv << "model,pressure_Pa,k_eff_W_per_mK,gas_fraction,zbs_W_per_mK\n";
+    const std::string stem = bed3d_stem(10.0);
+    for (const char* model : {"vargas2002", "radical_face"}) {
+      const SweepResult sw =
+          sweep(scene(packing(stem), contacts(stem), air, coaxial(), "pressure-" + std::string(model), model),
+                "fluid.pressure_Pa", SweepSpacing::log, "0.1:101325:13");
+      PlotSeries net{model, {}, "linespoints lw 2 pt 7"};
+      for (const auto& r : sw.rows) {
+        net.points.emplace_back(r.value, r.keff.k_eff_W_per_mK);
+        csv << model << "," << num(r.value) << "," << num(r.keff.k_eff_W_per_mK) << "," << num(r.keff.breakdown.gas)
+            << "," << num(r.correlations.zbs_W_per_mK) << "\n";
+      }
+      plot.series.push_back(net);
+      if (std::string(model) == "radical_face") plot.series.push_back(zbs_line("ZBS", sw));
+    }
+    write_csv(o_.out_dir / "models_pressure_3d.csv", csv.str());
+    write_plot(plot, o_.out_dir / "models_pressure_3d.png");
   }
 
   // Seed fig. 7: the 3-D bed against liquid saturation, water/glycerin/ethanol on glass and SS-304.
@@ -466,6 +502,11 @@ class Figures {
     md << "\nEach model holds over the range `tpdnet models` states; outside it the table shows how far it goes "
        << "wrong (below k_s/k_f of about 10 the pair models leave the bounds, which there are only a few percent "
        << "apart).\n\n";
+    md << "## Pressure by the two default models (beyond the seed)\n\n![pressure](models_pressure_3d.png)\n\n"
+       << "The fig. 6 bed (10 kg) in air from 0.1 Pa to 1 atm by vargas2002 (the seed's, auto on 2-D beds) and "
+       << "radical_face (auto on 3-D beds), with ZBS. The resolved solve has no rarefied gas, so this regime is "
+       << "judged by its trend: radical_face takes Kennard's jump by each flux tube's own gap, and its rise spans "
+       << "1 Pa to about 1 atm (ZBS's 1 Pa to a few 10 kPa); the seed's lens saturates near 1 kPa.\n\n";
     md << "## Predicted against measured (seed fig. 10)\n\n![fig10](validation/fig10_validation.png)\n\n"
        << validation_.rows_built << " of " << validation_.rows << " measured rows built (Yagi & Kunii 1957, "
        << "Table 3; data/validation/measurements.csv). " << validation_.stagnant_summary << " Statistics by model, "
