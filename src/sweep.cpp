@@ -87,6 +87,7 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     std::vector<std::string> warnings;
     std::string solver;
     std::size_t particles = 0, contacts = 0;
+    std::optional<double> uniform_medium_ratio;
   };
   std::vector<Point> points(scenes.size());
   std::mutex progress_mutex;
@@ -99,7 +100,6 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     p.row.ok = r.ok();
     p.row.message = r.steady.message;
     p.row.keff = r.keff;
-    p.row.uniform_medium_ratio = r.uniform_medium_ratio;
     p.row.fluid = r.fluid;
     p.row.correlations = r.correlations;
     p.row.relative_residual = r.steady.relative_residual;
@@ -110,6 +110,7 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     p.warnings = r.warnings;
     p.solver = r.steady.solver;
     p.particles = r.packing->size();
+    p.uniform_medium_ratio = r.uniform_medium_ratio;
     p.contacts = r.contacts->size();
     const std::lock_guard<std::mutex> lock(progress_mutex);
     ++done;
@@ -164,6 +165,7 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     out.solver = p.solver;
     out.particles = p.particles;
     out.contacts = p.contacts;
+    out.uniform_medium_ratio = p.uniform_medium_ratio;
     for (const auto& w : p.warnings) {
       // Warnings of one kind differ only in their numbers: keep one line per kind, with a count.
       std::string kind;

@@ -158,7 +158,7 @@ TEST(Sweep, NormalizedColumnsCarryTheBedsOneRatio) {
   int rows = 0;
   while (csv.next()) {
     ++rows;
-    EXPECT_NEAR(csv.number(r, "r") / *sweep.rows.front().uniform_medium_ratio, 1.0, 1e-10);  // 12 digits
+    EXPECT_NEAR(csv.number(r, "r") / *sweep.uniform_medium_ratio, 1.0, 1e-10);  // 12 digits
     EXPECT_GT(csv.number(r, "r"), 1.0);  // the isothermal end layers reach past their centres
     EXPECT_NEAR(csv.number(n, "n") * csv.number(r, "r") / csv.number(k, "k"), 1.0, 1e-10);
   }

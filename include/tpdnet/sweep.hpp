@@ -37,7 +37,6 @@ struct SweepRow {
   bool ok = false;
   std::string message;  // when !ok
   KeffResult keff;
-  std::optional<double> uniform_medium_ratio;  // [boundary] normalize: the bed's, the same at every point
   FluidReport fluid;
   CorrelationReport correlations;
   double relative_residual = 0.0;
@@ -58,7 +57,8 @@ struct SweepResult {
                            // refactorizes and starts CG from the earlier points' solutions)
   std::size_t particles = 0;
   std::size_t contacts = 0;
-  std::vector<std::string> warnings;  // distinct warnings of all points
+  std::optional<double> uniform_medium_ratio;  // [boundary] normalize: the bed's, for every point
+  std::vector<std::string> warnings;           // distinct warnings of all points
   double total_s = 0.0;
 };
 

@@ -83,10 +83,11 @@ class Validation {
   struct Prediction {
     std::string id, model;
     double predicted_W_per_mK = 0.0, measured_W_per_mK = 0.0, ratio_s_f = 0.0;
-    // The network models' k_eff divided by the uniform medium's ratio between the bed's isothermal sets
-    // ([boundary] normalize); the correlations have no sets, theirs is the prediction itself.
-    double normalized_W_per_mK = 0.0, uniform_medium_ratio = 1.0;
+    // The uniform medium's ratio between the bed's isothermal sets ([boundary] normalize); the correlations
+    // have no sets: 1.
+    double uniform_medium_ratio = 1.0;
     bool extrapolated = false, sphere = false;
+    double normalized_W_per_mK() const { return predicted_W_per_mK / uniform_medium_ratio; }
   };
 
   void say(const std::string& s) const {
@@ -255,7 +256,6 @@ class Validation {
       p.model = model;
       p.predicted_W_per_mK = r.keff.k_eff_W_per_mK;
       p.uniform_medium_ratio = r.uniform_medium_ratio.value_or(1.0);
-      p.normalized_W_per_mK = r.k_eff_normalized_W_per_mK();
       preds.push_back(p);
     }
     // The correlations at the row's own porosity and diameter.
@@ -269,12 +269,12 @@ class Validation {
                                             gas.molar_mass_kg_per_mol, k_g, gas.heat_capacity_J_per_kgK);
     Prediction zbs = base;
     zbs.model = "zbs";
-    zbs.predicted_W_per_mK = zbs.normalized_W_per_mK = correlations::zbs_W_per_mK(z);
+    zbs.predicted_W_per_mK = correlations::zbs_W_per_mK(z);
     preds.push_back(zbs);
     if (const auto h = correlations::hadley_W_per_mK(row.solid_W_per_mK, k_g, row.porosity)) {
       Prediction had = base;
       had.model = "hadley";
-      had.predicted_W_per_mK = had.normalized_W_per_mK = *h;
+      had.predicted_W_per_mK = *h;
       preds.push_back(had);
     }
     predictions_.insert(predictions_.end(), preds.begin(), preds.end());
@@ -288,7 +288,7 @@ class Validation {
     for (const auto& p : predictions_)
       csv << detail::csv_field(p.id) << "," << detail::csv_field(p.model) << "," << num(p.predicted_W_per_mK) << ","
           << num(p.measured_W_per_mK) << "," << num(p.ratio_s_f) << "," << p.extrapolated << "," << p.sphere << ","
-          << num(p.uniform_medium_ratio) << "," << num(p.normalized_W_per_mK) << "\n";
+          << num(p.uniform_medium_ratio) << "," << num(p.normalized_W_per_mK()) << "\n";
     write(o_.out_dir / "validation.csv", csv.str());
 
     std::vector<std::string> names = models_;
@@ -339,7 +339,7 @@ class Validation {
     Stats s;
     for (const auto& p : predictions_) {
       if (p.model != model || !keep(p)) continue;
-      const double e = std::log10((normalized ? p.normalized_W_per_mK : p.predicted_W_per_mK) / p.measured_W_per_mK);
+      const double e = std::log10((normalized ? p.normalized_W_per_mK() : p.predicted_W_per_mK) / p.measured_W_per_mK);
       ++s.n;
       s.mean_abs += std::abs(e);
       s.rms += e * e;

@@ -1,7 +1,6 @@
 // Sweep CSV and PNG output.
 #include "tpdnet/output/sweep_output.hpp"
 
-#include <algorithm>
 #include <cstdio>
 
 #include "atomic_file.hpp"
@@ -45,8 +44,7 @@ std::string sweep_axis_label(const std::string& key) {
 
 void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
   const bool ms = any_masamune(s), corr = any_correlations(s), liquid = wet(s);
-  const bool normalized =
-      std::any_of(s.rows.begin(), s.rows.end(), [](const SweepRow& r) { return r.uniform_medium_ratio.has_value(); });
+  const bool normalized = s.uniform_medium_ratio.has_value();
   write_file_atomically(path, [&](std::ostream& os) {
     os << s.key << ",k_eff_W_per_mK";
     if (normalized) os << ",uniform_medium_ratio,k_eff_normalized_W_per_mK";
@@ -60,10 +58,8 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
       os << num(r.value);
       if (r.ok) {
         os << ',' << num(r.keff.k_eff_W_per_mK);
-        if (normalized) {
-          const double ratio = r.uniform_medium_ratio.value_or(1.0);
-          os << ',' << num(ratio) << ',' << num(r.keff.k_eff_W_per_mK / ratio);
-        }
+        if (normalized)
+          os << ',' << num(*s.uniform_medium_ratio) << ',' << num(r.keff.k_eff_W_per_mK / *s.uniform_medium_ratio);
         os << ',' << num(r.keff.breakdown.contact) << ',' << num(r.keff.breakdown.gas) << ','
            << num(r.keff.breakdown.liquid) << ',' << num(r.keff.energy_balance) << ',' << num(r.relative_residual)
            << ',' << num(r.max_biot);

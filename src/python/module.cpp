@@ -470,13 +470,10 @@ PYBIND11_MODULE(_tpdnet, m) {
       py::gil_scoped_release release;
       r = run_sweep(scene, library(), spec);
     }
-    std::vector<double> k, normalized, contact, gas, liquid;
+    std::vector<double> k, contact, gas, liquid;
     py::list ok, messages;
     for (const SweepRow& row : r.rows) {
       k.push_back(row.ok ? row.keff.k_eff_W_per_mK : std::numeric_limits<double>::quiet_NaN());
-      if (row.uniform_medium_ratio)
-        normalized.push_back(row.ok ? row.keff.k_eff_W_per_mK / *row.uniform_medium_ratio
-                                    : std::numeric_limits<double>::quiet_NaN());
       contact.push_back(row.keff.breakdown.contact), gas.push_back(row.keff.breakdown.gas);
       liquid.push_back(row.keff.breakdown.liquid);
       ok.append(row.ok), messages.append(row.message);
@@ -485,7 +482,11 @@ PYBIND11_MODULE(_tpdnet, m) {
     d["key"] = key;
     d["values"] = array_of(values);
     d["k_eff_W_per_mK"] = array_of(k);
-    if (normalized.size() == k.size() && !k.empty()) d["k_eff_normalized_W_per_mK"] = array_of(normalized);
+    if (r.uniform_medium_ratio) {
+      std::vector<double> normalized = k;  // a failed point's NaN stays NaN
+      for (double& x : normalized) x /= *r.uniform_medium_ratio;
+      d["k_eff_normalized_W_per_mK"] = array_of(normalized);
+    }
     d["contact_fraction"] = array_of(contact);
     d["gas_fraction"] = array_of(gas);
     d["liquid_fraction"] = array_of(liquid);
