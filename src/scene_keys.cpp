@@ -117,6 +117,16 @@ void clear_override(Scene& s, std::string_view key) {
   std::erase_if(s.solid_overrides, [&](const auto& kv) { return kv.first == key; });
 }
 
+// "auto | vargas2002 | ...": the registry's names, so that the key's allowed values cannot fall behind it.
+std::string_view conduction_model_choices() {
+  static const std::string choices = [] {
+    std::string out(auto_conduction_model);
+    for (const auto& name : conduction_model_names()) out += " | " + name;
+    return out;
+  }();
+  return choices;
+}
+
 std::vector<SceneKey> make_table() {
   using K = KeyType;
   using T = const TableView&;
@@ -461,9 +471,7 @@ std::vector<SceneKey> make_table() {
        [](Scene& s) { clear_override(s, "friction_coefficient"); }},
 
       // [conduction]: the model first (it sets the interior's default)
-      {{"conduction", "model", K::string, "", "auto",
-        "auto | vargas2002 | voronoi_core | gap_integral | batchelor_obrien | liggghts | lammps_radius | "
-        "radical_face | face_tubes",
+      {{"conduction", "model", K::string, "", "auto", conduction_model_choices(),
         "the conduction model (tpdnet models lists them; auto: radical_face on 3-D beds, vargas2002 on beds one "
         "particle deep); sets interior to the model's default"},
        [](T t, N k, Scene& s) {
