@@ -61,9 +61,9 @@ add_custom_command(
   COMMENT "Embedding the default scene and its packing")
 
 # The material and fluid tables as literal C++ tables, written by a build-time tool that reads the data
-# files through the library's own readers (src/materials.cpp): no TOML is parsed for them at run time.
+# files through the library's own readers (src/bed/materials.cpp): no TOML is parsed for them at run time.
 set(TPDNET_MATERIALS_CPP "${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_materials.cpp")
-add_executable(tpdnet_embed_materials src/tools/embed_materials.cpp src/materials.cpp src/atomic_file.cpp)
+add_executable(tpdnet_embed_materials src/tools/embed_materials.cpp src/bed/materials.cpp src/base/atomic_file.cpp)
 target_include_directories(tpdnet_embed_materials PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/include"
                                                           "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_embed_materials PRIVATE ${TPDNET_WARNINGS})
@@ -81,17 +81,17 @@ add_custom_command(
 # down): base, bed data and physics, readers, the bed (contacts, conductances, network, DEM), solvers,
 # the scene, runs, writers.
 add_library(tpdnet_lib SHARED
-  src/atomic_file.cpp
-  src/csv.cpp
-  src/spatial_index.cpp
-  src/materials.cpp
-  src/packing.cpp
-  src/lattice.cpp
-  src/renumber.cpp
-  src/network.cpp
-  src/porosity.cpp
-  src/correlations.cpp
-  src/boundary.cpp
+  src/base/atomic_file.cpp
+  src/base/csv.cpp
+  src/base/spatial_index.cpp
+  src/bed/materials.cpp
+  src/bed/packing.cpp
+  src/bed/lattice.cpp
+  src/network/renumber.cpp
+  src/bed/network.cpp
+  src/geometry/porosity.cpp
+  src/physics/correlations.cpp
+  src/geometry/boundary.cpp
   src/physics/hertz.cpp
   src/physics/contact_models.cpp
   src/physics/gas_models.cpp
@@ -108,10 +108,10 @@ add_library(tpdnet_lib SHARED
   src/physics/conduction/radical_face.cpp
   src/physics/face_shape.cpp
   src/input/lammps_dump.cpp
-  src/contacts.cpp
-  src/conductance.cpp
-  src/bed_network.cpp
-  src/keff.cpp
+  src/network/contacts.cpp
+  src/network/conductance.cpp
+  src/network/bed_network.cpp
+  src/network/keff.cpp
   src/dem/contact_law.cpp
   src/dem/neighbour_list.cpp
   src/dem/settle.cpp
@@ -126,12 +126,12 @@ add_library(tpdnet_lib SHARED
   src/solvers/time_series.cpp
   src/solvers/transient.cpp
   src/solvers/explicit.cpp
-  src/scene.cpp
-  src/scene_keys.cpp
-  src/scene_bed.cpp
-  src/run.cpp
-  src/sweep.cpp
-  src/uniform_medium.cpp
+  src/scene/scene.cpp
+  src/scene/scene_keys.cpp
+  src/scene/scene_bed.cpp
+  src/run/run.cpp
+  src/run/sweep.cpp
+  src/run/uniform_medium.cpp
   src/output/results.cpp
   src/output/plot.cpp
   src/output/sweep_output.cpp

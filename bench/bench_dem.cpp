@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "tpdnet/bed/materials.hpp"
 #include "tpdnet/dem/generators.hpp"
-#include "tpdnet/materials.hpp"
 
 using namespace tpdnet;
 

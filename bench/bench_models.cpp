@@ -12,7 +12,7 @@
 #include <string>
 
 #include "tpdnet/physics/conduction_model.hpp"
-#include "tpdnet/run.hpp"
+#include "tpdnet/run/run.hpp"
 #include "tpdnet/tessellation/face_pairs.hpp"
 #include "tpdnet/tessellation/laguerre.hpp"
 

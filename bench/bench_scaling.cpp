@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace fs = std::filesystem;
 using namespace tpdnet;

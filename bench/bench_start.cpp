@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/materials.hpp"
+#include "tpdnet/bed/materials.hpp"
 #include "tpdnet/physics/hertz.hpp"
 
 extern char** environ;

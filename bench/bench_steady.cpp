@@ -4,9 +4,9 @@
 //   ./build/bench/bench_steady [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
-#include "tpdnet/bed_network.hpp"
-#include "tpdnet/run.hpp"
-#include "tpdnet/sweep.hpp"
+#include "tpdnet/network/bed_network.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/run/sweep.hpp"
 
 namespace {
 

@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/error.hpp"
-#include "tpdnet/keff.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/network/keff.hpp"
 #include "tpdnet/resolve/resolve.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/scene/scene.hpp"
 #include "tpdnet/solvers/explicit.hpp"
 #include "tpdnet/solvers/steady.hpp"
 #include "tpdnet/solvers/transient.hpp"

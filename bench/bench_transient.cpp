@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "solvers/solver_rule.hpp"  // the library's own rule, to time the back end a run would take
-#include "tpdnet/run.hpp"
+#include "tpdnet/run/run.hpp"
 #include "tpdnet/solvers/explicit.hpp"
 #include "tpdnet/solvers/steady.hpp"
 #include "tpdnet/solvers/transient.hpp"

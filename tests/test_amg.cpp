@@ -4,7 +4,7 @@
 
 #include "solvers/solver_rule.hpp"
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/output/results.hpp"
 #include "tpdnet/solvers/steady.hpp"
 

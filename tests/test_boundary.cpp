@@ -7,8 +7,8 @@
 #include <numbers>
 
 #include "test_support.hpp"
-#include "tpdnet/boundary.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/geometry/boundary.hpp"
 
 namespace tpdnet::test {
 namespace {

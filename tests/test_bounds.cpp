@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "test_support.hpp"
-#include "tpdnet/correlations.hpp"
+#include "tpdnet/physics/correlations.hpp"
 
 namespace {
 

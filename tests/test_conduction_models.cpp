@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/conduction_formulas.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 

@@ -4,8 +4,8 @@
 #include <random>
 
 #include "test_support.hpp"
-#include "tpdnet/contacts.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/network/contacts.hpp"
 
 namespace tpdnet::test {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "test_support.hpp"
-#include "tpdnet/correlations.hpp"
+#include "tpdnet/physics/correlations.hpp"
 
 namespace tpdnet::test {
 namespace {

@@ -6,9 +6,9 @@
 #include <fstream>
 
 #include "apps/measurements.hpp"
-#include "csv.hpp"
+#include "base/csv.hpp"
 #include "test_support.hpp"
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace {
 

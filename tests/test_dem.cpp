@@ -6,14 +6,14 @@
 #include <cmath>
 #include <random>
 
-#include "scene_bed.hpp"
+#include "scene/scene_bed.hpp"
 #include "test_support.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/bed/materials.hpp"
 #include "tpdnet/dem/dem.hpp"
 #include "tpdnet/dem/generators.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/materials.hpp"
-#include "tpdnet/run.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 using namespace tpdnet;
 using namespace tpdnet::dem;

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "test_support.hpp"
-#include "tpdnet/correlations.hpp"
 #include "tpdnet/physics/conduction_formulas.hpp"
+#include "tpdnet/physics/correlations.hpp"
 #include "tpdnet/physics/face_shape.hpp"
 #include "tpdnet/resolve/resolve.hpp"
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "apps/figures.hpp"
-#include "csv.hpp"
+#include "base/csv.hpp"
 #include "test_support.hpp"
 
 using namespace tpdnet;

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/gas_models.hpp"
 
 namespace tpdnet::test {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/contact_models.hpp"
 #include "tpdnet/physics/hertz.hpp"
 

@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "test_support.hpp"
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace tpdnet::test {
 namespace {

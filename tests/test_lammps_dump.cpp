@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/input/lammps_dump.hpp"
 
 using namespace tpdnet;

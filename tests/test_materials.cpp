@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/materials.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/bed/materials.hpp"
 
 namespace tpdnet {
 namespace {

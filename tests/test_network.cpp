@@ -4,10 +4,10 @@
 #include <numbers>
 
 #include "test_support.hpp"
-#include "tpdnet/bed_network.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/keff.hpp"
-#include "tpdnet/packing.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/bed/packing.hpp"
+#include "tpdnet/network/bed_network.hpp"
+#include "tpdnet/network/keff.hpp"
 
 namespace tpdnet::test {
 namespace {

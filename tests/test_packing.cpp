@@ -6,8 +6,8 @@
 #include <random>
 
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/packing.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace tpdnet::test {
 namespace {

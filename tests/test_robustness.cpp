@@ -6,11 +6,11 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
+#include "base/atomic_file.hpp"
 #include "cli_support.hpp"
-#include "tpdnet/contacts.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/sweep.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/network/contacts.hpp"
+#include "tpdnet/run/sweep.hpp"
 
 namespace tpdnet::test {
 namespace {

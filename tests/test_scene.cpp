@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet::test {
 namespace {

@@ -8,10 +8,10 @@
 #include <set>
 #include <sstream>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/output/results.hpp"
-#include "tpdnet/scene.hpp"
-#include "tpdnet/scene_keys.hpp"
+#include "tpdnet/scene/scene.hpp"
+#include "tpdnet/scene/scene_keys.hpp"
 
 namespace tpdnet {
 namespace {

@@ -6,8 +6,8 @@
 #include <set>
 #include <utility>
 
-#include "tpdnet/error.hpp"
-#include "tpdnet/spatial_index.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/base/spatial_index.hpp"
 
 namespace tpdnet::test {
 namespace {

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "solvers/galerkin_guess.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 
 namespace tpdnet {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/materials.hpp"
-#include "tpdnet/run.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/bed/materials.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet::test {
 

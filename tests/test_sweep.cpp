@@ -4,11 +4,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "csv.hpp"
+#include "base/csv.hpp"
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/output/sweep_output.hpp"
-#include "tpdnet/sweep.hpp"
+#include "tpdnet/run/sweep.hpp"
 
 namespace tpdnet::test {
 namespace {

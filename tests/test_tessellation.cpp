@@ -8,8 +8,8 @@
 #include <numbers>
 #include <random>
 
-#include "tpdnet/error.hpp"
-#include "tpdnet/packing.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/bed/packing.hpp"
 #include "tpdnet/tessellation/laguerre.hpp"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/solvers/explicit.hpp"
 #include "tpdnet/solvers/steady.hpp"
 #include "tpdnet/solvers/transient.hpp"

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/output/transient_output.hpp"
 
 namespace tpdnet::test {

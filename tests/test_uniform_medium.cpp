@@ -8,9 +8,9 @@
 #include <string>
 
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/run.hpp"
-#include "tpdnet/uniform_medium.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/run/uniform_medium.hpp"
 
 namespace {
 

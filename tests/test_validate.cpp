@@ -6,12 +6,12 @@
 #include <fstream>
 
 #include "apps/validate.hpp"
-#include "csv.hpp"
+#include "base/csv.hpp"
 #include "test_support.hpp"
-#include "tpdnet/contacts.hpp"
-#include "tpdnet/correlations.hpp"
+#include "tpdnet/geometry/porosity.hpp"
+#include "tpdnet/network/contacts.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
-#include "tpdnet/porosity.hpp"
+#include "tpdnet/physics/correlations.hpp"
 
 namespace tpdnet::test {
 namespace {

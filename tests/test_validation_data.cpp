@@ -4,8 +4,8 @@
 
 #include "apps/measurements.hpp"
 #include "test_support.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/materials.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/bed/materials.hpp"
 
 namespace tpdnet::test {
 namespace {

@@ -2,9 +2,9 @@
 // scene when none is given). Prints k_eff in W/(m K) and the solver's reason.
 #include <iostream>
 
-#include "tpdnet/error.hpp"
-#include "tpdnet/run.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 int main(int argc, char** argv) {
   try {

@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <sstream>
 
-#include "atomic_file.hpp"
-#include "csv.hpp"
-#include "format.hpp"
+#include "base/atomic_file.hpp"
+#include "base/csv.hpp"
+#include "base/format.hpp"
 #include "output/plot.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
-#include "tpdnet/run.hpp"
+#include "tpdnet/run/run.hpp"
 
 namespace tpdnet {
 

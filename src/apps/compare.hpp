@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/materials.hpp"
+#include "tpdnet/bed/materials.hpp"
 #include "tpdnet/resolve/resolve.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet {
 

@@ -11,17 +11,17 @@
 #include <sstream>
 
 #include "apps/validate.hpp"
-#include "atomic_file.hpp"
-#include "format.hpp"
+#include "base/atomic_file.hpp"
+#include "base/format.hpp"
 #include "output/plot.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/dem/generators.hpp"
-#include "tpdnet/error.hpp"
 #include "tpdnet/output/results.hpp"
 #include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
-#include "tpdnet/run.hpp"
-#include "tpdnet/scene.hpp"
-#include "tpdnet/sweep.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/run/sweep.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet {
 

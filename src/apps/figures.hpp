@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/materials.hpp"
+#include "tpdnet/bed/materials.hpp"
 
 namespace tpdnet {
 

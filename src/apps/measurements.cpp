@@ -4,9 +4,9 @@
 #include <cmath>
 #include <set>
 
-#include "csv.hpp"
-#include "format.hpp"
-#include "tpdnet/error.hpp"
+#include "base/csv.hpp"
+#include "base/format.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

@@ -9,18 +9,18 @@
 #include <sstream>
 
 #include "apps/measurements.hpp"
-#include "atomic_file.hpp"
-#include "csv.hpp"
-#include "format.hpp"
+#include "base/atomic_file.hpp"
+#include "base/csv.hpp"
+#include "base/format.hpp"
 #include "output/plot.hpp"
-#include "scene_bed.hpp"
-#include "tpdnet/correlations.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/packing.hpp"
+#include "scene/scene_bed.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/bed/packing.hpp"
+#include "tpdnet/geometry/porosity.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
-#include "tpdnet/porosity.hpp"
-#include "tpdnet/run.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/physics/correlations.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet {
 

@@ -18,7 +18,7 @@
 
 #include "cli/commands.hpp"
 #include "solvers/parallel.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace {
 

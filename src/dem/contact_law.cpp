@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/format.hpp"
 #include "dem/vec3_ops.hpp"
-#include "format.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/dem/dem.hpp"
-#include "tpdnet/error.hpp"
 #include "tpdnet/physics/hertz.hpp"
 
 namespace tpdnet::dem {

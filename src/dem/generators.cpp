@@ -8,12 +8,12 @@
 #include <random>
 #include <sstream>
 
+#include "base/format.hpp"
 #include "dem/vec3_ops.hpp"
-#include "format.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/base/spatial_index.hpp"
+#include "tpdnet/geometry/porosity.hpp"
 #include "tpdnet/physics/hertz.hpp"
-#include "tpdnet/porosity.hpp"
-#include "tpdnet/spatial_index.hpp"
 
 namespace tpdnet::dem {
 

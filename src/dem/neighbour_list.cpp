@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tpdnet/error.hpp"
-#include "tpdnet/spatial_index.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/base/spatial_index.hpp"
 
 namespace tpdnet::dem {
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace tpdnet::dem {
 

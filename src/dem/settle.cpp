@@ -11,8 +11,8 @@
 #include "dem/neighbour_list.hpp"
 #include "dem/team_size.hpp"
 #include "dem/vec3_ops.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/dem/dem.hpp"
-#include "tpdnet/error.hpp"
 #include "tpdnet/physics/hertz.hpp"
 
 namespace tpdnet::dem {

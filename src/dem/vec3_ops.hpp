@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace tpdnet::dem {
 

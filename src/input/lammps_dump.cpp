@@ -11,8 +11,8 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "input_file.hpp"
-#include "tpdnet/error.hpp"
+#include "base/input_file.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

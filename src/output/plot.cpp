@@ -9,8 +9,8 @@
 #include <fstream>
 #include <random>
 
-#include "atomic_file.hpp"
-#include "tpdnet/error.hpp"
+#include "base/atomic_file.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

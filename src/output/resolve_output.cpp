@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "atomic_file.hpp"
-#include "format.hpp"
+#include "base/atomic_file.hpp"
+#include "base/format.hpp"
 
 namespace tpdnet {
 

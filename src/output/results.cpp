@@ -8,8 +8,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "atomic_file.hpp"
-#include "format.hpp"
+#include "base/atomic_file.hpp"
+#include "base/format.hpp"
 
 namespace tpdnet {
 

@@ -3,10 +3,10 @@
 
 #include <cstdio>
 
-#include "atomic_file.hpp"
-#include "format.hpp"
+#include "base/atomic_file.hpp"
+#include "base/format.hpp"
 #include "output/plot.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "atomic_file.hpp"
-#include "format.hpp"
-#include "tpdnet/error.hpp"
+#include "base/atomic_file.hpp"
+#include "base/format.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/output/vtk_output.hpp"
 
 namespace tpdnet {

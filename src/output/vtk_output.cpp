@@ -5,8 +5,8 @@
 #include <functional>
 #include <ostream>
 
-#include "atomic_file.hpp"
-#include "format.hpp"
+#include "base/atomic_file.hpp"
+#include "base/format.hpp"
 
 namespace tpdnet {
 

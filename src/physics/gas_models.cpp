@@ -5,7 +5,7 @@
 #include <limits>
 #include <numbers>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

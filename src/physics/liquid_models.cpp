@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <numbers>
 
-#include "format.hpp"
-#include "tpdnet/error.hpp"
+#include "base/format.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

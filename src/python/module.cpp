@@ -11,16 +11,16 @@
 #include <limits>
 #include <optional>
 
-#include "scene_bed.hpp"
-#include "scene_key_table.hpp"
-#include "tpdnet/error.hpp"
+#include "scene/scene_bed.hpp"
+#include "scene/scene_key_table.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/output/resolve_output.hpp"
 #include "tpdnet/output/results.hpp"
 #include "tpdnet/resolve/resolve.hpp"
-#include "tpdnet/run.hpp"
-#include "tpdnet/scene.hpp"
-#include "tpdnet/scene_keys.hpp"
-#include "tpdnet/sweep.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/run/sweep.hpp"
+#include "tpdnet/scene/scene.hpp"
+#include "tpdnet/scene/scene_keys.hpp"
 
 namespace py = pybind11;
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet::resolve {
 

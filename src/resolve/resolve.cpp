@@ -12,13 +12,13 @@
 #include <limits>
 #include <numbers>
 
-#include "format.hpp"
+#include "base/format.hpp"
 #include "resolve/discretize.hpp"
 #include "solvers/solver_module.hpp"
-#include "tpdnet/correlations.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/physics/correlations.hpp"
 #include "tpdnet/physics/hertz.hpp"
-#include "tpdnet/run.hpp"
+#include "tpdnet/run/run.hpp"
 
 namespace tpdnet::resolve {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet::resolve {
 

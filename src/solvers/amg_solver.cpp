@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "format.hpp"
+#include "base/format.hpp"
 #include "solvers/parallel.hpp"
 
 namespace tpdnet {

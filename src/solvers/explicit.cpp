@@ -6,11 +6,11 @@
 #include <cmath>
 #include <limits>
 
-#include "format.hpp"
+#include "base/format.hpp"
 #include "solvers/free_system.hpp"
 #include "solvers/stable_step.hpp"
 #include "solvers/time_series.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

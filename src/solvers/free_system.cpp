@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "tpdnet/network.hpp"
+#include "tpdnet/bed/network.hpp"
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 #include "tpdnet/solvers/steady.hpp"
 

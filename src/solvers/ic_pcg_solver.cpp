@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "format.hpp"
+#include "base/format.hpp"
 
 namespace tpdnet {
 

@@ -10,7 +10,7 @@
 
 #include "solvers/parallel.hpp"
 #include "solvers/solver_module.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

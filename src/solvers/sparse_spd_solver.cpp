@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "format.hpp"
+#include "base/format.hpp"
 #include "solvers/ic_pcg_solver.hpp"
 #include "solvers/solver_module.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

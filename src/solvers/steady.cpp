@@ -9,7 +9,7 @@
 #include "solvers/free_system.hpp"
 #include "solvers/galerkin_guess.hpp"
 #include "solvers/parallel.hpp"
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
 

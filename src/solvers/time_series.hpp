@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "solvers/free_system.hpp"
-#include "tpdnet/network.hpp"
+#include "tpdnet/bed/network.hpp"
 #include "tpdnet/solvers/transient.hpp"
 
 namespace tpdnet {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/conduction_formulas.hpp"
 
 namespace tpdnet::tessellation {

@@ -8,7 +8,7 @@
 #include <string>
 #include <voro++/voro++.hh>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 
 namespace tpdnet::tessellation {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
-#include "input_file.hpp"
-#include "tpdnet/error.hpp"
-#include "tpdnet/materials.hpp"
+#include "base/atomic_file.hpp"
+#include "base/input_file.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/bed/materials.hpp"
 
 namespace {
 
@@ -67,7 +67,7 @@ std::string table(const TemperatureTable& t) {
 std::string generate(const MaterialLibrary& lib) {
   std::string out =
       "// Generated at build time by src/tools/embed_materials.cpp from data/materials.toml and data/fluids.toml;\n"
-      "// do not edit.\n#include \"tpdnet/materials.hpp\"\n\nnamespace tpdnet {\n\n"
+      "// do not edit.\n#include \"tpdnet/bed/materials.hpp\"\n\nnamespace tpdnet {\n\n"
       "MaterialLibrary MaterialLibrary::builtin() {\n  MaterialTables t;\n";
   for (const auto& name : lib.solid_names()) {
     const Solid& s = lib.solid(name);

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
-#include "tpdnet/materials.hpp"
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/materials.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace tpdnet::dem {
 

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
+#include "tpdnet/bed/materials.hpp"
+#include "tpdnet/bed/packing.hpp"
 #include "tpdnet/dem/dem.hpp"
-#include "tpdnet/materials.hpp"
-#include "tpdnet/packing.hpp"
 
 namespace tpdnet::dem {
 

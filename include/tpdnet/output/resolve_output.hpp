@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tpdnet/resolve/resolve.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/run.hpp"
-#include "tpdnet/scene.hpp"
-#include "tpdnet/scene_keys.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/scene/scene.hpp"
+#include "tpdnet/scene/scene_keys.hpp"
 
 namespace tpdnet {
 

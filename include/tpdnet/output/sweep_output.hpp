@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "tpdnet/sweep.hpp"
+#include "tpdnet/run/sweep.hpp"
 
 namespace tpdnet {
 

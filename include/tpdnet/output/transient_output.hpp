@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "tpdnet/run.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/run/run.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet {
 

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "tpdnet/run.hpp"
+#include "tpdnet/run/run.hpp"
 
 namespace tpdnet {
 

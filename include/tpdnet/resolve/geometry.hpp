@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace tpdnet::resolve {
 

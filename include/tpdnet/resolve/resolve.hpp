@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "tpdnet/materials.hpp"
+#include "tpdnet/bed/materials.hpp"
 #include "tpdnet/resolve/geometry.hpp"
 #include "tpdnet/resolve/richardson.hpp"
-#include "tpdnet/scene.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet::resolve {
 

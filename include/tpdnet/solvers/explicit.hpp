@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "tpdnet/network.hpp"
+#include "tpdnet/bed/network.hpp"
 #include "tpdnet/solvers/transient.hpp"
 
 namespace tpdnet {

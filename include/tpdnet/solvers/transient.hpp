@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "tpdnet/network.hpp"
+#include "tpdnet/bed/network.hpp"
 #include "tpdnet/solvers/sparse_spd_solver.hpp"
 
 namespace tpdnet {

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "tpdnet/contacts.hpp"
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/packing.hpp"
+#include "tpdnet/network/contacts.hpp"
 #include "tpdnet/physics/face_shape.hpp"
 #include "tpdnet/tessellation/laguerre.hpp"
 

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-#include "tpdnet/packing.hpp"
+#include "tpdnet/bed/packing.hpp"
 
 namespace tpdnet::tessellation {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/conduction_formulas.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <optional>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/conduction_formulas.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/physics/liquid_models.hpp"

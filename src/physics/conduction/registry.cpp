@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "tpdnet/error.hpp"
+#include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 
 namespace tpdnet {
