@@ -128,6 +128,12 @@ add_library(tpdnet_lib SHARED
   src/solvers/explicit.cpp
   src/scene/scene.cpp
   src/scene/scene_keys.cpp
+  src/scene/key_rows.cpp
+  src/scene/keys_packing.cpp
+  src/scene/keys_dem.cpp
+  src/scene/keys_materials.cpp
+  src/scene/keys_boundary.cpp
+  src/scene/keys_solve.cpp
   src/scene/scene_bed.cpp
   src/run/run.cpp
   src/run/sweep.cpp

@@ -18,7 +18,8 @@ namespace tpdnet::detail {
 inline std::string where(const toml::value& v, const std::string& table, const std::string& key) {
   const auto loc = v.location();
   std::string place = loc.file_name();
-  if (loc.line() > 0) place += ":" + std::to_string(loc.line());
+  if (loc.line() > 0)
+    place.append(":").append(std::to_string(loc.line()));  // not ":" + ...: GCC 12's -Wrestrict false positive
   std::string name = table.empty() ? key : "[" + table + "] " + key;
   return place + ": " + name;
 }
@@ -101,7 +102,8 @@ class TableView {
   std::optional<long long> integer(const std::string& key, long long lo, long long hi) const {
     if (!has(key)) return std::nullopt;
     const auto& v = raw(key);
-    const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+    const std::string range =
+        std::string("[").append(std::to_string(lo)).append(", ").append(std::to_string(hi)).append("]");
     if (v.is_floating()) {
       // 1e7 reads as a float in TOML; a whole number within the range is accepted as the integer it is.
       const double d = v.as_floating();
