@@ -75,6 +75,13 @@ target_compile_definitions(test_liggghts PRIVATE TPDNET_LIGGGHTS="${TPDNET_LIGGG
 # A short seeded fuzzing run of the CLI (scripts/fuzz.py; about 200 mutated scenes, packings and dumps):
 # fails on a signal, an internal error, a time-out, a leftover file or a non-finite number.
 find_package(Python3 COMPONENTS Interpreter)
+# docs/scene-keys.md is `tpdnet keys --markdown` (regenerate: ./build/tpdnet keys --markdown > docs/scene-keys.md),
+# and `tpdnet keys` prints what it printed before the options table was split by section (tests/data/keys.txt;
+# a deliberate change of a key updates it with ./build/tpdnet keys > tests/data/keys.txt).
+add_test(NAME Docs.SceneKeysPageIsCurrent
+         COMMAND bash -c "diff -u \"$1\" <(\"$0\" keys --markdown)" "$<TARGET_FILE:tpdnet>" "${PROJECT_SOURCE_DIR}/docs/scene-keys.md")
+add_test(NAME Keys.ListingUnchanged
+         COMMAND bash -c "diff -u \"$1\" <(\"$0\" keys)" "$<TARGET_FILE:tpdnet>" "${CMAKE_CURRENT_SOURCE_DIR}/data/keys.txt")
 if(Python3_Interpreter_FOUND)
   # The C++ package: a consumer built against the installed tree (find_package and pkg-config). Not under
   # the sanitizers: an uninstrumented consumer cannot load an instrumented library (ASan must come first).
@@ -85,7 +92,9 @@ if(Python3_Interpreter_FOUND)
   # Every numeric scene key at its limits: exit 0 with finite outputs or exit 1 with the place, never 2-4.
   add_test(NAME Keys.EveryNumericKeyAtItsLimits
            COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/key_limits.py" "$<TARGET_FILE:tpdnet>")
-  # Includes run down the layers of README's Layout only.
+  # README stays short, the docs' links resolve (tests/check_docs.py).
+  add_test(NAME Docs.LinksResolveAndReadmeIsShort COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py" "${PROJECT_SOURCE_DIR}")
+  # Includes run down the layers (folders) of docs/development.md's Layout only.
   add_test(NAME Layers.IncludesRunDownOnly COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py" "${PROJECT_SOURCE_DIR}")
   add_test(NAME Fuzz.ShortSeededRun
            COMMAND ${Python3_EXECUTABLE} "${PROJECT_SOURCE_DIR}/scripts/fuzz.py" --tpdnet "$<TARGET_FILE:tpdnet>"

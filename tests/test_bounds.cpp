@@ -96,7 +96,7 @@ TEST(HashinShtrikman, RadicalFaceOnTheShippedBedNormalizedByItsOwnUniformValue) 
   // The bed's isothermal sets put a geometric factor into k_eff (1.13 k_f at k_s = k_f here), so the bounds
   // hold for k(alpha) / k(1) k_f, as for the resolved solve. Inside from k_s/k_f = 3 on; at 1.5 the band is
   // 0.35% wide and the layers next to the sets, looser than the bed's porosity, lower the ratio: the resolve's
-  // own 1.2584 is 0.55% below the lower bound 1.2653 (README, the resolved reference), radical_face's 0.12%.
+  // own 1.2584 is 0.55% below the lower bound 1.2653 (docs/resolve.md), radical_face's 0.12%.
   TempDir dir;
   const auto cases = beds(dir.path());
   const BedCase& bed = cases.back();

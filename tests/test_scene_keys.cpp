@@ -1,5 +1,5 @@
 // The options schema: every key reads back what is set, setting by name makes the same checks (and the
-// same scene) as the TOML reader, the JSON echo holds every key, and README's scene reference names
+// same scene) as the TOML reader, the JSON echo holds every key, and docs/scenes.md's scene reference names
 // exactly the schema's keys.
 #include <gtest/gtest.h>
 
@@ -159,15 +159,15 @@ TEST(SceneKeys, EchoHoldsEveryKey) {
   EXPECT_TRUE(j["fluid"]["liquid"].is_null());    // left out
 }
 
-// README's "Scene files" block is the scene reference: every schema key is named there, and every
+// docs/scenes.md's annotated block is the scene reference: every schema key is named there, and every
 // `key =` there is a schema key.
-TEST(SceneKeys, ReadmeReferenceMatchesTheSchema) {
-  std::ifstream in(std::string(TPDNET_SOURCE_DIR) + "/README.md");
+TEST(SceneKeys, DocsReferenceMatchesTheSchema) {
+  std::ifstream in(std::string(TPDNET_SOURCE_DIR) + "/docs/scenes.md");
   ASSERT_TRUE(in);
   std::stringstream text;
   text << in.rdbuf();
   const std::string readme = text.str();
-  const auto begin = readme.find("## Scene files");
+  const auto begin = readme.find("# Scene files");
   ASSERT_NE(begin, std::string::npos);
   const auto block_begin = readme.find("```toml", begin);
   const auto block_end = readme.find("```", block_begin + 7);
@@ -180,10 +180,10 @@ TEST(SceneKeys, ReadmeReferenceMatchesTheSchema) {
   for (const SceneKeyInfo& k : scene_keys()) {
     names.insert(std::string(k.name));
     const std::regex word("\\b" + std::string(k.name) + "\\b");
-    EXPECT_TRUE(std::regex_search(block, word)) << k.dotted() << " is missing from README's scene reference";
+    EXPECT_TRUE(std::regex_search(block, word)) << k.dotted() << " is missing from docs/scenes.md's scene reference";
   }
   for (const auto& w : written)
-    EXPECT_TRUE(names.count(w)) << "README's scene reference has \"" << w << " =\", not a key";
+    EXPECT_TRUE(names.count(w)) << "docs/scenes.md's scene reference has \"" << w << " =\", not a key";
 }
 
 }  // namespace

@@ -387,7 +387,8 @@ class Validation {
             r_lo = std::min(r_lo, p.uniform_medium_ratio), r_hi = std::max(r_hi, p.uniform_medium_ratio);
         md << "## Stagnant rows, network models normalized\n\n"
            << "Each network model's k_eff divided by what a uniform medium gives on the same bed between the same "
-           << "isothermal sets ([boundary] normalize, README \"Normalized k_eff\"): the sets are whole spheres held "
+           << "isothermal sets ([boundary] normalize, docs/results.md \"Normalized k_eff\"): the sets are whole "
+              "spheres held "
            << "isothermal, which shortens the path by the factor r";
         if (r_hi > 0.0) md << " (here " << short_num(r_lo) << " to " << short_num(r_hi) << ")";
         md << ", and the apparatus measured has no such spheres. Geometry only: no measured value enters. ZBS and "
@@ -440,7 +441,7 @@ class Validation {
       if (!p.extrapolated) a_lo = std::min(a_lo, p.ratio_s_f), a_hi = std::max(a_hi, p.ratio_s_f);
     if (a_hi > 0.0)
       md << " The stagnant rows built span k_s/k_f " << short_num(a_lo) << " to " << short_num(a_hi)
-         << " (the pair models leave the Hashin-Shtrikman bounds below about 10; see README).";
+         << " (the pair models leave the Hashin-Shtrikman bounds below about 10; see docs/models.md).";
     md << "\n";
     return md.str();
   }

@@ -375,7 +375,7 @@ int validate_command(const ValidateArgs& args) {
 int models_command() {
   std::printf(
       "auto (default)\n  radical_face on a 3-D bed, vargas2002 (the seed's) on a bed one particle deep, which has no\n"
-      "  3-D tessellation; the result's conduction_model says which ran (README: The default model)\n\n");
+      "  3-D tessellation; the result's conduction_model says which ran (docs/models.md: The default model)\n\n");
   for (const auto& name : conduction_model_names()) {
     const auto model = make_conduction_model(name);
     const ConductionModelInfo& i = model->info();
@@ -398,7 +398,54 @@ int models_command() {
   return exit_ok;
 }
 
-int keys_command() {
+namespace {
+
+// A table cell: '|' escaped, so that "lattice | file | dem" stays one cell on GitHub.
+std::string markdown_cell(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+constexpr const char* not_keys_note =
+    "Not keys of this table: [solid.NAME], [gas.NAME] and [liquid.NAME] define materials in the form of\n"
+    "data/materials.toml and data/fluids.toml (tpdnet materials lists the built-in ones).\n";
+
+void print_keys_markdown() {
+  std::printf(
+      "# Scene keys\n\n"
+      "Every key a scene file may set, by section, in the order tpdnet reads them. This page is generated from\n"
+      "the options schema by `tpdnet keys --markdown > docs/scene-keys.md`; a test fails when it is stale.\n"
+      "How a scene is written, with examples: [scenes.md](scenes.md). Sweepable keys are the numbers\n"
+      "`tpdnet sweep` and Python's `Model.k_eff` may vary on one bed.\n");
+  std::string_view section = "-";
+  for (const SceneKeyInfo& k : scene_keys()) {
+    if (k.section != section) {
+      section = k.section;
+      if (section.empty())
+        std::printf("\n## Top level\n\n");
+      else
+        std::printf("\n## [%s]\n\n", std::string(section).c_str());
+      std::printf(
+          "| key | type | unit | default | allowed | sweepable | what it is |\n|---|---|---|---|---|---|---|\n");
+    }
+    std::printf("| `%s` | %s | %s | %s | %s | %s | %s |\n", std::string(k.name).c_str(), to_string(k.type).c_str(),
+                k.unit.empty() ? "-" : std::string(k.unit).c_str(), markdown_cell(k.default_value).c_str(),
+                markdown_cell(k.allowed).c_str(), k.sweepable ? "yes" : "", markdown_cell(k.doc).c_str());
+  }
+  std::printf("\n%s", not_keys_note);
+}
+
+}  // namespace
+
+int keys_command(bool markdown) {
+  if (markdown) {
+    print_keys_markdown();
+    return exit_ok;
+  }
   std::string_view section = "-";
   for (const SceneKeyInfo& k : scene_keys()) {
     if (k.section != section) {
@@ -411,9 +458,7 @@ int keys_command() {
                 std::string(k.default_value).c_str(), std::string(k.allowed).c_str(), k.sweepable ? "; sweepable" : "",
                 std::string(k.doc).c_str());
   }
-  std::printf(
-      "\nNot keys of this table: [solid.NAME], [gas.NAME] and [liquid.NAME] define materials in the form of\n"
-      "data/materials.toml and data/fluids.toml (tpdnet materials lists the built-in ones).\n");
+  std::printf("\n%s", not_keys_note);
   return exit_ok;
 }
 

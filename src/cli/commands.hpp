@@ -78,8 +78,9 @@ struct FiguresArgs {
 int figures_command(const FiguresArgs& args);
 int materials_command();
 int models_command();
-// Prints the options schema: every scene key with its type, unit, default, allowed values and doc.
-int keys_command();
+// Prints the options schema: every scene key with its type, unit, default, allowed values and doc; with
+// `markdown`, as the page docs/scene-keys.md.
+int keys_command(bool markdown);
 
 struct ValidateArgs {
   std::string out_dir;

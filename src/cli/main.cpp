@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   RunArgs run_args;
   CLI::App* run =
       app.add_subcommand("run", "Solve one scene for k_eff (the embedded default scene when none is given)");
-  run->add_option("scene", run_args.scene_path, "Scene file (TOML); see data/scenes/ and README.md");
+  run->add_option("scene", run_args.scene_path, "Scene file (TOML); see data/scenes/ and docs/scenes.md");
   run->add_option("--json", run_args.json_path, "Write the result as JSON to PATH ('-' for stdout)")->type_name("PATH");
   run->add_option("--temperatures", run_args.temperatures_path, "Write particle temperatures as CSV to PATH")
       ->type_name("PATH");
@@ -198,6 +198,8 @@ int main(int argc, char** argv) {
       "models", "List the conduction models ([conduction] model) with their paths, source and validity");
   CLI::App* keys = app.add_subcommand(
       "keys", "List every scene key: type, unit, default, allowed values, whether a sweep may vary it");
+  bool keys_markdown = false;
+  keys->add_flag("--markdown", keys_markdown, "As a Markdown page (docs/scene-keys.md is this output)");
   CLI::App* default_scene = app.add_subcommand("default-scene", "Print the embedded default scene (TOML)");
 
   try {
@@ -218,7 +220,7 @@ int main(int argc, char** argv) {
     if (*figures) return figures_command(figures_args);
     if (*materials) return materials_command();
     if (*models) return models_command();
-    if (*keys) return keys_command();
+    if (*keys) return keys_command(keys_markdown);
     if (*validate) return validate_command(validate_args);
     if (*default_scene) return default_scene_command();
   } catch (const tpdnet::Error& e) {

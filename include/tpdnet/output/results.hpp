@@ -19,7 +19,7 @@ nlohmann::json scene_to_json(const Scene& scene);
 nlohmann::json scene_value_to_json(const SceneValue& value);
 // What a DEM settling run did (steps, criteria reached, softening, fraction, coordination).
 nlohmann::json dem_summary_to_json(const dem::DemSummary& summary);
-// The result of a run (keys are a contract; see README.md "Result JSON").
+// The result of a run (keys are a contract; see docs/results.md "Result JSON").
 nlohmann::json result_to_json(const Scene& scene, const RunResult& result);
 // A few lines for a person.
 std::string summary_text(const Scene& scene, const RunResult& result);

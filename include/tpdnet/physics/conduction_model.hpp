@@ -105,7 +105,7 @@ double in_series_W_per_K(double conductance_W_per_K, double interior_i_W_per_K, 
 std::string range_warning(const std::string& model, double solid_to_fluid_ratio, double min_ratio);
 
 // [conduction] model = "auto", the default: radical_face on a 3-D bed, the seed's vargas2002 on a bed one
-// particle deep, which has no 3-D tessellation (README, "The default model": what decided it).
+// particle deep, which has no 3-D tessellation (docs/models.md, "The default model": what decided it).
 inline constexpr std::string_view auto_conduction_model = "auto";
 // The model `name` stands for on a bed of `dimension` (2 or 3): itself, unless it is "auto".
 std::string conduction_model_for(std::string_view name, int dimension);

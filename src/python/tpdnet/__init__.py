@@ -167,7 +167,7 @@ class Result:
 
     @property
     def k_eff_normalized_W_per_mK(self):
-        """k_eff / uniform_medium_ratio with [boundary] normalize = true (README: Normalized k_eff), else None."""
+        """k_eff / uniform_medium_ratio with [boundary] normalize = true (docs/results.md: Normalized k_eff), else None."""
         return self._r.k_eff_normalized_W_per_mK
 
     @property
