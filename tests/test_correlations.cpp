@@ -80,6 +80,28 @@ TEST(Zbs, SmoluchowskiLengthHandValue) {
 }
 
 // MODELS.md section 6 check values ("worked here from the formula" of Hadley 1986 as Kaviany gives it).
+// As the Smoluchowski length grows k_G -> 0 and ZBS tends to its vacuum value sqrt(1 - e) phi k_s; at an
+// infinite length (a pressure that rounds M to infinity) it is that limit, not 1/k_G's NaN (issue 35).
+TEST(Zbs, InfinitelyRarefiedGasGivesTheVacuumLimit) {
+  correlations::ZbsInputs in;
+  in.solid_W_per_mK = 1.0;
+  in.fluid_W_per_mK = 0.026;
+  in.porosity = 0.4;
+  in.particle_diameter_m = 1e-3;
+  const double vacuum = std::sqrt(1.0 - in.porosity) * in.flattening * in.solid_W_per_mK;
+  in.smoluchowski_length_m = INFINITY;
+  EXPECT_DOUBLE_EQ(correlations::zbs_W_per_mK(in), vacuum);
+  double previous = INFINITY;
+  for (double l : {1e-2, 1.0, 1e2, 1e4}) {  // monotone towards the limit from above
+    in.smoluchowski_length_m = l;
+    const double k = correlations::zbs_W_per_mK(in);
+    EXPECT_LT(k, previous);
+    EXPECT_GT(k, vacuum);
+    previous = k;
+  }
+  EXPECT_NEAR(previous / vacuum, 1.0, 1e-3);
+}
+
 TEST(Hadley, CheckValuesAndRange) {
   EXPECT_NEAR(*hadley_W_per_mK(10.0, 1.0, 0.40), 4.4462, 5e-5);
   EXPECT_NEAR(*hadley_W_per_mK(100.0, 1.0, 0.40), 9.7936, 5e-5);

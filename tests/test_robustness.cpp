@@ -73,6 +73,25 @@ TEST(Robustness, FarFlungBedIsSearchedWithoutOverflow) {
   EXPECT_THROW(find_touching_pairs(p, 1e-9), Error);
 }
 
+TEST(Robustness, VanishingGasIsRefusedAndEveryCorrelationIsFinite) {
+  // Issue 35: exit 4 on a non-finite ZBS: the jump distance overflowed at 1e-300 Pa with accommodation 1e-300.
+  const Workdir w;
+  const Outcome o = w.run("run " + (w / "rarefied_correlations.toml").string());
+  EXPECT_EQ(o.exit_code, 1) << w.err();
+  EXPECT_NE(w.err().find("rarefied_correlations.toml: [fluid] pressure_Pa: pressure_Pa = 1e-300 with accommodation "
+                         "1e-300 gives a temperature-jump distance beyond any floating-point number"),
+            std::string::npos)
+      << w.err();
+  // The same correlation keys at an ordinary accommodation: every number finite, ZBS towards its vacuum limit.
+  std::string scene = slurp(w / "rarefied_correlations.toml");
+  scene.replace(scene.find("accommodation = 1e-300"), 22, "accommodation = 0.5");
+  const Outcome ok = w.run("run " + w.dir.write("rarefied_ok.toml", scene).string() + " --json -");
+  ASSERT_EQ(ok.exit_code, 0) << w.err();
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_TRUE(all_numbers_finite(j));
+  EXPECT_GT(j["correlations"]["zbs_W_per_mK"].get<double>(), 0.0);
+}
+
 TEST(Robustness, BlankLineAfterTimestepIsAnError) {
   // Item 2: SIGSEGV on a blank line after ITEM: TIMESTEP.
   const Workdir w;

@@ -22,6 +22,9 @@ double zbs_W_per_mK(const ZbsInputs& in) {
   const double root = std::sqrt(1.0 - e);
   if (in.fluid_W_per_mK <= 0.0) return root * in.flattening * in.solid_W_per_mK;  // vacuum: k_G -> 0 limit
   const double kG = 1.0 / (1.0 + in.smoluchowski_length_m / in.particle_diameter_m);
+  // A gas so rarefied that k_G underflows conducts nothing: the vacuum limit, which the formula tends to
+  // as k_G -> 0 (the fluid term and k_c k_f both vanish) but cannot evaluate at k_G = 0 (1/k_G).
+  if (!(kG > 0.0)) return root * in.flattening * in.solid_W_per_mK;
   const double kp = in.solid_W_per_mK / in.fluid_W_per_mK;
   const double B = in.shape_factor * std::pow((1.0 - e) / e, 10.0 / 9.0);
   const double N = (1.0 / kG) * (1.0 - B * kG / kp) - B * (1.0 / kG - 1.0);

@@ -196,6 +196,14 @@ ConductanceOptions resolve_fluid(const Scene& scene, const MaterialLibrary& mate
       report.mean_free_path_m = gas::mean_free_path_m(T, f.pressure_Pa, g.molecular_diameter_m);
       report.jump_distance_m = gas::temperature_jump_distance_m(scene.models.kennard, acc, acc, g.heat_capacity_ratio,
                                                                 g.prandtl, report.mean_free_path_m);
+      // At a vanishing pressure with a vanishing accommodation M overflows: no finite jump is left to report
+      // (the gas conducts nothing either way); the user is told which keys did it instead of a bad number.
+      if (!std::isfinite(report.jump_distance_m))
+        throw Error(scene.source + ": [fluid] pressure_Pa",
+                    "pressure_Pa = " + fmt("%.3g", f.pressure_Pa) + " with accommodation " + fmt("%.3g", acc) +
+                        " gives a temperature-jump distance beyond any floating-point number (mean free path " +
+                        fmt("%.3g", report.mean_free_path_m) +
+                        " m): the gas conducts nothing there; use gas = \"vacuum\" for that limit");
       options.gas = GasPath{report.gas_conductivity_W_per_mK, report.jump_distance_m};
     }
   }
