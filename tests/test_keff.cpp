@@ -207,6 +207,21 @@ TEST(Biot, WarnsAboveOneTenth) {
   EXPECT_NE(r.warnings[0].find("Biot"), std::string::npos);
 }
 
+// A face model holds the sets' spheres isothermal (their solid 1e6 times better), so pairs with a held sphere
+// are left out of max Biot (issue 35: 5.17e3 on the shipped bed). In vacuum a free contact of radical_face is
+// the spot 2 k a in series with the two spheres' 1/(2 k R) each, H = 2 k a / (1 + 2 a / R): its Biot number
+// is the seed's 2a/(pi R) divided by 1 + 2a/R.
+TEST(Biot, FreePairsOnlyAndTheSpotInSeriesForAFaceModel) {
+  const double R = 1e-3, force_N = 5000.0;
+  const RunResult seed = run_text(lattice_scene("sc", "[3, 3, 6]", R, force_N, "z", "glass"));
+  const RunResult face = run_text(lattice_scene("sc", "[3, 3, 6]", R, force_N, "z", "glass", "radical_face"));
+  ASSERT_TRUE(seed.ok() && face.ok());
+  const double E_star = glass_E / (2.0 * (1.0 - glass_nu * glass_nu));
+  const double a = std::cbrt(3.0 * force_N * 0.5 * R / (4.0 * E_star));
+  EXPECT_NEAR(seed.max_biot, 2.0 * a / (std::numbers::pi * R), 1e-12);
+  EXPECT_NEAR(face.max_biot, seed.max_biot / (1.0 + 2.0 * a / R), 1e-9 * seed.max_biot);
+}
+
 }  // namespace
 }  // namespace tpdnet::test
 

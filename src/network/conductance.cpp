@@ -132,8 +132,13 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
   // own conductance ~ k_s r whatever carries the heat.
   // The largest ratio is kept as its numerator and denominator (compared by cross-multiplying, both
   // positive): one division at the end instead of one per pair, which was half the loop's time.
+  // Pairs with a held particle are left out: its solid is isothermal by construction (a face model's
+  // tubes conduct 1e6 times better there), so their ratio says nothing of the decoupling of free contacts.
   double max_biot_num = 0.0, max_biot_den = 1.0;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (options.held && ((*options.held)[static_cast<std::size_t>(pairs[k].i)] ||
+                         (*options.held)[static_cast<std::size_t>(pairs[k].j)]))
+      continue;
     const auto [pi, pj, si, sj] = pair_of(pairs[k]);
     const PairSolids pair_solids{si.conductivity_W_per_mK, sj.conductivity_W_per_mK};
     const double k_s = pair_solids.pair_conductivity_W_per_mK();

@@ -45,7 +45,8 @@ struct ConductanceOptions {
 struct ContactConductances {
   std::vector<EdgeConductance> per_contact;  // same order as the contacts
   std::vector<double> contact_radius_m;      // Hertz contact radius a of each contact
-  // Max over contacts of H_t / (pi k_s r_min); equals the seed's Bi = 2a / (pi r) in vacuum.
+  // Max over contacts of H_t / (pi k_s r_min); equals the seed's Bi = 2a / (pi r) in vacuum. Contacts with a
+  // held particle (`held`) are left out: that sphere is isothermal by construction.
   double max_biot = 0.0;
 };
 
