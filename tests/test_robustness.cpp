@@ -92,6 +92,23 @@ TEST(Robustness, VanishingGasIsRefusedAndEveryCorrelationIsFinite) {
   EXPECT_GT(j["correlations"]["zbs_W_per_mK"].get<double>(), 0.0);
 }
 
+TEST(Robustness, AFailedResolvedSolveIsExitThreeWithItsTolerance) {
+  // Issue 35: a touching fcc cell in vacuum stopped PFMG-CG after one iteration; the message printed the
+  // tolerance as 0.000000 and the command exited 1 (bad input) instead of 3 (the solver failed).
+  const Workdir w;
+  const fs::path scene = w.dir.write("fcc_vacuum.toml",
+                                     "[packing]\nsource = \"lattice\"\nlattice = \"fcc\"\ncells = [3, 3, 3]\n"
+                                     "radius_m = 1e-3\ncontact_force_N = 1.0\n[solid]\nmaterial = \"glass\"\n"
+                                     "conductivity_W_per_mK = 2.624\n[fluid]\ngas = \"vacuum\"\n"
+                                     "[boundary]\nkind = \"periodic\"\naxis = \"z\"\n");
+  const Outcome o = w.run("resolve " + scene.string() + " --json " + (w / "r.json").string());
+  if (o.exit_code == 0) GTEST_SKIP() << "the resolve converged here (hypre's first level did not stall)";
+  EXPECT_EQ(o.exit_code, 3) << w.err();
+  EXPECT_NE(w.err().find("did not reach the relative residual 1e-10"), std::string::npos) << w.err();
+  EXPECT_EQ(w.err().find("0.000000"), std::string::npos) << w.err();
+  EXPECT_FALSE(fs::exists(w / "r.json"));
+}
+
 TEST(Robustness, BlankLineAfterTimestepIsAnError) {
   // Item 2: SIGSEGV on a blank line after ITEM: TIMESTEP.
   const Workdir w;

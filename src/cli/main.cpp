@@ -223,6 +223,9 @@ int main(int argc, char** argv) {
     if (*keys) return keys_command(keys_markdown);
     if (*validate) return validate_command(validate_args);
     if (*default_scene) return default_scene_command();
+  } catch (const tpdnet::SolverFailure& e) {
+    std::cerr << "tpdnet: error: " << e.what() << "\n";
+    return exit_numerical_error;
   } catch (const tpdnet::Error& e) {
     std::cerr << "tpdnet: error: " << e.what() << "\n";
     return exit_input_error;

@@ -347,6 +347,8 @@ PYBIND11_MODULE(_tpdnet, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const SolverFailure& e) {
+      PyErr_SetString(solver_error.ptr(), e.what());
     } catch (const Error& e) {
       PyErr_SetString(input_error.ptr(), e.what());
     } catch (const SolverError& e) {

@@ -194,7 +194,7 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
   level.relative_residual = sol.relative_residual;
   level.setup_s = sol.setup_s;
   level.solve_s = sol.solve_s;
-  if (!sol.converged) throw Error("resolve", sol.message);
+  if (!sol.converged) throw SolverFailure("resolve", sol.message);
   std::vector<double>& u = sol.x;
   for (std::size_t c = 0; c < n; ++c)
     if (disc.fixed[c] != 0) u[c] = fixed_rise(c);
@@ -615,7 +615,7 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     throw Error("[solve] mode", "the resolved solve is steady: set mode = \"steady\" (or leave it out)");
   SceneRunner runner(scene, materials);
   const RunResult net = runner.run(scene);
-  if (!net.ok()) throw Error("resolve", "the network solve of the same scene failed: " + net.failure());
+  if (!net.ok()) throw SolverFailure("resolve", "the network solve of the same scene failed: " + net.failure());
   if (net.keff.dimension == 2)
     throw Error("resolve", "a bed one particle deep (2-D) has no resolved counterpart here: resolve a 3-D bed");
   std::vector<std::string> warnings;

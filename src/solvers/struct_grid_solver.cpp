@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "base/format.hpp"
 #include "solvers/parallel.hpp"
 
 namespace tpdnet {
@@ -151,8 +152,8 @@ StructGridSolution solve_struct_grid(StructGridSystem& s) {
   out.solve_s = seconds_since(t1);
   if (!out.converged)
     out.message = std::string(s.smg ? "SMG" : "PFMG") + "-CG did not reach the relative residual " +
-                  std::to_string(tolerance) + " in " + std::to_string(out.iterations) + " iterations (reached " +
-                  std::to_string(out.relative_residual) + ")";
+                  detail::format_number(tolerance, "%.3g") + " in " + std::to_string(out.iterations) +
+                  " iterations (reached " + detail::format_number(out.relative_residual, "%.3g") + ")";
   return out;
 }
 
