@@ -109,6 +109,28 @@ TEST(Robustness, AFailedResolvedSolveIsExitThreeWithItsTolerance) {
   EXPECT_FALSE(fs::exists(w / "r.json"));
 }
 
+TEST(Robustness, TheDefaultSceneTemplateRunsAnywhere) {
+  // Issue 35: `tpdnet default-scene > mine.toml && tpdnet run mine.toml` failed outside the repository
+  // ("../packings/...: cannot open"); its packing is compiled in and now named "embedded:...".
+  const Workdir w;
+  const Outcome text = w.run("default-scene");
+  ASSERT_EQ(text.exit_code, 0);
+  const fs::path mine = w.dir.write("mine.toml", text.out);
+  const Outcome copy = w.run("run " + mine.string() + " --json -");
+  const Outcome builtin = w.run("run --json -");
+  ASSERT_EQ(copy.exit_code, 0) << w.err();
+  ASSERT_EQ(builtin.exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(copy.out)["k_eff_W_per_mK"], nlohmann::json::parse(builtin.out)["k_eff_W_per_mK"]);
+  // The packing compiled in and the contacts from a file (or the reverse) is refused by name.
+  std::string mixed = text.out;
+  mixed.replace(mixed.find("contacts = \"embedded:"), 21, "contacts = \"");
+  const Outcome refused = w.run("run " + w.dir.write("mixed.toml", mixed).string());
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(w.err().find("mixed.toml:13: [packing] contacts: the packing and its contacts are both files compiled"),
+            std::string::npos)
+      << w.err();
+}
+
 TEST(Robustness, BlankLineAfterTimestepIsAnError) {
   // Item 2: SIGSEGV on a blank line after ITEM: TIMESTEP.
   const Workdir w;

@@ -96,15 +96,31 @@ std::vector<SceneKey> packing_file_keys() {
   return {
       {{"packing", "path", K::string, "", "required for file", "a file (relative to the scene file)",
         "file: the packing CSV or atom dump"},
-       [](T t, N k, Scene& s) { s.packing.path = t.required_string(k); },
-       [](const Scene& s) -> SceneValue { return is_file(s) ? SceneValue(s.packing.path.string()) : SceneValue(); }},
+       [](T t, N k, Scene& s) {
+         auto [path, embedded] = strip_embedded_prefix(t.required_string(k));
+         s.packing.path = path;
+         s.packing.embedded = embedded;
+       },
+       [](const Scene& s) -> SceneValue {
+         if (!is_file(s)) return {};
+         return (s.packing.embedded ? std::string(embedded_prefix) : std::string()) + s.packing.path.string();
+       }},
       {{"packing", "contacts", K::string, "", "none (contacts searched)", "a file (relative to the scene file)",
         "file: i,j,force_N CSV, or a pair dump (compute pair/gran/local)"},
-       [](T t, N k, Scene& s) { s.packing.contacts_path = t.required_string(k); },
-       [](const Scene& s) -> SceneValue {
-         return s.packing.contacts_path ? SceneValue(s.packing.contacts_path->string()) : SceneValue();
+       [](T t, N k, Scene& s) {
+         auto [path, embedded] = strip_embedded_prefix(t.required_string(k));
+         s.packing.contacts_path = path;
+         s.packing.contacts_embedded = embedded;
        },
-       [](Scene& s) { s.packing.contacts_path.reset(); }},
+       [](const Scene& s) -> SceneValue {
+         if (!s.packing.contacts_path) return {};
+         return (s.packing.contacts_embedded ? std::string(embedded_prefix) : std::string()) +
+                s.packing.contacts_path->string();
+       },
+       [](Scene& s) {
+         s.packing.contacts_path.reset();
+         s.packing.contacts_embedded = false;
+       }},
       {{"packing", "pair_id_columns", K::integers, "", "by the column count (12: [7, 8]; 25: [13, 14])",
         "two 1-based columns", "liggghts: the pair dump's particle id columns"},
        [](T t, N k, Scene& s) {

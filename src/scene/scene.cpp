@@ -47,8 +47,16 @@ void check_packing_keys(const TableView& t, const std::filesystem::path& base_di
   } else if (p.source == PackingSource::file) {
     only_for({"lattice", "cells", "radius_m"}, "only for source = \"lattice\"");
     required("path", "missing required key");
-    p.path = base_dir / p.path;
-    if (p.contacts_path) p.contacts_path = base_dir / *p.contacts_path;
+    // "embedded:packings/NAME.csv" names a file compiled into tpdnet (the default scene's packing), so that
+    // `tpdnet default-scene > mine.toml` runs anywhere; the packing and its contacts are both, or neither.
+    if (p.contacts_path && p.embedded != p.contacts_embedded)
+      throw Error(t.place("contacts"),
+                  "the packing and its contacts are both files compiled into tpdnet "
+                  "(\"embedded:...\") or neither");
+    if (!p.embedded) {
+      p.path = base_dir / p.path;
+      if (p.contacts_path) p.contacts_path = base_dir / *p.contacts_path;
+    }
     if (p.format != PackingFormat::liggghts)
       only_for({"pair_id_columns", "pair_force_columns", "timestep", "type_materials"},
                "only for format = \"liggghts\"");
@@ -324,10 +332,6 @@ Scene load_scene(const std::filesystem::path& path) {
 
 std::string_view default_scene_text() { return embedded::default_scene_toml; }
 
-Scene default_scene() {
-  Scene scene = parse_scene(embedded::default_scene_toml, "data/scenes/default.toml", "data/scenes");
-  scene.packing.embedded = true;  // its packing files are compiled in too
-  return scene;
-}
+Scene default_scene() { return parse_scene(embedded::default_scene_toml, "data/scenes/default.toml", "data/scenes"); }
 
 }  // namespace tpdnet

@@ -161,7 +161,10 @@ SceneBed make_scene_bed(const Scene& scene, const MaterialLibrary& materials, co
                                  " types, all read as [solid] material = \"" + scene.material +
                                  "\": give each type its solid with [packing] type_materials = { 1 = \"...\", ... }");
         out.packing = std::move(atoms.packing);
-      } else if (p.embedded) {
+      } else if (p.embedded || p.contacts_embedded) {
+        if (p.contacts_path && p.embedded != p.contacts_embedded)
+          throw Error(scene.source + ": [packing] contacts",
+                      "the packing and its contacts are both files compiled into tpdnet (\"embedded:...\") or neither");
         out.packing = read_packing_csv_text(embedded_text(p.path), p.path.string(), scene.material);
         if (p.contacts_path)
           out.contact_forces = read_contact_forces_csv_text(embedded_text(*p.contacts_path), p.contacts_path->string(),

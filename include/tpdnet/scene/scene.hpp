@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "tpdnet/base/error.hpp"
@@ -23,6 +24,14 @@
 #include "tpdnet/solvers/transient.hpp"
 
 namespace tpdnet {
+
+// A packing path that names a file compiled into tpdnet: "embedded:packings/NAME.csv".
+inline constexpr std::string_view embedded_prefix = "embedded:";
+// `text` without the prefix, and whether it had it.
+inline std::pair<std::string, bool> strip_embedded_prefix(const std::string& text) {
+  if (text.rfind(embedded_prefix, 0) == 0) return {text.substr(embedded_prefix.size()), true};
+  return {text, false};
+}
 
 enum class PackingSource { lattice, file, dem };
 enum class PackingFormat { csv, liggghts };  // of source = "file"
@@ -42,7 +51,8 @@ struct PackingOptions {
   std::optional<long long> timestep;                   // liggghts: the snapshot to read (default: the last)
   TypeMaterials type_materials;                        // liggghts: the solid of each atom type (default: all
                                                        //   of [solid] material)
-  bool embedded = false;  // paths name files compiled into the library (the embedded default scene)
+  bool embedded = false;           // path names a file compiled into the library ("embedded:packings/NAME.csv")
+  bool contacts_embedded = false;  // contacts_path does (both or neither)
   // dem: the generator and its settling numerics ([dem] table)
   dem::BedSpec bed;
   dem::DemSettings dem;
