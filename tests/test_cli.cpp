@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_support.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
@@ -182,6 +183,19 @@ TEST(Cli, PackWritesTheSettledBedAndItRuns) {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_LT(j["energy_balance"].get<double>(), 1e-10);
   EXPECT_FALSE(j.contains("dem"));  // no settling in this run
+  // The packing table pack prints as the way on (issue 35), put in place of the DEM scene's own, runs the bed.
+  const auto at = o.out.find("[packing]\n");
+  ASSERT_NE(at, std::string::npos) << o.out;
+  std::string table;
+  std::istringstream lines(o.out.substr(at));
+  for (std::string line; std::getline(lines, line) && line.find("(paths") == std::string::npos;)
+    table += line.substr(line.find_first_not_of(' ')) + "\n";
+  std::string dem_scene = scene_text("small_bed2d");
+  const auto packing_begin = dem_scene.find("[packing]"), packing_end = dem_scene.find("[boundary]");
+  const std::string printed = dem_scene.replace(packing_begin, packing_end - packing_begin, table);
+  const Outcome next = run_cli("run " + dir.write("next.toml", printed).string() + " --json -", dir.path() / "err3");
+  ASSERT_EQ(next.exit_code, 0) << printed << slurp(dir.path() / "err3");
+  EXPECT_EQ(nlohmann::json::parse(next.out)["particles"], j["particles"]);
 }
 
 TEST(Cli, PackRejectsBadDemScenes) {

@@ -327,6 +327,16 @@ int pack_command(const PackArgs& args) {
       r.max_overlap_ratio, bed.summary.modulus_scale);
   std::printf("wrote        %s, %s, %s\n", packing_path.string().c_str(), contacts_path.string().c_str(),
               report_path.string().c_str());
+  // The way on: the same scene with this bed as its packing runs, sweeps and resolves it.
+  std::printf(
+      "next         to run this bed, give a scene (this one will do) the packing table\n"
+      "               [packing]\n"
+      "               source = \"file\"\n"
+      "               path = \"%s\"\n"
+      "               contacts = \"%s\"\n"
+      "             (paths relative to that scene) and drop [dem]; then tpdnet run SCENE, or tpdnet sweep SCENE\n"
+      "             --param fluid.pressure_Pa --log 1:1e5:11 --out PREFIX\n",
+      packing_path.filename().string().c_str(), contacts_path.filename().string().c_str());
   return exit_ok;
 }
 
