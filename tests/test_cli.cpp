@@ -165,6 +165,27 @@ TEST(Cli, BadSweepWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(prefix.string() + ".png"));
 }
 
+TEST(Cli, SweepTakesAKeysShortNameAndRefusesAnUnknownOneBeforeAnyPoint) {
+  // Issue 35: --param pressure_Pa was refused as "sweep pressure_Pa = 1: ..." (as if point 1 failed), while
+  // Python took it.
+  TempDir dir;
+  const auto scene = dir.write("s.toml", lattice_scene("sc", "[3, 3, 4]", 1e-3, 1.0, "z", "glass") +
+                                             "[fluid]\ngas = \"air\"\npressure_Pa = 1e5\n");
+  const auto prefix = dir.path() / "sw";
+  Outcome o =
+      run_cli("sweep " + scene.string() + " --param pressure_Pa --values 10,100 --no-plot --out " + prefix.string(),
+              dir.path() / "err");
+  ASSERT_EQ(o.exit_code, 0) << slurp(dir.path() / "err");
+  EXPECT_EQ(slurp(prefix.string() + ".csv").rfind("fluid.pressure_Pa,", 0), 0u);
+  o = run_cli("sweep " + scene.string() + " --param pressur --values 10,100 --no-plot --out " + prefix.string() + "2",
+              dir.path() / "err");
+  EXPECT_EQ(o.exit_code, 1);
+  const std::string err = slurp(dir.path() / "err");
+  EXPECT_NE(err.find("s.toml: sweep --param: parameter \"pressur\": not a sweepable scene key"), std::string::npos)
+      << err;
+  EXPECT_EQ(err.find(" = 10"), std::string::npos) << err;
+}
+
 TEST(Cli, PackWritesTheSettledBedAndItRuns) {
   TempDir dir;
   const auto scene = dir.write("bed.toml", scene_text("small_bed2d"));

@@ -326,11 +326,7 @@ class Model {
 
  private:
   // pressure_Pa -> fluid.pressure_Pa: a sweepable key's name alone, when it is unique.
-  static std::string dotted_of(const std::string& name) {
-    for (const auto& k : sweepable_scene_keys())
-      if (k.substr(k.find('.') + 1) == name) return k;
-    return name;  // set_scene_number names the sweepable keys
-  }
+  static std::string dotted_of(const std::string& name) { return sweepable_key_named(name); }
   Scene base_;
   std::unique_ptr<SceneRunner> runner_;
 };

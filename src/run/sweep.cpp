@@ -63,10 +63,17 @@ std::vector<double> parse_sweep_range(std::string_view text, SweepSpacing spacin
   return out;
 }
 
-SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const SweepSpec& spec,
+SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const SweepSpec& requested,
                       const std::function<void(std::size_t, std::size_t)>& progress) {
   const auto start = std::chrono::steady_clock::now();
-  if (spec.values.empty()) throw Error("sweep", "no values to sweep");
+  if (requested.values.empty()) throw Error("sweep", "no values to sweep");
+  // The parameter's name is checked (and a short name made dotted) before any point.
+  SweepSpec spec = requested;
+  try {
+    spec.key = sweepable_key_named(requested.key);
+  } catch (const Error& e) {
+    throw Error(base.source + ": sweep --param", e.what());
+  }
   // Validate every point's scene before any solve, so a bad value fails the sweep at once.
   std::vector<Scene> scenes;
   for (double v : spec.values) {

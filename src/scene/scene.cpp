@@ -306,6 +306,22 @@ const std::vector<std::string>& sweepable_scene_keys() {
   return keys;
 }
 
+std::string sweepable_key_named(std::string_view name) {
+  for (const auto& k : sweepable_scene_keys())
+    if (k == name) return k;
+  std::string found;
+  for (const auto& k : sweepable_scene_keys())
+    if (std::string_view(k).substr(k.find('.') + 1) == name) {
+      if (!found.empty())
+        found.clear();  // not unique: name the section
+      else
+        found = k;
+    }
+  if (!found.empty()) return found;
+  throw Error("parameter \"" + std::string(name) + "\"",
+              "not a sweepable scene key (known: " + detail::join(sweepable_scene_keys()) + ")");
+}
+
 void set_scene_number(Scene& scene, std::string_view key, double value) {
   const SceneKeyInfo* info = find_scene_key(key);
   if (!info || !info->sweepable) {

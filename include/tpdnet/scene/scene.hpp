@@ -143,6 +143,9 @@ void validate_scene(const Scene& scene);
 
 // The numeric scene keys a sweep may vary (they change conductances, not the bed's topology).
 const std::vector<std::string>& sweepable_scene_keys();
+// The sweepable key `name` names: a dotted key ("fluid.pressure_Pa") or, when unique, its name alone
+// ("pressure_Pa"); throws tpdnet::Error listing the sweepable keys for any other name.
+std::string sweepable_key_named(std::string_view name);
 // Sets one of sweepable_scene_keys() ("fluid.pressure_Pa", ...) and re-validates; throws for other keys.
 void set_scene_number(Scene& scene, std::string_view key, double value);
 
