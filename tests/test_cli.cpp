@@ -186,6 +186,19 @@ TEST(Cli, SweepTakesAKeysShortNameAndRefusesAnUnknownOneBeforeAnyPoint) {
   EXPECT_EQ(err.find(" = 10"), std::string::npos) << err;
 }
 
+TEST(Cli, AMissingPackingFileIsNamedByItsKeyAndResolvedPath) {
+  // Issue 35: the error named the path alone, not the scene key that gave it.
+  TempDir dir;
+  const auto scene = dir.write("s.toml",
+                               "[packing]\nsource = \"file\"\npath = \"bed.csv\"\n[solid]\nmaterial = \"glass\"\n"
+                               "[boundary]\nkind = \"slab\"\naxis = \"z\"\n");
+  const Outcome o = run_cli("run " + scene.string(), dir.path() / "err");
+  EXPECT_EQ(o.exit_code, 1);
+  const std::string err = slurp(dir.path() / "err");
+  EXPECT_NE(err.find("s.toml: [packing] path: no such file: " + (dir.path() / "bed.csv").string()), std::string::npos)
+      << err;
+}
+
 TEST(Cli, PackWritesTheSettledBedAndItRuns) {
   TempDir dir;
   const auto scene = dir.write("bed.toml", scene_text("small_bed2d"));

@@ -125,7 +125,9 @@ TEST(Scene, FilePacking) {
     run_scene(s, MaterialLibrary::builtin());
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("nope.csv: cannot open"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("[packing] path: no such file: " + (dir.path() / "nope.csv").string()),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(load_scene(dir.path() / "absent.toml"), Error);
 }

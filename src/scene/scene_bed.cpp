@@ -3,6 +3,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <optional>
+#include <tuple>
 
 #include "base/embedded_data.hpp"
 #include "base/format.hpp"
@@ -147,6 +150,13 @@ SceneBed make_scene_bed(const Scene& scene, const MaterialLibrary& materials, co
       break;
     }
     case PackingSource::file:
+      // A missing file is named by the scene key that gave it and the path it resolved to.
+      for (const auto& [key, path, embedded] :
+           {std::tuple{"path", std::optional<std::filesystem::path>(p.path), p.embedded},
+            std::tuple{"contacts", p.contacts_path, p.contacts_embedded}})
+        if (path && !embedded && !std::filesystem::exists(*path))
+          throw Error(scene.source + ": [packing] " + key,
+                      "no such file: " + path->string() + " (a path is relative to the scene file's folder)");
       if (p.format == PackingFormat::liggghts) {
         if (p.embedded) throw Error(scene.source, "embedded packings are CSV files");
         LammpsAtoms atoms = read_lammps_atom_dump(p.path, scene.material, p.timestep, p.type_materials);
