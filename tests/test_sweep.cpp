@@ -1,12 +1,14 @@
 // Sweeps: every point equals the same scene run alone, and the symbolic analysis runs once.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "base/csv.hpp"
 #include "test_support.hpp"
 #include "tpdnet/base/error.hpp"
+#include "tpdnet/physics/correlations.hpp"
 #include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/run/sweep.hpp"
 
@@ -142,6 +144,34 @@ TEST(Sweep, CsvHasOneRowPerPoint) {
     previous = k;
   }
   EXPECT_EQ(rows, 3);
+}
+
+TEST(Sweep, CsvCarriesHadleyBesideZbs) {
+  // Hadley's correlation (MODELS.md) sits beside ZBS in the table as in the JSON: on an sc bed (porosity 0.476,
+  // inside its fit) each row's hadley_W_per_mK is the correlation at that row's conductivities and porosity.
+  TempDir dir;
+  const Scene base = parse_scene(lattice_scene("sc", "[4, 4, 6]", 1e-3, 1.0, "z") +
+                                     "[fluid]\ngas = \"air\"\npressure_Pa = 100\n",
+                                 "t.toml", ".");
+  const SweepResult sweep = run_sweep(base, MaterialLibrary::builtin(),
+                                      SweepSpec{"fluid.pressure_Pa", SweepSpacing::values, {1e3, 1e5}});
+  write_sweep_csv(sweep, dir.path() / "s.csv");
+  std::ifstream in(dir.path() / "s.csv");
+  std::string header, line;
+  std::getline(in, header);
+  const auto names = detail::split_csv_line(header);
+  const auto column = std::find(names.begin(), names.end(), "hadley_W_per_mK");
+  ASSERT_NE(column, names.end()) << header;
+  EXPECT_EQ(*(column - 1), "zbs_W_per_mK");
+  for (const auto& row : sweep.rows) {
+    ASSERT_TRUE(std::getline(in, line));
+    const auto fields = detail::split_csv_line(line);
+    const auto& c = row.correlations;
+    ASSERT_TRUE(c.applicable);
+    const auto expected = correlations::hadley_W_per_mK(c.solid_W_per_mK, c.fluid_W_per_mK, c.porosity);
+    ASSERT_TRUE(expected.has_value());
+    EXPECT_NEAR(std::stod(fields[static_cast<std::size_t>(column - names.begin())]) / *expected, 1.0, 1e-9);
+  }
 }
 
 TEST(Sweep, NormalizedColumnsCarryTheBedsOneRatio) {

@@ -51,7 +51,7 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
     os << ",contact_fraction,gas_fraction,liquid_fraction,energy_balance,relative_residual,"
           "max_biot";
     if (liquid) os << ",filling_angle_deg,saturation";
-    if (corr) os << ",zbs_W_per_mK,hashin_shtrikman_lower_W_per_mK,hashin_shtrikman_upper_W_per_mK";
+    if (corr) os << ",zbs_W_per_mK,hadley_W_per_mK,hashin_shtrikman_lower_W_per_mK,hashin_shtrikman_upper_W_per_mK";
     if (ms) os << ",masamune_smith_W_per_mK";
     os << ",status\n";
     for (const auto& r : s.rows) {
@@ -67,10 +67,10 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
         if (corr) {
           const auto& c = r.correlations;
           if (c.applicable)
-            os << ',' << num(c.zbs_W_per_mK) << ',' << num(c.hashin_shtrikman_lower_W_per_mK) << ','
-               << num(c.hashin_shtrikman_upper_W_per_mK);
+            os << ',' << num(c.zbs_W_per_mK) << ',' << (c.hadley_W_per_mK ? num(*c.hadley_W_per_mK) : "") << ','
+               << num(c.hashin_shtrikman_lower_W_per_mK) << ',' << num(c.hashin_shtrikman_upper_W_per_mK);
           else
-            os << ",,,";
+            os << ",,,,";
         }
         if (ms)
           os << ',' << (r.correlations.masamune_smith_W_per_mK ? num(*r.correlations.masamune_smith_W_per_mK) : "");
@@ -79,7 +79,7 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
         os << ",,,,,,,";
         if (normalized) os << ",,";
         if (liquid) os << ",,";
-        if (corr) os << ",,,";
+        if (corr) os << ",,,,";
         if (ms) os << ',';
         os << ",failed\n";
       }
