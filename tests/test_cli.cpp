@@ -230,6 +230,16 @@ TEST(Cli, PackWritesTheSettledBedAndItRuns) {
   const Outcome next = run_cli("run " + dir.write("next.toml", printed).string() + " --json -", dir.path() / "err3");
   ASSERT_EQ(next.exit_code, 0) << printed << slurp(dir.path() / "err3");
   EXPECT_EQ(nlohmann::json::parse(next.out)["particles"], j["particles"]);
+  // pack makes the bed alone: a scene without [boundary] packs (and writes the same bed), run still asks for it.
+  const std::string unbounded = scene_text("small_bed2d").substr(0, packing_end);
+  const auto unbounded_scene = dir.write("unbounded.toml", unbounded);
+  const Outcome u =
+      run_cli("pack " + unbounded_scene.string() + " -o " + (dir.path() / "u.csv").string(), dir.path() / "err4");
+  ASSERT_EQ(u.exit_code, 0) << unbounded << slurp(dir.path() / "err4");
+  EXPECT_EQ(slurp(dir.path() / "u.csv"), slurp(out));
+  const Outcome refused = run_cli("run " + unbounded_scene.string(), dir.path() / "err5");
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(slurp(dir.path() / "err5").find("missing required table [boundary]"), std::string::npos);
 }
 
 TEST(Cli, PackRejectsBadDemScenes) {

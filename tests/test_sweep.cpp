@@ -8,8 +8,8 @@
 #include "base/csv.hpp"
 #include "test_support.hpp"
 #include "tpdnet/base/error.hpp"
-#include "tpdnet/physics/correlations.hpp"
 #include "tpdnet/output/sweep_output.hpp"
+#include "tpdnet/physics/correlations.hpp"
 #include "tpdnet/run/sweep.hpp"
 
 namespace tpdnet::test {
@@ -150,11 +150,10 @@ TEST(Sweep, CsvCarriesHadleyBesideZbs) {
   // Hadley's correlation (MODELS.md) sits beside ZBS in the table as in the JSON: on an sc bed (porosity 0.476,
   // inside its fit) each row's hadley_W_per_mK is the correlation at that row's conductivities and porosity.
   TempDir dir;
-  const Scene base = parse_scene(lattice_scene("sc", "[4, 4, 6]", 1e-3, 1.0, "z") +
-                                     "[fluid]\ngas = \"air\"\npressure_Pa = 100\n",
-                                 "t.toml", ".");
-  const SweepResult sweep = run_sweep(base, MaterialLibrary::builtin(),
-                                      SweepSpec{"fluid.pressure_Pa", SweepSpacing::values, {1e3, 1e5}});
+  const Scene base = parse_scene(
+      lattice_scene("sc", "[4, 4, 6]", 1e-3, 1.0, "z") + "[fluid]\ngas = \"air\"\npressure_Pa = 100\n", "t.toml", ".");
+  const SweepResult sweep =
+      run_sweep(base, MaterialLibrary::builtin(), SweepSpec{"fluid.pressure_Pa", SweepSpacing::values, {1e3, 1e5}});
   write_sweep_csv(sweep, dir.path() / "s.csv");
   std::ifstream in(dir.path() / "s.csv");
   std::string header, line;

@@ -280,7 +280,7 @@ int sweep_command(const SweepArgs& args) {
 }
 
 int pack_command(const PackArgs& args) {
-  const Scene scene = load_scene(args.scene_path);
+  const Scene scene = load_scene(args.scene_path, SceneUse::pack);
   if (scene.packing.source != PackingSource::dem)
     throw Error(scene.source + ": [packing] source", "tpdnet pack needs source = \"dem\"");
   const MaterialLibrary materials = MaterialLibrary::builtin();
@@ -329,7 +329,7 @@ int pack_command(const PackArgs& args) {
               report_path.string().c_str());
   // The way on: the same scene with this bed as its packing runs, sweeps and resolves it.
   std::printf(
-      "next         to run this bed, give a scene (this one will do) the packing table\n"
+      "next         to run this bed, give a scene with a [boundary] table (this one, if it has it) the packing table\n"
       "               [packing]\n"
       "               source = \"file\"\n"
       "               path = \"%s\"\n"

@@ -133,12 +133,13 @@ std::string to_string(SolveMode mode) {
   return mode == SolveMode::steady ? "steady" : mode == SolveMode::transient ? "transient" : "explicit";
 }
 
-Scene parse_scene(std::string_view toml_text, const std::string& source_name, const std::filesystem::path& base_dir) {
-  return detail::parse_scene_table(detail::parse_toml(toml_text, source_name), source_name, base_dir, true);
+Scene parse_scene(std::string_view toml_text, const std::string& source_name, const std::filesystem::path& base_dir,
+                  SceneUse use) {
+  return detail::parse_scene_table(detail::parse_toml(toml_text, source_name), source_name, base_dir, true, use);
 }
 
 Scene detail::parse_scene_table(const toml::value& root, const std::string& source_name,
-                                const std::filesystem::path& base_dir, bool located) {
+                                const std::filesystem::path& base_dir, bool located, SceneUse use) {
   if (!root.is_table()) throw Error(source_name, "expected a table of sections");
   const TableView top(root, "", source_name, located);
   top.reject_unknown_keys(
@@ -188,8 +189,8 @@ Scene detail::parse_scene_table(const toml::value& root, const std::string& sour
   }
 
   const auto boundary = top.subtable("boundary");
-  if (!boundary) throw Error(source_name, "missing required table [boundary]");
-  {
+  if (!boundary && use == SceneUse::solve) throw Error(source_name, "missing required table [boundary]");
+  if (boundary) {
     const TableView& b = *boundary;
     detail::read_section(b, "boundary", scene);
     if (scene.boundary.kind == BoundaryKind::coaxial) {
@@ -336,14 +337,14 @@ void set_scene_number(Scene& scene, std::string_view key, double value) {
   validate_scene(scene);
 }
 
-Scene load_scene(const std::filesystem::path& path) {
+Scene load_scene(const std::filesystem::path& path, SceneUse use) {
   detail::require_input_file(path, "scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(path.string(), "cannot open scene file for reading");
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(path.string(), "read error");
-  return parse_scene(text.str(), path.string(), path.parent_path());
+  return parse_scene(text.str(), path.string(), path.parent_path(), use);
 }
 
 std::string_view default_scene_text() { return embedded::default_scene_toml; }

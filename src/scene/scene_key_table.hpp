@@ -32,6 +32,6 @@ void read_section(const TableView& table, std::string_view section, Scene& scene
 
 // parse_scene on TOML already parsed, or built in memory (`located` false: places name `source_name`).
 Scene parse_scene_table(const toml::value& root, const std::string& source_name, const std::filesystem::path& base_dir,
-                        bool located);
+                        bool located, SceneUse use = SceneUse::solve);
 
 }  // namespace tpdnet::detail

@@ -149,9 +149,14 @@ std::string sweepable_key_named(std::string_view name);
 // Sets one of sweepable_scene_keys() ("fluid.pressure_Pa", ...) and re-validates; throws for other keys.
 void set_scene_number(Scene& scene, std::string_view key, double value);
 
+// What a scene is read for: a solve needs every required table; `tpdnet pack` only makes the bed, so a
+// scene without [boundary] is one it may pack (the boundary keeps its defaults).
+enum class SceneUse { solve, pack };
+
 // Parses and validates a scene. `base_dir` resolves relative paths; `source_name` names it in errors.
-Scene parse_scene(std::string_view toml_text, const std::string& source_name, const std::filesystem::path& base_dir);
-Scene load_scene(const std::filesystem::path& path);
+Scene parse_scene(std::string_view toml_text, const std::string& source_name, const std::filesystem::path& base_dir,
+                  SceneUse use = SceneUse::solve);
+Scene load_scene(const std::filesystem::path& path, SceneUse use = SceneUse::solve);
 // The scene compiled in from data/scenes/default.toml.
 Scene default_scene();
 // The scene's TOML text compiled in.
