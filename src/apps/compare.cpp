@@ -38,7 +38,13 @@ ModelRow run_model(const Scene& base, const std::string& name, const MaterialLib
   double best = std::numeric_limits<double>::infinity();
   for (int k = 0; k < std::max(1, repeats); ++k) {
     const auto t0 = Clock::now();
-    const RunResult r = run_scene(scene, materials);
+    RunResult r;
+    try {
+      r = run_scene(scene, materials);
+    } catch (const Error& e) {  // the model does not apply to this bed (no conducting path, ...): a row's note
+      row.note = e.what();
+      return row;
+    }
     best = std::min(best, std::chrono::duration<double>(Clock::now() - t0).count());
     if (!r.has_keff()) {
       row.note = "solve failed: " + r.failure();
@@ -71,16 +77,45 @@ std::string report_text(const Scene& scene, const CompareResult& c) {
     else
       os << "| " << m.model << " | | | | | " << m.note << " |\n";
   }
-  const ModelRow* best = nullptr;
-  for (const auto& m : c.rows)
-    if (m.k_eff_W_per_mK && (!best || std::abs(m.relative_error) < std::abs(best->relative_error))) best = &m;
-  if (best)
-    os << "\nClosest to the resolved value: **" << best->model << "** (" << fmt(100.0 * best->relative_error, "%+.1f")
-       << "%).\n";
+  const double u = r.k_eff.error_estimate / std::max(r.k_eff.value, 1e-300);
+  const auto closest = possibly_closest_models(c.rows, u);
+  auto error_of = [&](const std::string& name) {
+    for (const auto& m : c.rows)
+      if (m.model == name) return fmt(100.0 * m.relative_error, "%+.1f") + "%";
+    return std::string();
+  };
+  if (closest.size() == 1)
+    os << "\nClosest to the resolved value: **" << closest.front() << "** (" << error_of(closest.front())
+       << "), nearer than any other model by more than the resolve's estimate (+-" << fmt(100.0 * u, "%.2g") << "%).\n";
+  else if (!closest.empty()) {
+    os << "\nThe resolve's estimate (+-" << fmt(100.0 * u, "%.2g") << "%) cannot tell which is closest among ";
+    for (std::size_t k = 0; k < closest.size(); ++k)
+      os << (k == 0                    ? ""
+             : k + 1 == closest.size() ? " and "
+                                       : ", ")
+         << "**" << closest[k] << "** (" << error_of(closest[k]) << ")";
+    os << "; nearest at its value: " << closest.front()
+       << ". A finer resolve (more cells per diameter or levels) narrows the estimate.\n";
+  }
   return os.str();
 }
 
 }  // namespace
+
+std::vector<std::string> possibly_closest_models(const std::vector<ModelRow>& rows, double relative_estimate) {
+  std::vector<const ModelRow*> ranked;
+  for (const auto& m : rows)
+    if (m.k_eff_W_per_mK) ranked.push_back(&m);
+  std::stable_sort(ranked.begin(), ranked.end(), [](const ModelRow* a, const ModelRow* b) {
+    return std::abs(a->relative_error) < std::abs(b->relative_error);
+  });
+  std::vector<std::string> names;
+  for (const ModelRow* m : ranked)
+    if (names.empty() ||
+        std::abs(m->relative_error) - relative_estimate <= std::abs(ranked.front()->relative_error) + relative_estimate)
+      names.push_back(m->model);
+  return names;
+}
 
 CompareResult compare_models(const Scene& scene, const MaterialLibrary& materials, const CompareOptions& options) {
   namespace fs = std::filesystem;
@@ -90,7 +125,7 @@ CompareResult compare_models(const Scene& scene, const MaterialLibrary& material
   for (const auto& m : models)
     if (std::find(known.begin(), known.end(), m) == known.end())
       throw Error("--models " + m, "unknown conduction model (tpdnet models lists them)");
-  fs::create_directories(options.out_dir);
+  CreatedFolders out_dir(options.out_dir);
   OutputSet outputs;
   const fs::path csv_tmp = outputs.add(options.out_dir / "compare.csv");
   const fs::path png_tmp = outputs.add(options.out_dir / "compare.png");
@@ -136,6 +171,7 @@ CompareResult compare_models(const Scene& scene, const MaterialLibrary& material
   write_line_plot_png(plot, png_tmp);
   write_text_atomically(report_tmp, report_text(scene, out));
   outputs.commit();
+  out_dir.keep();
   out.files = {options.out_dir / "compare.csv", options.out_dir / "compare.png", options.out_dir / "report.md"};
   return out;
 }

@@ -38,6 +38,11 @@ struct CompareResult {
   std::vector<std::filesystem::path> files;
 };
 
+// The models the resolved value cannot tell from the nearest: with the reference anywhere within its
+// relative estimate u, a model of error e lies between |e| - u and |e| + u from it, so every model with
+// |e| - u <= |e_nearest| + u may be the closest. The nearest first; empty when no model has a k_eff.
+std::vector<std::string> possibly_closest_models(const std::vector<ModelRow>& rows, double relative_estimate);
+
 // Throws tpdnet::Error for bad input or an unwritable output folder; models that do not apply to the
 // scene (a gas on a model without a gas path) are rows with a note.
 CompareResult compare_models(const Scene& scene, const MaterialLibrary& materials, const CompareOptions& options);

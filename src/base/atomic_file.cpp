@@ -171,4 +171,28 @@ void OutputSet::commit() {
   committed_ = true;
 }
 
+CreatedFolders::CreatedFolders(const fs::path& folder) {
+  std::error_code ec;
+  for (fs::path p = folder; !p.empty() && !fs::exists(p, ec); p = p.parent_path()) {
+    created_.push_back(p);
+    if (!p.has_parent_path() || p.parent_path() == p) break;
+  }
+  fs::create_directories(folder, ec);
+  if (ec) {
+    remove_empty_created();
+    throw Error(folder.string(), "cannot create the output folder: " + ec.message());
+  }
+}
+
+CreatedFolders::~CreatedFolders() {
+  if (!kept_) remove_empty_created();
+}
+
+void CreatedFolders::remove_empty_created() noexcept {
+  std::error_code ec;
+  for (const fs::path& p : created_)
+    if (fs::is_directory(p, ec) && fs::is_empty(p, ec)) fs::remove(p, ec);
+  created_.clear();
+}
+
 }  // namespace tpdnet

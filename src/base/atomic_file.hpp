@@ -53,4 +53,21 @@ class OutputSet {
   bool committed_ = false;
 };
 
+// An output folder and the missing folders above it, created for a command's outputs. Destroyed before
+// keep() (the command failed), it removes the folders it created, deepest first, where they are empty:
+// a failed command leaves no folder behind, and never one it did not make.
+class CreatedFolders {
+ public:
+  explicit CreatedFolders(const std::filesystem::path& folder);
+  ~CreatedFolders();
+  CreatedFolders(const CreatedFolders&) = delete;
+  CreatedFolders& operator=(const CreatedFolders&) = delete;
+  void keep() { kept_ = true; }
+
+ private:
+  void remove_empty_created() noexcept;
+  std::vector<std::filesystem::path> created_;  // deepest first
+  bool kept_ = false;
+};
+
 }  // namespace tpdnet
