@@ -242,6 +242,36 @@ TEST(Cli, PackWritesTheSettledBedAndItRuns) {
   EXPECT_NE(slurp(dir.path() / "err5").find("missing required table [boundary]"), std::string::npos);
 }
 
+TEST(Cli, OnlyTouchingPairsThatConductNothingAreWarnedOf) {
+  // Issue 35: radical_face on the shipped 3-D bed in air warned "8 touching pairs carry no force": they were
+  // near pairs 2.5-3.8 mm apart whose faces carry no gas, not touching pairs. Those are left out silently.
+  TempDir dir;
+  const std::string source = TPDNET_SOURCE_DIR;
+  std::string bed = slurp(source + "/data/scenes/coaxial3d_ss304_10kg_air.toml");
+  for (std::size_t at; (at = bed.find("../packings/")) != std::string::npos;)
+    bed.replace(at, 12, source + "/data/packings/");
+  bed.replace(bed.find("model = \"vargas2002\""), 20, "model = \"radical_face\"");
+  const Outcome o = run_cli("run " + dir.write("bed.toml", bed).string() + " --json -", dir.path() / "err");
+  ASSERT_EQ(o.exit_code, 0) << slurp(dir.path() / "err");
+  const auto bed_json = nlohmann::json::parse(o.out);  // kept: a loop over a temporary's member would dangle
+  ASSERT_TRUE(bed_json["warnings"].is_array());
+  for (const auto& w : bed_json["warnings"])
+    EXPECT_EQ(w.get<std::string>().find("touching pairs"), std::string::npos) << w;
+  // A touching pair the contact file gives no force conducts nothing in vacuum: that one is said.
+  dir.write("chain.csv", "x_m,y_m,z_m,radius_m\n0,0,0,0.001\n0,0,0.002,0.001\n0,0,0.004,0.001\n0.002,0,0.002,0.001\n");
+  dir.write("chain.contacts.csv", "i,j,force_N\n0,1,1.0\n1,2,1.0\n1,3,0\n");
+  const auto chain = dir.write("chain.toml",
+                               "[packing]\nsource = \"file\"\npath = \"chain.csv\"\ncontacts = \"chain.contacts.csv\"\n"
+                               "[conduction]\nmodel = \"vargas2002\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\n");
+  const Outcome c = run_cli("run " + chain.string() + " --json -", dir.path() / "err2");
+  ASSERT_EQ(c.exit_code, 0) << slurp(dir.path() / "err2");
+  bool said = false;
+  const auto chain_json = nlohmann::json::parse(c.out);
+  for (const auto& w : chain_json["warnings"])
+    said |= w.get<std::string>().find("1 touching pairs carry no force") != std::string::npos;
+  EXPECT_TRUE(said) << c.out;
+}
+
 TEST(Cli, PackRejectsBadDemScenes) {
   TempDir dir;
   struct Case {

@@ -501,8 +501,14 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
                            "dominates the particles' own, so k_eff is over-predicted there");
   const NetworkPart part = in_scene(scene, [&] { return network_part(scene); });
   out.network = in_scene(scene, [&] { return network_for(pairs, out.conductances, scene, part); });
-  if (out.network.pruned.zero_contacts > 0)
-    out.warnings.push_back(std::to_string(out.network.pruned.zero_contacts) +
+  // The pairs are the contacts, then the near pairs apart. A near pair whose face carries no gas (a sliver
+  // of a face far from both spheres) is left out silently: it would conduct nothing either way. A touching
+  // pair that conducts nothing (no force, vacuum) is worth a word.
+  std::size_t silent_contacts = 0;
+  for (std::size_t k = 0; k < contacts->size(); ++k)
+    silent_contacts += !(out.conductances.per_contact[k].total_W_per_K() > 0.0);
+  if (silent_contacts > 0)
+    out.warnings.push_back(std::to_string(silent_contacts) +
                            " touching pairs carry no force and conduct nothing; they were left out");
   out.times.network_s = clock.lap();
 
