@@ -134,6 +134,29 @@ TEST(HashinShtrikman, TheSeedsModelWarnsAboveTheUpperBound) {
   EXPECT_TRUE(warned);
 }
 
+TEST(HashinShtrikman, BelowTheContinuumBoundARarefiedGasIsNotCalledAMiss) {
+  // Issue 35: at 100 Pa the warning called radical_face an under-prediction against bounds built on the
+  // continuum k_g. Spheres apart (sc, spacing 2.5 r) in air: at 1 atm radical_face lies 1.2% under the lower
+  // bound (its calibration's miss, issue 36) and is told so; at 100 Pa (jump distance 0.26 mm, 2M/d = 0.26)
+  // it lies far under a bound that does not hold for a rarefied gas, and the warning says that instead.
+  const std::string sc =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\n"
+      "contact_force_N = 1.0\nspacing_m = 2.5e-3\n[solid]\nmaterial = \"ss304\"\n"
+      "[conduction]\nmodel = \"radical_face\"\n[boundary]\nkind = \"periodic\"\naxis = \"z\"\n";
+  auto below_warning = [&](double pressure_Pa) {
+    const RunResult r = run_text(sc + "[fluid]\ngas = \"air\"\npressure_Pa = " + num(pressure_Pa) + "\n");
+    EXPECT_TRUE(r.ok());
+    EXPECT_LT(r.keff.k_eff_W_per_mK, r.correlations.hashin_shtrikman_lower_W_per_mK) << pressure_Pa;
+    for (const auto& w : r.warnings)
+      if (w.find("below the continuum gas's Hashin-Shtrikman lower bound") != std::string::npos) return w;
+    return std::string();
+  };
+  const std::string continuum = below_warning(101325.0), rarefied = below_warning(100.0);
+  EXPECT_NE(continuum.find("model under-predicts here"), std::string::npos) << continuum;
+  EXPECT_NE(rarefied.find("the gas is rarefied here"), std::string::npos) << rarefied;
+  EXPECT_EQ(rarefied.find("under-predicts"), std::string::npos) << rarefied;
+}
+
 TEST(BedPorosity, LatticeSlabAndCoaxialCylinder) {
   // sc: the box of the sphere surfaces is n^3 cubes of edge 2r, each holding one sphere.
   const RunResult sc = run_text(lattice("sc", 5) + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n");

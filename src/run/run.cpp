@@ -746,10 +746,23 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
                                fmt("%.3g", k / hi) + "): no isotropic bed of these phases conducts that well; the " +
                                out.conduction_model +
                                " model over-predicts here (tpdnet models lists the alternatives)");
-      else if (k < lo)
-        out.warnings.push_back("k_eff = " + fmt("%.4g", k) + " W/(m K) lies below the Hashin-Shtrikman lower bound " +
-                               fmt("%.4g", lo) + " W/(m K) at porosity " + fmt("%.3g", e) + " (ratio " +
-                               fmt("%.3g", k / lo) + "): the " + out.conduction_model + " model under-predicts here");
+      else if (k < lo) {
+        // The bounds are the continuum gas's. A rarefied gas (its temperature jump M not small against the
+        // pores, taken as a diameter) adds a resistance at every surface, which lowers k_eff: the upper bound
+        // still holds, the lower one does not, and a k_eff below it is no miss of the model by itself.
+        const double jump_per_diameter = 2.0 * out.fluid.jump_distance_m / z.particle_diameter_m;
+        const std::string below =
+            "k_eff = " + fmt("%.4g", k) + " W/(m K) lies below the continuum gas's Hashin-Shtrikman lower bound " +
+            fmt("%.4g", lo) + " W/(m K) at porosity " + fmt("%.3g", e) + " (ratio " + fmt("%.3g", k / lo) + ")";
+        if (scene.fluid.has_gas() && jump_per_diameter > 0.01)
+          out.warnings.push_back(below + ": the gas is rarefied here (jump distance " +
+                                 fmt("%.3g", out.fluid.jump_distance_m) +
+                                 " m, 2M/d = " + fmt("%.3g", jump_per_diameter) +
+                                 "), which lowers k_eff below the continuum bounds; not by itself a miss of the " +
+                                 out.conduction_model + " model");
+        else
+          out.warnings.push_back(below + ": the " + out.conduction_model + " model under-predicts here");
+      }
     }
     if (scene.correlations.masamune_alpha) {
       correlations::MasamuneSmithInputs m;
