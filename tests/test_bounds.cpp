@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "cli_support.hpp"
 #include "test_support.hpp"
 #include "tpdnet/physics/correlations.hpp"
 
@@ -155,6 +156,26 @@ TEST(HashinShtrikman, BelowTheContinuumBoundARarefiedGasIsNotCalledAMiss) {
   EXPECT_NE(continuum.find("model under-predicts here"), std::string::npos) << continuum;
   EXPECT_NE(rarefied.find("the gas is rarefied here"), std::string::npos) << rarefied;
   EXPECT_EQ(rarefied.find("under-predicts"), std::string::npos) << rarefied;
+}
+
+TEST(BedPorosity, ASlabOnACylindricalBedIsWarnedOf) {
+  // Issue 35: kind = "slab" on the shipped coaxial DEM bed took the bounding box (porosity 0.553, not the
+  // cylinder's 0.431) with no word. The centres' convex hull leaves the corners of their rectangle empty,
+  // 1 - pi/4 = 0.215 for a cylinder; an sc lattice fills its box (0 to rounding) and is not warned of.
+  const RunResult sc = run_text(lattice("sc", 5) + "[boundary]\nkind = \"slab\"\naxis = \"z\"\n");
+  EXPECT_NEAR(sc.porosity.empty_cross_section, 0.0, 1e-12);
+  for (const auto& w : sc.warnings) EXPECT_EQ(w.find("convex hull"), std::string::npos) << w;
+  std::string bed = slurp(std::string(TPDNET_SOURCE_DIR) + "/data/scenes/coaxial3d_ss304_10kg_air.toml");
+  for (std::size_t at; (at = bed.find("../packings/")) != std::string::npos;)
+    bed.replace(at, 12, std::string(TPDNET_SOURCE_DIR) + "/data/packings/");
+  const std::string coaxial = bed.substr(bed.find("[boundary]"));
+  bed.replace(bed.find("[boundary]"), coaxial.size(), "[boundary]\nkind = \"slab\"\naxis = \"z\"\n");
+  const RunResult slab = run_text(bed);
+  ASSERT_TRUE(slab.ok());
+  EXPECT_NEAR(slab.porosity.empty_cross_section, 1.0 - std::numbers::pi / 4.0, 0.02);
+  bool warned = false;
+  for (const auto& w : slab.warnings) warned |= w.find("does not fill a box") != std::string::npos;
+  EXPECT_TRUE(warned);
 }
 
 TEST(BedPorosity, LatticeSlabAndCoaxialCylinder) {

@@ -4,11 +4,52 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "base/format.hpp"
 #include "tpdnet/base/error.hpp"
 
 namespace tpdnet {
+
+namespace {
+
+// The share of the rectangle spanned by the sphere centres, seen along `axis`, that lies outside their convex
+// hull (Andrew's monotone chain): 0 for a bed or lattice that fills a box, 1 - pi/4 for a cylinder.
+double empty_cross_section(const Packing& packing, int axis) {
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  std::vector<std::pair<double, double>> points;
+  points.reserve(packing.particles.size());
+  for (const auto& p : packing.particles) points.emplace_back(p.position_m[u], p.position_m[v]);
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return 0.0;
+  auto cross = [](const auto& o, const auto& a, const auto& b) {
+    return (a.first - o.first) * (b.second - o.second) - (a.second - o.second) * (b.first - o.first);
+  };
+  std::vector<std::pair<double, double>> hull(2 * points.size());
+  std::size_t k = 0;
+  for (const auto& p : points) {  // lower hull
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper hull
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0.0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(k - 1);
+  double area = 0.0, lo_u = points.front().first, hi_u = points.back().first, lo_v = points.front().second, hi_v = lo_v;
+  for (std::size_t i = 0; i < hull.size(); ++i) {
+    const auto& a = hull[i];
+    const auto& b = hull[(i + 1) % hull.size()];
+    area += a.first * b.second - b.first * a.second;
+  }
+  for (const auto& p : points) lo_v = std::min(lo_v, p.second), hi_v = std::max(hi_v, p.second);
+  const double rectangle = (hi_u - lo_u) * (hi_v - lo_v);
+  return rectangle > 0.0 ? std::max(0.0, 1.0 - 0.5 * std::abs(area) / rectangle) : 0.0;
+}
+
+}  // namespace
 
 BedPorosity bed_porosity(const Packing& packing, const BoundarySpec& spec, const BoundaryAssignment& boundary,
                          int dimension) {
@@ -57,6 +98,7 @@ BedPorosity bed_porosity(const Packing& packing, const BoundarySpec& spec, const
   }
   out.porosity = 1.0 - spheres_m3 / box.volume();
   out.region = "the bounding box of the sphere surfaces";
+  out.empty_cross_section = empty_cross_section(packing, spec.axis);
   return out;
 }
 

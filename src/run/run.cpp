@@ -352,6 +352,15 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   bed_.times.contacts_s = clock.lap();
   bed_.dimension = bed_dimension(*bed_.packing);
   bed_.porosity = bed_porosity(*bed_.packing, base.boundary, bed_.boundary, bed_.dimension);
+  if (bed_.porosity.empty_cross_section > 0.1)
+    bed_.warnings.push_back(
+        "the slab's region is the bed's bounding box, but " +
+        detail::format_number(100.0 * bed_.porosity.empty_cross_section, "%.0f") +
+        "% of its cross-section normal to the axis lies outside the spheres' convex hull: the bed does not fill a "
+        "box (a cylinder leaves its corners, 21%), so its porosity (" +
+        detail::format_number(bed_.porosity.porosity, "%.3f") +
+        ") and the k_eff over the box's cross-section are of a region the bed does not fill (k_eff too low); "
+        "for a cylindrical bed use [boundary] kind = \"coaxial\", or cut the bed to a box");
   model_ = scene_conduction_model(base.models, bed_.dimension);
   // Near neighbours apart carry gas in the models that reach them (never in vacuum).
   std::vector<Contact> near;

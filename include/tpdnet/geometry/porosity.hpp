@@ -13,6 +13,9 @@ struct BedPorosity {
   double porosity = 0.0;       // 1 - sphere volume / region volume
   double area_porosity = 0.0;  // 2-D beds: 1 - the circles' area fraction in their bounding rectangle
   std::string region;          // how the region was measured, for the result file
+  // 3-D slabs: the share of the rectangle the sphere centres span normal to the axis that lies outside their
+  // convex hull. A bed or lattice that fills a box leaves none; a cylinder leaves its corners, 1 - pi/4 = 0.21.
+  double empty_cross_section = 0.0;
 };
 
 // `dimension` is 2 for a bed one particle deep (its flat axis is the one with the smallest centre
