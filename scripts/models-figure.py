@@ -34,7 +34,21 @@ EXE = sys.argv[1] if len(sys.argv) > 1 else "build/tpdnet"
 OUT = sys.argv[2] if len(sys.argv) > 2 else "data/figures"
 CELLS = [("sc", 0.5), ("fcc", 0.6)]
 ALPHAS = [1.5, 3.0, 10.0, 30.0, 100.0, 300.0, 1e3, 3e3, 1e4]
-KUSHCH = {("sc", 0.5): [(10.0, 3.145), (1000.0, 5.831)], ("fcc", 0.6): [(100.0, 5.578)]}
+
+
+def kushch_values():
+    """Kushch's exact values for CELLS at finite contrasts, {(lattice, c): [(ratio, k/k_m)]}, from the one table
+    data/reference/kushch2013.csv (its source in its header)."""
+    table = {}
+    with open("data/reference/kushch2013.csv") as f:
+        for row in csv.DictReader(line for line in f if not line.startswith("#")):
+            cell, ratio = (row["lattice"], float(row["solid_fraction"])), float(row["conductivity_ratio"])
+            if cell in CELLS and ratio < 1e6:
+                table.setdefault(cell, []).append((ratio, float(row["k_over_km"])))
+    return table
+
+
+KUSHCH = kushch_values()
 
 
 def gas_models():

@@ -115,8 +115,16 @@ TEST(HashinShtrikman, RadicalFaceOnTheShippedBedNormalizedByItsOwnUniformValue) 
     const RunResult r = run(alpha);
     const double k = r.keff.k_eff_W_per_mK / k1;  // W/(m K), the bed's own k_s = k_f value made k_f
     const double e = r.porosity.porosity, k_s = alpha * air_k_300K;
-    const double slack = alpha < 3.0 ? 2e-3 : 0.0;
-    EXPECT_GE(k, correlations::hashin_shtrikman_lower_W_per_mK(k_s, air_k_300K, e) * (1.0 - slack)) << alpha;
+    const double lower = correlations::hashin_shtrikman_lower_W_per_mK(k_s, air_k_300K, e);
+    if (alpha == 1.5) {
+      // The known miss (measured 0.12% under the lower bound; k(alpha)/k(1) removes the sets' factor to first
+      // order only, and the resolve itself lies 0.55% under): it must still miss, by under 0.2%; when the
+      // bulk k_eff of issue 36 brings it inside, this branch fails and goes.
+      EXPECT_LT(k, lower) << "now inside the lower bound at alpha = 1.5: drop the known miss";
+      EXPECT_GT(k, lower * (1.0 - 2e-3)) << alpha;
+    } else {
+      EXPECT_GE(k, lower) << alpha;
+    }
     EXPECT_LE(k, correlations::hashin_shtrikman_upper_W_per_mK(k_s, air_k_300K, e)) << alpha;
   }
 }

@@ -6,6 +6,7 @@
 // solve on a touching cell in vacuum; its compiled factors against the calibration's fit file.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -139,36 +140,53 @@ TEST(RadicalFace, EqualConductivitiesGiveTheFluidsOnPeriodicLattices) {
 
 struct Exact {
   std::string kind;
-  double c, alpha, k_over_kf, tolerance;
+  double c, alpha, tolerance;
 };
 
 TEST(RadicalFace, UnitCellsAgainstKushchsMultipoleValues) {
-  // Kushch 2013 Tables 3.1-3.3 (as in test_resolve.cpp), within the issue's 5% (measured: -1.8% to +2.4%).
-  const std::vector<Exact> cases{{"sc", 0.5, 10.0, 3.145, 0.05},
-                                 {"sc", 0.5, 1000.0, 5.831, 0.05},
-                                 {"sc", 0.4, 10.0, 2.364, 0.05},
-                                 {"bcc", 0.6, 10.0, 3.618, 0.05},
-                                 {"fcc", 0.6, 100.0, 5.578, 0.05}};
+  // Kushch 2013 (data/reference/kushch2013.csv, as in test_resolve.cpp), within the issue's 5% (measured: -1.8%
+  // to +2.4%).
+  const std::vector<Exact> cases{{"sc", 0.5, 10.0, 0.05},
+                                 {"sc", 0.5, 1000.0, 0.05},
+                                 {"sc", 0.4, 10.0, 0.05},
+                                 {"bcc", 0.6, 10.0, 0.05},
+                                 {"fcc", 0.6, 100.0, 0.05}};
   for (const Exact& e : cases) {
     const double k = run_text(cell_scene(e.kind, e.c, e.alpha, "radical_face")).keff.k_eff_W_per_mK / air_k_300K;
-    EXPECT_NEAR(k / e.k_over_kf, 1.0, e.tolerance) << e.kind << " c = " << e.c << " alpha = " << e.alpha;
+    EXPECT_NEAR(k / kushch_k_over_km(e.kind, e.c, e.alpha), 1.0, e.tolerance)
+        << e.kind << " c = " << e.c << " alpha = " << e.alpha;
   }
 }
 
 TEST(RadicalFace, InsideTheHashinShtrikmanBoundsOnUnitCells) {
-  // The fit keeps its eighteen cells inside the bounds from k_s/k_f = 3 on (some on a bound: here within the
-  // table's rounding to four decimals, 1e-5 of k). At 1.5 the band is 0.3-0.4% wide, narrower than the
-  // model's spread over the cells, and the free fit leaves cells up to 0.34% outside it
-  // (data/calibration/radical_face_fit.csv lists them): held there to 0.4%.
+  // The bounds hold for every isotropic two-phase medium: tested as bounds, to the fit table's rounding to four
+  // decimals (1e-5 of k; some cells sit on a bound). At k_s/k_f = 1.5 the band is 0.3-0.4% wide, narrower than
+  // the model's spread over the cells, and today's fit leaves three of these cells outside it (measured: sc
+  // c = 0.5 0.034% under the lower bound, fcc c = 0.6 0.018% under, fcc c = 0.3 0.045% over the upper). Those
+  // are listed: each must still miss (when a recalibration brings one inside, take it off the list) and by
+  // under 0.1%; every other cell and contrast is inside. The miss is the model's, issue 36's to fix.
+  struct Miss {
+    std::string kind;
+    double c;
+  };
+  const std::vector<Miss> known_misses_at_1_5{{"sc", 0.5}, {"fcc", 0.6}, {"fcc", 0.3}};
   for (const auto& [kind, c] :
        std::vector<std::pair<std::string, double>>{{"sc", 0.5}, {"sc", 0.45}, {"fcc", 0.6}, {"bcc", 0.6}, {"fcc", 0.3}})
     for (double alpha : {1.5, 3.0, 10.0, 30.0, 100.0, 1e3, 1e4}) {
       const double k = run_text(cell_scene(kind, c, alpha, "radical_face")).keff.k_eff_W_per_mK;
-      const double ks = alpha * air_k_300K, e = 1.0 - c, slack = alpha < 3.0 ? 4e-3 : 1e-5;
-      EXPECT_GE(k, correlations::hashin_shtrikman_lower_W_per_mK(ks, air_k_300K, e) * (1.0 - slack))
-          << kind << " c = " << c << " alpha = " << alpha;
-      EXPECT_LE(k, correlations::hashin_shtrikman_upper_W_per_mK(ks, air_k_300K, e) * (1.0 + slack))
-          << kind << " c = " << c << " alpha = " << alpha;
+      const double ks = alpha * air_k_300K, e = 1.0 - c, rounding = 1e-5;
+      const double lower = correlations::hashin_shtrikman_lower_W_per_mK(ks, air_k_300K, e);
+      const double upper = correlations::hashin_shtrikman_upper_W_per_mK(ks, air_k_300K, e);
+      const std::string what = kind + " c = " + num(c) + " alpha = " + num(alpha);
+      const bool listed = alpha == 1.5 && std::any_of(known_misses_at_1_5.begin(), known_misses_at_1_5.end(),
+                                                      [&](const Miss& m) { return m.kind == kind && m.c == c; });
+      const double outside = std::max(lower - k, k - upper) / k;  // > 0: outside the band
+      if (listed) {
+        EXPECT_GT(outside, rounding) << what << ": now inside the bounds; take it off the known misses";
+        EXPECT_LT(outside, 1e-3) << what;
+      } else {
+        EXPECT_LE(outside, rounding) << what << " (k " << k << ", bounds " << lower << " .. " << upper << ")";
+      }
     }
 }
 
@@ -221,9 +239,11 @@ TEST(RadicalFace, ContactCarriesTheSpheresOwnResistance) {
 TEST(RadicalFace, TouchingCellsAgainstTheResolvedSolve) {
   // Touching sc cells with necks of a/R = 0.05 in air at 10 MPa against the resolve (an independent method;
   // 96 cells per diameter, 4 across the neck): measured -2.3% at k_s/k_f = 10 and -0.8% at 100 (before the
-  // spot's shadow on the gas and the spheres' resistance: +3% and +15%). And the neck never lowers the
-  // pair's conductance: the same cell with a vanishing contact force conducts no more (Rayleigh; at 10 the floor
-  // holds).
+  // spot's shadow on the gas and the spheres' resistance: +3% and +15%). Not tested here, measured (tpdnet
+  // resolve --omit-necks at 96 cells per diameter, 42 s at 100, too long for the suite): the same cells
+  // without their necks give -2.2% at 10 and +7.9% at 100, and at 100 the network's neck adds 3.3% where the
+  // resolve's adds 12.5%: the touching total is right by compensation, for issue 36's recalibration. (The check
+  // that stood here, that a neck never lowers the conductance, held by the model's own floor.)
   for (const auto& [alpha, tolerance] : std::vector<std::pair<double, double>>{{10.0, 0.04}, {100.0, 0.04}}) {
     auto touching = [alpha](double force_N) {
       return "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 0.5e-3\n"
@@ -240,7 +260,6 @@ TEST(RadicalFace, TouchingCellsAgainstTheResolvedSolve) {
             .k_eff.value;
     const double network = run_text(touching(2.75)).keff.k_eff_W_per_mK;
     EXPECT_NEAR(network / resolved, 1.0, tolerance) << "alpha = " << alpha;
-    EXPECT_GE(network, run_text(touching(2.75e-9)).keff.k_eff_W_per_mK * (1.0 - 1e-6)) << "alpha = " << alpha;
   }
 }
 

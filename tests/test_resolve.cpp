@@ -93,12 +93,13 @@ TEST(Resolve, UniformMediumGivesTheFluidConductivityOnEveryLattice) {
 
 struct KushchCase {
   std::string kind;
-  double c, alpha, exact;  // k_e / k_m
+  double c, alpha;
+  double exact = kushch_k_over_km(kind, c, alpha);  // k_e / k_m, data/reference/kushch2013.csv
 };
 
 TEST(Resolve, UnitCellsMatchKushchMultipoleValuesWithinOnePercent) {
-  const std::vector<KushchCase> cases{{"sc", 0.5, 10.0, 3.145},  {"sc", 0.5, 1000.0, 5.831}, {"sc", 0.4, 10.0, 2.364},
-                                      {"sc", 0.5, 1e8, 5.89112}, {"fcc", 0.6, 100.0, 5.577}, {"bcc", 0.6, 10.0, 3.62}};
+  const std::vector<KushchCase> cases{{"sc", 0.5, 10.0}, {"sc", 0.5, 1000.0}, {"sc", 0.4, 10.0},
+                                      {"sc", 0.5, 1e8},  {"fcc", 0.6, 100.0}, {"bcc", 0.6, 10.0}};
   for (const auto& k : cases) {
     resolve::ResolveOptions o;
     o.cells_per_diameter = 64.0;
@@ -112,11 +113,12 @@ TEST(Resolve, UnitCellsMatchKushchMultipoleValuesWithinOnePercent) {
 }
 
 TEST(Resolve, DiluteCellFollowsMaxwell) {
-  // sc, c = 0.1, alpha -> infinity: Maxwell 1 + 3c/(1 - c) = 1.3333 (Kushch's table: 1.334).
+  // sc, c = 0.1, alpha -> infinity: Maxwell 1 + 3c/(1 - c) = 1.3333; Kushch's exact value 1.334.
   resolve::ResolveOptions o;
   o.cells_per_diameter = 32.0;
   const auto r = resolve_text(cell_scene("sc", 0.1, 1e8), o);
   EXPECT_NEAR(r.k_eff.value / air_k_300K, 1.0 + 3.0 * 0.1 / 0.9, 0.005);
+  EXPECT_NEAR(r.k_eff.value / air_k_300K / kushch_k_over_km("sc", 0.1, 1e8), 1.0, 0.005);
 }
 
 TEST(Resolve, RefusesWhatItCannotResolve) {
@@ -148,17 +150,21 @@ TEST(Resolve, RefusesWhatItCannotResolve) {
   EXPECT_THROW(parse_scene("[packing]\nsource = \"dem\"\n[boundary]\nkind = \"periodic\"\n", "t.toml", "."), Error);
 }
 
-TEST(Resolve, VacuumNeckApproachesTheNetworkContactConductance) {
-  // Touching sc lattice in vacuum: the network's k_eff is 2 k_s a / (2 r)... per cell, k_s a / r. The
-  // resolved cell adds the spheres' own resistance, so its value lies below and nears it as a/R falls.
+TEST(Resolve, VacuumNeckMatchesTheSpotWithTheSpheresInSeries) {
+  // Touching sc lattice in vacuum, a/R = 0.05: the contact spot in two half-spaces conducts 2 k_s a (the seed's
+  // constriction), and each sphere, fed through its two poles, adds about 1/(2 k_s R) in series (docs/models.md):
+  // per cell k_eff = H / (2R) with 1/H = 1/(2 k_s a) + 1/(k_s R), i.e. the spot's k_s a/R times 1/(1 + 2a/R) =
+  // 0.909. The series form is first order in a/R; the resolve at its defaults gives -1.5% of it here (levels
+  // 0.6606, 0.6620, 0.6717 W/(m K): not monotone, estimate +-1.4%), -0.7% at 128 cells per diameter with six
+  // across the neck. Within 2% of the series form, then, and so well away from the spot alone (+10%).
   const std::string scene =
       "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 35.1\n"
       "[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"periodic\"\n";
   const auto r = resolve_text(scene);
-  const double network = r.solid_W_per_mK * r.min_neck_radius_m / 1e-3;
-  EXPECT_NEAR(r.min_neck_radius_m / 1e-3, 0.05, 0.002);
-  EXPECT_GT(r.k_eff.value / network, 0.8);
-  EXPECT_LT(r.k_eff.value / network, 1.0);
+  const double R = 1e-3, a = r.min_neck_radius_m, k_s = r.solid_W_per_mK;
+  EXPECT_NEAR(a / R, 0.05, 0.002);
+  const double series = 1.0 / (1.0 / (2.0 * k_s * a) + 1.0 / (k_s * R)) / (2.0 * R);
+  EXPECT_NEAR(r.k_eff.value / series, 1.0, 0.02) << "spot alone " << k_s * a / R << ", series " << series;
 }
 
 // A slab bed of 2 x 2 x 4 spheres apart (no contacts) in air: the network's hot and cold layers are held
@@ -174,7 +180,11 @@ TEST(Resolve, BedHoldsTheNetworksSetsAndBalancesItsHeat) {
   o.cells_per_diameter = 12.0;
   const auto r = resolve_text(small_bed, o);
   ASSERT_TRUE(r.network_k_eff_W_per_mK.has_value());
-  EXPECT_GT(r.k_eff.value, 0.0);
+  // Against an independent method: radical_face's network on the same bed, sets and gas (measured -1.9% of the
+  // resolve at 96 cells per diameter, -1.6% at 12), within its documented 5% on spheres apart.
+  std::string face = small_bed;
+  face.replace(face.find("gap_integral"), 12, "radical_face");
+  EXPECT_NEAR(run_text(face).keff.k_eff_W_per_mK / r.k_eff.value, 1.0, 0.05);
   for (const auto& level : r.levels) EXPECT_LT(level.energy_balance, 1e-6);
   ASSERT_EQ(r.particles.size(), 16u);
   for (const auto& p : r.particles) {

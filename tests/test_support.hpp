@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -113,6 +115,26 @@ inline std::string lattice_scene(const std::string& lattice, const std::string& 
          "\nradius_m = " + num(radius_m) + "\ncontact_force_N = " + num(force_N) + "\n[solid]\nmaterial = \"" +
          material + "\"\n[conduction]\nmodel = \"" + model + "\"\n[boundary]\nkind = \"slab\"\naxis = \"" + axis +
          "\"\nhot_K = 310\ncold_K = 300\n";
+}
+
+// Kushch's exact k_e/k_m of cubic arrays (data/reference/kushch2013.csv, with its source): the one table
+// every test compares with.
+inline double kushch_k_over_km(const std::string& lattice, double solid_fraction, double conductivity_ratio) {
+  std::ifstream in(std::string(TPDNET_SOURCE_DIR) + "/data/reference/kushch2013.csv");
+  if (!in) throw std::runtime_error("data/reference/kushch2013.csv: cannot open");
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("lattice,", 0) == 0) continue;
+    std::istringstream fields(line);
+    std::string kind, c, ratio, value;
+    std::getline(fields, kind, ',');
+    std::getline(fields, c, ',');
+    std::getline(fields, ratio, ',');
+    std::getline(fields, value, ',');
+    if (kind == lattice && std::stod(c) == solid_fraction && std::stod(ratio) == conductivity_ratio)
+      return std::stod(value);
+  }
+  throw std::runtime_error("data/reference/kushch2013.csv has no " + lattice + " " + std::to_string(solid_fraction) +
+                           " " + std::to_string(conductivity_ratio));
 }
 
 }  // namespace tpdnet::test

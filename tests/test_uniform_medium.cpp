@@ -44,8 +44,9 @@ TEST(UniformMedium, TouchingSimpleCubicSlabHasItsChainsExactRatio) {
     ASSERT_TRUE(r.uniform_medium_ratio.has_value());
     EXPECT_NEAR(*r.uniform_medium_ratio / exact, 1.0, 1e-6) << "fluid: " << fluid << " exact " << exact;
     EXPECT_DOUBLE_EQ(r.k_eff_normalized_W_per_mK(), r.keff.k_eff_W_per_mK / *r.uniform_medium_ratio);
+    // The end spheres' isothermal halves reach past the sets' centres: the bed's value is not 1.
+    EXPECT_GT(*r.uniform_medium_ratio, 1.1);
   }
-  EXPECT_GT(exact, 1.1);  // the end spheres' isothermal halves reach past the sets' centres
 }
 
 TEST(UniformMedium, PeriodicCellIsItsOwnUniformMedium) {
