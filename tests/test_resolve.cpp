@@ -40,23 +40,80 @@ resolve::ResolveResult resolve_text(const std::string& toml, resolve::ResolveOpt
   return resolve::resolve_scene(scene, MaterialLibrary::builtin(), options);
 }
 
-TEST(Richardson, RecoversTheLimitAndOrderOfAPowerLaw) {
-  const double ratio = 1.5, p = 1.7, limit = 5.0;
-  std::vector<double> v;
-  for (int l = 0; l < 3; ++l) v.push_back(limit + 0.3 * std::pow(1.0 / std::pow(ratio, l), p));
-  const auto e = resolve::richardson(v, ratio);
-  EXPECT_NEAR(e.observed_order, p, 1e-9);
-  EXPECT_NEAR(e.value, limit, 1e-9);
-  EXPECT_TRUE(e.monotone);
-  EXPECT_GE(e.error_estimate, std::abs(v.back() - limit) * 0.99);
+std::vector<double> spacings_for(std::vector<double> cells_a_side) {
+  for (double& n : cells_a_side) n = 1.0 / n;
+  return cells_a_side;
 }
 
-TEST(Richardson, NoExtrapolationWhenTheLevelsDoNotConverge) {
-  const auto e = resolve::richardson({1.0, 1.2, 1.1}, 1.5);
-  EXPECT_FALSE(e.monotone);
-  EXPECT_DOUBLE_EQ(e.value, 1.1);
-  EXPECT_DOUBLE_EQ(e.error_estimate, 0.2);
-  EXPECT_TRUE(std::isinf(resolve::richardson({1.0}, 1.5).error_estimate));
+TEST(Richardson, RecoversTheLimitAndOrderOfAPowerLawOnUnevenGrids) {
+  // Issue 37: the grids round to 22, 32 and 49 cells (ratios 1.455, 1.531), not the nominal 1.5; the order and
+  // limit come from the grids' own spacings.
+  const double p = 1.7, limit = 5.0;
+  const std::vector<double> h = spacings_for({22.0, 32.0, 49.0});
+  std::vector<double> v;
+  for (double hl : h) v.push_back(limit + 30.0 * std::pow(hl, p));
+  const auto e = resolve::richardson(v, h);
+  EXPECT_NEAR(e.observed_order, p, 1e-9);
+  EXPECT_NEAR(e.value, limit, 1e-9);
+  EXPECT_TRUE(e.monotone && e.asymptotic);
+  // Roache's safety factor 1.25 on the correction the levels imply.
+  EXPECT_NEAR(e.error_estimate, 1.25 * std::abs(v.back() - limit), 1e-9);
+}
+
+TEST(Richardson, AnOrderOutsideTheRangeIsNotClampedIntoAnEstimate) {
+  // Issue 37: levels 1.90, 1.95, 1.951 (true limit 2.0) gave 1.9513 +- 0.00025 with the order clamped to 4:
+  // an error 200 times the estimate. The observed order (9.7) is reported as it is, the levels are called not
+  // asymptotic, and the guess from the differences (3 x 0.05) covers the true error (0.049).
+  const auto e = resolve::richardson({1.90, 1.95, 1.951}, spacings_for({1.0, 1.5, 2.25}));
+  EXPECT_FALSE(e.asymptotic);
+  EXPECT_GT(e.observed_order, 4.0);
+  EXPECT_DOUBLE_EQ(e.value, 1.951);
+  EXPECT_GE(e.error_estimate, 2.0 - 1.951);
+  EXPECT_NE(e.not_asymptotic.find("outside [0.5, 4]"), std::string::npos) << e.not_asymptotic;
+}
+
+TEST(Richardson, AcceleratingOrAlternatingLevelsAreNotAsymptotic) {
+  // Issue 37: differences that grow (-0.35% then -0.49%) were called "not monotone" and the last step taken as
+  // the error, which bounds no accelerating sequence. Both are flagged, with the finest value kept.
+  const auto accelerating = resolve::richardson({1.0, 0.9965, 0.9916}, spacings_for({1.0, 1.5, 2.25}));
+  EXPECT_FALSE(accelerating.asymptotic);
+  EXPECT_NE(accelerating.not_asymptotic.find("grow"), std::string::npos) << accelerating.not_asymptotic;
+  EXPECT_DOUBLE_EQ(accelerating.value, 0.9916);
+  const auto alternating = resolve::richardson({1.0, 1.2, 1.1}, spacings_for({1.0, 1.5, 2.25}));
+  EXPECT_FALSE(alternating.monotone || alternating.asymptotic);
+  EXPECT_DOUBLE_EQ(alternating.value, 1.1);
+  EXPECT_DOUBLE_EQ(alternating.error_estimate, 3.0 * 0.2);
+  EXPECT_TRUE(std::isinf(resolve::richardson({1.0}, {1.0}).error_estimate));
+  const auto same = resolve::richardson({2.0, 2.0, 2.0}, spacings_for({1.0, 1.5, 2.25}));
+  EXPECT_TRUE(same.asymptotic);
+  EXPECT_EQ(same.error_estimate, 0.0);
+}
+
+TEST(ResolveSolver, APfmgBreakdownIsCaughtAndSolvedWithSmg) {
+  // Issue 37: a touching fcc cell in vacuum (glass at 2.62 W/(m K), 1 N, a/R ~ 0.03): PFMG-CG stopped after one
+  // iteration with hypre reporting a residual of 0, and that level's 2.06 W/(m K) (7x the next) entered the
+  // extrapolation. The true residual (3e-3 there) now shows it, the level is solved again with SMG, and every
+  // level agrees with an SMG-only solve; the levels (0.508, 0.429, 0.358 at 48 cells per diameter) are far from
+  // converged, which the result says instead of extrapolating them.
+  const std::string fcc =
+      "[packing]\nsource = \"lattice\"\nlattice = \"fcc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = "
+      "1.0\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = 2.62\n[boundary]\nkind = \"periodic\"\n";
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = 48.0;
+  const auto r = resolve_text(fcc, o);
+  o.smg = true;
+  const auto smg = resolve_text(fcc, o);
+  ASSERT_EQ(r.levels.size(), smg.levels.size());
+  for (std::size_t l = 0; l < r.levels.size(); ++l) {
+    EXPECT_GT(r.levels[l].iterations, 1) << l;
+    EXPECT_LE(r.levels[l].relative_residual, 1e-9) << l;
+    EXPECT_NEAR(r.levels[l].k_eff_W_per_mK / smg.levels[l].k_eff_W_per_mK, 1.0, 1e-6) << l;
+  }
+  EXPECT_FALSE(r.k_eff.asymptotic);
+  EXPECT_DOUBLE_EQ(r.k_eff.value, r.levels.back().k_eff_W_per_mK);
+  bool said = false;
+  for (const auto& w : r.warnings) said |= w.find("--neck-min-cells") != std::string::npos;
+  EXPECT_TRUE(said);
 }
 
 TEST(ResolveGrid, GradedNodesSpanTheDomainAndRefineAtTheFoci) {
@@ -145,6 +202,15 @@ TEST(Resolve, RefusesWhatItCannotResolve) {
     FAIL() << "no neck refusal";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("neck"), std::string::npos) << e.what();
+  }
+  // Spheres apart in vacuum: nothing conducts between the sets, and no level may pass for a solve.
+  try {
+    resolve_text(
+        "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\n"
+        "spacing_m = 2.2e-3\n[solid]\nmaterial = \"glass\"\n[boundary]\nkind = \"periodic\"\n");
+    FAIL() << "no refusal for a cell that conducts nothing";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no heat leaves the hot set"), std::string::npos) << e.what();
   }
   // A periodic boundary on a bed that is not a lattice.
   EXPECT_THROW(parse_scene("[packing]\nsource = \"dem\"\n[boundary]\nkind = \"periodic\"\n", "t.toml", "."), Error);

@@ -94,17 +94,18 @@ TEST(Robustness, VanishingGasIsRefusedAndEveryCorrelationIsFinite) {
 
 TEST(Robustness, AFailedResolvedSolveIsExitThreeWithItsTolerance) {
   // Issue 35: a touching fcc cell in vacuum stopped PFMG-CG after one iteration; the message printed the
-  // tolerance as 0.000000 and the command exited 1 (bad input) instead of 3 (the solver failed).
+  // tolerance as 0.000000 and the command exited 1 (bad input) instead of 3 (the solver failed). That cell now
+  // solves (PFMG's breakdown is retried with SMG: ResolveSolver test), so the failure is made: one iteration.
   const Workdir w;
-  const fs::path scene = w.dir.write("fcc_vacuum.toml",
-                                     "[packing]\nsource = \"lattice\"\nlattice = \"fcc\"\ncells = [3, 3, 3]\n"
-                                     "radius_m = 1e-3\ncontact_force_N = 1.0\n[solid]\nmaterial = \"glass\"\n"
-                                     "conductivity_W_per_mK = 2.624\n[fluid]\ngas = \"vacuum\"\n"
-                                     "[boundary]\nkind = \"periodic\"\naxis = \"z\"\n");
-  const Outcome o = w.run("resolve " + scene.string() + " --json " + (w / "r.json").string());
-  if (o.exit_code == 0) GTEST_SKIP() << "the resolve converged here (hypre's first level did not stall)";
+  const fs::path scene = w.dir.write("sc_air.toml",
+                                     "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\n"
+                                     "radius_m = 1e-3\nspacing_m = 2.2e-3\n[solid]\nmaterial = \"glass\"\n"
+                                     "[fluid]\ngas = \"air\"\npressure_Pa = 1e7\n[boundary]\nkind = \"periodic\"\n");
+  const Outcome o = w.run("resolve " + scene.string() + " --max-iterations 1 --json " + (w / "r.json").string());
   EXPECT_EQ(o.exit_code, 3) << w.err();
-  EXPECT_NE(w.err().find("did not reach the relative residual 1e-10"), std::string::npos) << w.err();
+  EXPECT_NE(w.err().find("SMG-CG did not reach the relative residual 1e-10 in 1 iterations"), std::string::npos)
+      << w.err();
+  EXPECT_NE(w.err().find("after PFMG-CG stopped at a relative residual of"), std::string::npos) << w.err();
   EXPECT_EQ(w.err().find("0.000000"), std::string::npos) << w.err();
   EXPECT_FALSE(fs::exists(w / "r.json"));
 }

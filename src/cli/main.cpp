@@ -77,7 +77,11 @@ void add_resolve_options(CLI::App* app, tpdnet::resolve::ResolveOptions& o) {
   app->add_flag("--overlap-contacts", o.overlap_contacts,
                 "Overlapping spheres of a bed meet over their whole overlap circle (default: over the network's Hertz "
                 "contact radius, the rest of the lens fluid)");
-  app->add_flag("--smg", o.smg, "SMG instead of PFMG as CG's preconditioner");
+  app->add_flag("--smg", o.smg,
+                "SMG instead of PFMG as CG's preconditioner (PFMG-CG that stops short is retried with SMG anyway)");
+  app->add_option("--max-iterations", o.max_iterations, "CG iterations per level, at most")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
   app->add_option("--tolerance", o.tolerance, "CG's relative residual")
       ->check(CLI::Range(1e-14, 1e-3))
       ->capture_default_str();

@@ -26,6 +26,7 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
   j["observed_order"] = r.k_eff.observed_order;
   j["extrapolation"] = r.k_eff.note;
   j["monotone_convergence"] = r.k_eff.monotone;
+  j["asymptotic"] = r.k_eff.asymptotic;  // false: the estimate is a guess, not a bound (the warnings say why)
   j["fluid_W_per_mK"] = r.fluid_W_per_mK;
   j["solid_W_per_mK"] = r.solid_W_per_mK;
   if (r.fluid_W_per_mK > 0.0) {

@@ -194,6 +194,7 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
   level.relative_residual = sol.relative_residual;
   level.setup_s = sol.setup_s;
   level.solve_s = sol.solve_s;
+  level.solver_note = sol.note;
   if (!sol.converged) throw SolverFailure("resolve", sol.message);
   std::vector<double>& u = sol.x;
   for (std::size_t c = 0; c < n; ++c)
@@ -202,6 +203,10 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
   // 4. The heat leaving the hot and the cold set; k_eff from their mean.
   double q_hot = 0.0, q_cold = 0.0;
   flows(u, q_hot, q_cold);
+  if (!(q_hot > 0.0) || !std::isfinite(q_hot) || !std::isfinite(q_cold))
+    throw Error("resolve", "at " + detail::format_number(grid.cells[0], "%g") +
+                               " cells a side no heat leaves the hot set (" + detail::format_number(q_hot, "%.3g") +
+                               " W): nothing conducts between the sets (spheres apart in vacuum?)");
   level.heat_flow_W = q_hot;
   level.heat_flow_cold_W = q_cold;
   level.energy_balance = q_hot != 0.0 ? std::abs(q_hot + q_cold) / std::abs(q_hot) : 0.0;
@@ -347,7 +352,7 @@ ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_
 
   double work_total = 0.0, work_done = 0.0;
   for (const Grid& gr : grids) work_total += static_cast<double>(gr.size());
-  std::vector<double> k_levels;
+  std::vector<double> k_levels, spacings;  // spacings: N^(-1/3) of each level's N cells (Roache's h)
   for (std::size_t l = 0; l < grids.size(); ++l) {
     if (progress)
       progress("level " + std::to_string(l + 1) + " of " + std::to_string(grids.size()) + ": " +
@@ -359,6 +364,10 @@ ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_
     level.cells_per_diameter = cpd[l];
     level.estimated_memory_GB = static_cast<double>(grids[l].size()) * bytes_per_cell / 1e9;
     k_levels.push_back(level.k_eff_W_per_mK);
+    spacings.push_back(std::cbrt(1.0 / static_cast<double>(grids[l].size())));
+    if (!level.solver_note.empty())
+      out.warnings.push_back("level of " + detail::format_number(level.cells_per_diameter, "%.3g") +
+                             " cells per diameter: " + level.solver_note);
     out.levels.push_back(level);
     work_done += static_cast<double>(grids[l].size());
     if (last) {
@@ -391,7 +400,11 @@ ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_
     }
   }
   if (progress) progress("done", 1.0);
-  out.k_eff = richardson(k_levels, options.refinement, 1.0);
+  out.k_eff = richardson(k_levels, spacings, 1.0);
+  if (!out.k_eff.not_asymptotic.empty())
+    out.warnings.push_back("the levels are not in the asymptotic range (" + out.k_eff.not_asymptotic +
+                           "): k_eff is the finest level's and its error estimate a guess, not a bound; raise "
+                           "--cells-per-diameter (and, with necks, --neck-min-cells) until the levels converge");
   for (const LevelResult& l : out.levels)
     if (l.energy_balance > 1e-6)
       out.warnings.push_back("level of " + detail::format_number(l.cells_per_diameter, "%.3g") +

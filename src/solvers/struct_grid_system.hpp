@@ -36,6 +36,7 @@ struct StructGridSolution {
   bool converged = false;
   double final_tolerance = 0.0;  // the tolerance the last CG run met (smaller than asked when accept wanted more)
   std::string message;           // why not, when not
+  std::string note;              // what else happened (a PFMG breakdown solved again with SMG), when anything
   double setup_s = 0.0, solve_s = 0.0;
 };
 

@@ -53,6 +53,7 @@ struct LevelResult {
   long long unconnected_cells = 0;  // cells no conducting path joins to a fixed set (left out)
   double estimated_memory_GB = 0.0;
   double discretize_s = 0.0, setup_s = 0.0, solve_s = 0.0;
+  std::string solver_note;  // e.g. PFMG-CG broke down and SMG-CG solved the level (empty: nothing to say)
 };
 
 struct ResolveResult {
