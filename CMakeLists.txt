@@ -112,6 +112,7 @@ add_library(tpdnet_lib SHARED
   src/network/conductance.cpp
   src/network/bed_network.cpp
   src/network/keff.cpp
+  src/network/interior_keff.cpp
   src/dem/contact_law.cpp
   src/dem/neighbour_list.cpp
   src/dem/settle.cpp
@@ -215,11 +216,10 @@ if(TPDNET_BUILD_PYTHON)
     set_target_properties(tpdnet_python PROPERTIES OUTPUT_NAME _tpdnet LIBRARY_OUTPUT_DIRECTORY "${TPDNET_PYTHON_DIR}/tpdnet")
     target_compile_options(tpdnet_python PRIVATE ${TPDNET_WARNINGS})
     target_link_libraries(tpdnet_python PRIVATE tpdnet_apps)
-    add_custom_command(
-      TARGET tpdnet_python POST_BUILD
-      COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/src/python/tpdnet/__init__.py"
-              "${TPDNET_PYTHON_DIR}/tpdnet/__init__.py"
-      COMMENT "Placing the tpdnet Python package in ${TPDNET_PYTHON_DIR}")
+    # Copied at configure time and again whenever it changes (configure_file makes it a dependency of the
+    # build system; a POST_BUILD copy missed edits of __init__.py alone).
+    configure_file("${CMAKE_CURRENT_SOURCE_DIR}/src/python/tpdnet/__init__.py"
+                   "${TPDNET_PYTHON_DIR}/tpdnet/__init__.py" COPYONLY)
   else()
     message(WARNING "tpdnet: no Python module (needs pybind11-dev, python3-dev, python3-numpy: scripts/install-deps.sh)")
   endif()

@@ -45,7 +45,8 @@ set(TPDNET_TESTS
   test_tessellation
   test_face_model
   test_uniform_medium
-  test_compare)
+  test_compare
+  test_interior_keff)
 foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tpdnet_apps GTest::gtest_main Eigen3::Eigen)  # the apps bring src/: tests see private headers

@@ -133,7 +133,12 @@ TEST(Sweep, CsvHasOneRowPerPoint) {
   std::ifstream in(dir.path() / "s.csv");
   std::string header, line;
   std::getline(in, header);
-  EXPECT_EQ(header.rfind("fluid.pressure_Pa,k_eff_W_per_mK,contact_fraction,gas_fraction,liquid_fraction", 0), 0u);
+  // The 12 x 14 bed has an interior: its k_eff and standard error follow the set-based value.
+  EXPECT_EQ(header.rfind("fluid.pressure_Pa,k_eff_W_per_mK,k_eff_interior_W_per_mK,"
+                         "k_eff_interior_standard_error_W_per_mK,contact_fraction,gas_fraction,liquid_fraction",
+                         0),
+            0u)
+      << header;
   EXPECT_NE(header.find("zbs_W_per_mK"), std::string::npos);
   int rows = 0;
   double previous = 0.0;

@@ -218,6 +218,17 @@ nlohmann::json result_to_json(const Scene& scene, const RunResult& r) {
       j["uniform_medium_ratio"] = *r.uniform_medium_ratio;
       j["k_eff_normalized_W_per_mK"] = r.k_eff_normalized_W_per_mK();
     }
+    if (r.interior_fit.available) {
+      j["k_eff_interior_W_per_mK"] = r.interior_fit.k_eff_W_per_mK;
+      j["k_eff_interior_standard_error_W_per_mK"] = r.interior_fit.standard_error_W_per_mK;
+      j["interior_fit"] = {{"particles", r.interior_fit.particles},
+                           {"from_m", r.interior_fit.from_m},
+                           {"to_m", r.interior_fit.to_m},
+                           {"note", r.interior_fit.note}};
+    } else {
+      j["k_eff_interior_W_per_mK"] = nullptr;
+      j["interior_fit"] = {{"note", r.interior_fit.note}};
+    }
     j["heat_flow_W"] = k.heat_flow_W;
     j["heat_flow_cold_W"] = k.heat_flow_cold_W;
     j["energy_balance"] = k.energy_balance;
@@ -325,8 +336,17 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
     os << buf;
     return os.str();
   }
-  std::snprintf(buf, sizeof buf, "k_eff        %.6g W/(m K)   (%d-D %s)\n", k.k_eff_W_per_mK, k.dimension,
-                to_string(scene.boundary.kind).c_str());
+  if (r.interior_fit.available) {
+    // The bed's property first; the set-based value is the apparatus' (the sets' geometry in it).
+    std::snprintf(buf, sizeof buf,
+                  "k_eff bed    %.6g +- %.2g W/(m K)   (interior: the heat flow over the mean gradient of %zu free "
+                  "particles 2 diameters or more from the sets and walls)\n",
+                  r.interior_fit.k_eff_W_per_mK, r.interior_fit.standard_error_W_per_mK, r.interior_fit.particles);
+    os << buf;
+  }
+  std::snprintf(buf, sizeof buf, "k_eff        %.6g W/(m K)   (%d-D %s%s)\n", k.k_eff_W_per_mK, k.dimension,
+                to_string(scene.boundary.kind).c_str(),
+                r.interior_fit.available ? ", between the held sets: their layers' geometry is in it" : "");
   os << buf;
   if (r.uniform_medium_ratio) {
     std::snprintf(buf, sizeof buf,

@@ -1,6 +1,7 @@
 // Sweep CSV and PNG output.
 #include "tpdnet/output/sweep_output.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "base/atomic_file.hpp"
@@ -45,9 +46,12 @@ std::string sweep_axis_label(const std::string& key) {
 void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
   const bool ms = any_masamune(s), corr = any_correlations(s), liquid = wet(s);
   const bool normalized = s.uniform_medium_ratio.has_value();
+  const bool interior =
+      std::any_of(s.rows.begin(), s.rows.end(), [](const SweepRow& r) { return r.interior_fit.available; });
   write_file_atomically(path, [&](std::ostream& os) {
     os << s.key << ",k_eff_W_per_mK";
     if (normalized) os << ",uniform_medium_ratio,k_eff_normalized_W_per_mK";
+    if (interior) os << ",k_eff_interior_W_per_mK,k_eff_interior_standard_error_W_per_mK";
     os << ",contact_fraction,gas_fraction,liquid_fraction,energy_balance,relative_residual,"
           "max_biot";
     if (liquid) os << ",filling_angle_deg,saturation";
@@ -60,6 +64,9 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
         os << ',' << num(r.keff.k_eff_W_per_mK);
         if (normalized)
           os << ',' << num(*s.uniform_medium_ratio) << ',' << num(r.keff.k_eff_W_per_mK / *s.uniform_medium_ratio);
+        if (interior)
+          os << ',' << (r.interior_fit.available ? num(r.interior_fit.k_eff_W_per_mK) : "") << ','
+             << (r.interior_fit.available ? num(r.interior_fit.standard_error_W_per_mK) : "");
         os << ',' << num(r.keff.breakdown.contact) << ',' << num(r.keff.breakdown.gas) << ','
            << num(r.keff.breakdown.liquid) << ',' << num(r.keff.energy_balance) << ',' << num(r.relative_residual)
            << ',' << num(r.max_biot);
@@ -78,6 +85,7 @@ void write_sweep_csv(const SweepResult& s, const std::filesystem::path& path) {
       } else {
         os << ",,,,,,,";
         if (normalized) os << ",,";
+        if (interior) os << ",,";
         if (liquid) os << ",,";
         if (corr) os << ",,,,";
         if (ms) os << ',';

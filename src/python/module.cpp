@@ -438,6 +438,11 @@ PYBIND11_MODULE(_tpdnet, m) {
                                if (!r.result.has_keff()) return py::none();
                                return py::float_(r.result.keff.k_eff_W_per_mK);
                              })
+      .def_property_readonly("k_eff_interior_W_per_mK",
+                             [](const PyResult& r) -> py::object {
+                               if (!r.result.has_keff() || !r.result.interior_fit.available) return py::none();
+                               return py::float_(r.result.interior_fit.k_eff_W_per_mK);
+                             })
       .def_property_readonly("k_eff_normalized_W_per_mK",
                              [](const PyResult& r) -> py::object {
                                if (!r.result.has_keff() || !r.result.uniform_medium_ratio) return py::none();
@@ -468,10 +473,12 @@ PYBIND11_MODULE(_tpdnet, m) {
       py::gil_scoped_release release;
       r = run_sweep(scene, library(), spec);
     }
-    std::vector<double> k, contact, gas, liquid;
+    std::vector<double> k, interior, contact, gas, liquid;
     py::list ok, messages;
     for (const SweepRow& row : r.rows) {
       k.push_back(row.ok ? row.keff.k_eff_W_per_mK : std::numeric_limits<double>::quiet_NaN());
+      interior.push_back(row.ok && row.interior_fit.available ? row.interior_fit.k_eff_W_per_mK
+                                                              : std::numeric_limits<double>::quiet_NaN());
       contact.push_back(row.keff.breakdown.contact), gas.push_back(row.keff.breakdown.gas);
       liquid.push_back(row.keff.breakdown.liquid);
       ok.append(row.ok), messages.append(row.message);
@@ -480,6 +487,7 @@ PYBIND11_MODULE(_tpdnet, m) {
     d["key"] = key;
     d["values"] = array_of(values);
     d["k_eff_W_per_mK"] = array_of(k);
+    d["k_eff_interior_W_per_mK"] = array_of(interior);  // NaN where the bed has no interior to fit
     if (r.uniform_medium_ratio) {
       std::vector<double> normalized = k;  // a failed point's NaN stays NaN
       for (double& x : normalized) x /= *r.uniform_medium_ratio;

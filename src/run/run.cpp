@@ -587,6 +587,10 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
     } else if (out.keff.energy_balance > 1e-8)
       out.warnings.push_back("energy balance |Q_hot + Q_cold| / |Q_hot| = " + fmt("%.3g", out.keff.energy_balance) +
                              " is larger than a direct solve should give");
+    if (out.steady.ok())
+      out.interior_fit =
+          interior_keff(*bed_.packing, out.network, out.steady.rise_K, out.keff, scene.boundary, bed_.boundary, 2.0,
+                        [](double* values, int count) { parallel::sum_over_ranks(values, count); });
   }
   out.times.keff_s = clock.lap();
   return out;

@@ -107,6 +107,7 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
     p.row.ok = r.ok();
     p.row.message = r.steady.message;
     p.row.keff = r.keff;
+    p.row.interior_fit = r.interior_fit;
     p.row.fluid = r.fluid;
     p.row.correlations = r.correlations;
     p.row.relative_residual = r.steady.relative_residual;

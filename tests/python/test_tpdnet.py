@@ -161,6 +161,19 @@ def test_normalized_k_eff_is_k_eff_over_the_beds_uniform_medium_ratio():
     np.testing.assert_allclose(sw["k_eff_normalized_W_per_mK"], sw["k_eff_W_per_mK"] / ratio, rtol=1e-12)
 
 
+def test_interior_k_eff_matches_the_json_the_sweep_and_the_seeds_chain():
+    # vargas2002 on a touching sc slab in vacuum: one chain per column, the interior fit is the set-based k_eff.
+    chain = dict(LATTICE, packing=dict(LATTICE["packing"], cells=[7, 7, 12]), fluid={"gas": "vacuum"},
+                 conduction={"model": "vargas2002"})
+    r = tpdnet.run(tpdnet.Scene(chain))
+    assert r.k_eff_interior_W_per_mK == pytest.approx(r.k_eff_W_per_mK, rel=1e-9)
+    assert r["k_eff_interior_W_per_mK"] == r.k_eff_interior_W_per_mK
+    air = tpdnet.Scene(dict(chain, fluid={"gas": "air", "pressure_Pa": 1e5}))
+    sw = tpdnet.sweep(air, "fluid.pressure_Pa", [10.0, 1e5])
+    np.testing.assert_allclose(sw["k_eff_interior_W_per_mK"][1], tpdnet.run(air).k_eff_interior_W_per_mK, rtol=1e-9)
+    assert tpdnet.run(tpdnet.Scene(LATTICE)).k_eff_interior_W_per_mK is None  # 4 x 4 x 5: no interior
+
+
 def test_transient_and_explicit_reach_the_steady_state():
     scene = tpdnet.Scene(LATTICE)
     steady = tpdnet.run(scene).k_eff_W_per_mK

@@ -16,6 +16,7 @@
 #include "tpdnet/geometry/boundary.hpp"
 #include "tpdnet/geometry/porosity.hpp"
 #include "tpdnet/network/conductance.hpp"
+#include "tpdnet/network/interior_keff.hpp"
 #include "tpdnet/network/keff.hpp"
 #include "tpdnet/scene/scene.hpp"
 #include "tpdnet/solvers/explicit.hpp"
@@ -100,8 +101,9 @@ struct RunResult {
   InteriorModel interior = InteriorModel::none;
   BedPorosity porosity;  // of the bed's region (fed to the correlations)
   Network network;
-  SteadySolution steady;  // status, residual, rise_K per node
-  KeffResult keff;        // valid when steady.ok()
+  SteadySolution steady;      // status, residual, rise_K per node
+  KeffResult keff;            // valid when steady.ok()
+  InteriorKeff interior_fit;  // the bed's own k_eff, fitted in its interior (bounded beds; see interior_keff.hpp)
   // [boundary] normalize: k_eff / k of a uniform medium on this bed between the same sets (uniform_medium.hpp).
   std::optional<double> uniform_medium_ratio;
   double k_eff_normalized_W_per_mK() const { return keff.k_eff_W_per_mK / uniform_medium_ratio.value_or(1.0); }

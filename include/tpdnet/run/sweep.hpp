@@ -37,6 +37,7 @@ struct SweepRow {
   bool ok = false;
   std::string message;  // when !ok
   KeffResult keff;
+  InteriorKeff interior_fit;  // the bed's own k_eff from its interior (bounded beds)
   FluidReport fluid;
   CorrelationReport correlations;
   double relative_residual = 0.0;

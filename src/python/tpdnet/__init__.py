@@ -166,6 +166,12 @@ class Result:
         return self._r.k_eff_W_per_mK
 
     @property
+    def k_eff_interior_W_per_mK(self):
+        """The bed's own k_eff: the heat flow over the mean gradient fitted to the free particles 2 diameters or
+        more from the sets and walls (docs/results.md: Interior k_eff); None for a periodic cell or a bed too thin."""
+        return self._r.k_eff_interior_W_per_mK
+
+    @property
     def k_eff_normalized_W_per_mK(self):
         """k_eff / uniform_medium_ratio with [boundary] normalize = true (docs/results.md: Normalized k_eff), else None."""
         return self._r.k_eff_normalized_W_per_mK
@@ -244,7 +250,8 @@ class Model:
 
 def sweep(scene, key, values):
     """k_eff over values of one sweepable key, on one bed: a dict of numpy arrays (values, k_eff_W_per_mK,
-    k_eff_normalized_W_per_mK with [boundary] normalize, contact/gas/liquid fractions) with ok and message
+    k_eff_interior_W_per_mK (NaN without an interior), k_eff_normalized_W_per_mK with [boundary] normalize,
+    contact/gas/liquid fractions) with ok and message
     per point."""
     return _tpdnet.sweep(scene._s, key, [float(v) for v in values])
 
