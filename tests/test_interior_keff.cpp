@@ -2,11 +2,7 @@
 // own conductivity, independent of the bed's length where the set-based value is not.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
-
-#include "base/csv.hpp"
+#include "csv_support.hpp"
 #include "test_support.hpp"
 #include "tpdnet/output/sweep_output.hpp"
 #include "tpdnet/run/sweep.hpp"
@@ -50,20 +46,16 @@ TEST(InteriorKeff, TheSweepTableCarriesItBesideTheSetBasedValue) {
   const SweepResult sweep =
       run_sweep(base, MaterialLibrary::builtin(), SweepSpec{"fluid.pressure_Pa", SweepSpacing::values, {1e2, 1e5}});
   write_sweep_csv(sweep, dir.path() / "s.csv");
-  std::ifstream in(dir.path() / "s.csv");
-  std::string header, line;
-  std::getline(in, header);
-  const auto names = detail::split_csv_line(header);
-  const auto column = std::find(names.begin(), names.end(), "k_eff_interior_W_per_mK");
-  ASSERT_NE(column, names.end()) << header;
-  for (double pressure_Pa : {1e2, 1e5}) {
-    ASSERT_TRUE(std::getline(in, line));
+  const CsvTable table = read_csv_table(dir.path() / "s.csv");
+  ASSERT_TRUE(table.has("k_eff_interior_W_per_mK"));
+  const std::vector<double> pressures_Pa{1e2, 1e5};
+  for (std::size_t k = 0; k < pressures_Pa.size(); ++k) {
     Scene alone = base;
-    set_scene_number(alone, "fluid.pressure_Pa", pressure_Pa);
+    set_scene_number(alone, "fluid.pressure_Pa", pressures_Pa[k]);
     const RunResult r = run_scene(alone, MaterialLibrary::builtin());
     ASSERT_TRUE(r.interior_fit.available);
-    const double csv = std::stod(detail::split_csv_line(line)[static_cast<std::size_t>(column - names.begin())]);
-    EXPECT_NEAR(csv / r.interior_fit.k_eff_W_per_mK, 1.0, 1e-9) << pressure_Pa;
+    EXPECT_NEAR(table.number(k, "k_eff_interior_W_per_mK") / r.interior_fit.k_eff_W_per_mK, 1.0, 1e-9)
+        << pressures_Pa[k];
   }
 }
 

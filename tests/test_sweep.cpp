@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "base/csv.hpp"
+#include "csv_support.hpp"
 #include "test_support.hpp"
 #include "tpdnet/base/error.hpp"
 #include "tpdnet/output/sweep_output.hpp"
@@ -160,21 +161,16 @@ TEST(Sweep, CsvCarriesHadleyBesideZbs) {
   const SweepResult sweep =
       run_sweep(base, MaterialLibrary::builtin(), SweepSpec{"fluid.pressure_Pa", SweepSpacing::values, {1e3, 1e5}});
   write_sweep_csv(sweep, dir.path() / "s.csv");
-  std::ifstream in(dir.path() / "s.csv");
-  std::string header, line;
-  std::getline(in, header);
-  const auto names = detail::split_csv_line(header);
-  const auto column = std::find(names.begin(), names.end(), "hadley_W_per_mK");
-  ASSERT_NE(column, names.end()) << header;
-  EXPECT_EQ(*(column - 1), "zbs_W_per_mK");
-  for (const auto& row : sweep.rows) {
-    ASSERT_TRUE(std::getline(in, line));
-    const auto fields = detail::split_csv_line(line);
-    const auto& c = row.correlations;
+  const CsvTable table = read_csv_table(dir.path() / "s.csv");
+  const std::size_t column = table.column("hadley_W_per_mK");
+  EXPECT_EQ(table.names.at(column - 1), "zbs_W_per_mK");
+  ASSERT_EQ(table.rows.size(), sweep.rows.size());
+  for (std::size_t k = 0; k < sweep.rows.size(); ++k) {
+    const auto& c = sweep.rows[k].correlations;
     ASSERT_TRUE(c.applicable);
     const auto expected = correlations::hadley_W_per_mK(c.solid_W_per_mK, c.fluid_W_per_mK, c.porosity);
     ASSERT_TRUE(expected.has_value());
-    EXPECT_NEAR(std::stod(fields[static_cast<std::size_t>(column - names.begin())]) / *expected, 1.0, 1e-9);
+    EXPECT_NEAR(table.number(k, "hadley_W_per_mK") / *expected, 1.0, 1e-9);
   }
 }
 
