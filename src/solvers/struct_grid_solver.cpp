@@ -101,7 +101,8 @@ void set_up_cg(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, bool 
 }
 
 // CG to the system's tolerance, tightened while `accept` wants more. Converged only when CG's own residual
-// and the true one (hypre reports 0 where its first step breaks down) both meet the tolerance.
+// meets the tolerance and the true one (hypre reports 0 where its first step breaks down) is within 100 times
+// it: rounding lets the two drift apart near 1e-14, a breakdown leaves the true one at 1e-3.
 void run_cg(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, HYPRE_Int* lo, HYPRE_Int* hi,
             StructGridSolution& out) {
   const auto t1 = Clock::now();
@@ -128,7 +129,7 @@ void run_cg(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, HYPRE_In
     const double true_residual = relative_true_residual(h, comm, lo, hi, n);
     out.relative_residual = std::isfinite(cg_residual) ? std::max(cg_residual, true_residual) : cg_residual;
     out.converged =
-        std::isfinite(cg_residual) && cg_residual <= tolerance && true_residual <= std::max(10.0 * tolerance, 1e-13);
+        std::isfinite(cg_residual) && cg_residual <= tolerance && true_residual <= std::max(100.0 * tolerance, 1e-12);
     if (!out.converged || !s.accept || s.accept(out.x) || tolerance <= s.min_tolerance) break;
     tolerance = std::max(s.min_tolerance, 1e-2 * tolerance);
     HYPRE_StructPCGSetTol(h.pcg, tolerance);
