@@ -2,10 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <random>
 #include <sstream>
 
 #include "test_support.hpp"
@@ -303,6 +305,69 @@ TEST(LammpsDump, PeriodicBoxesUseTheMinimumImage) {
   // A slab along a periodic axis has no ends.
   dir.write("lattice.dump", lattice_dump("ff ff pp"));
   EXPECT_THROW(test::run_text(test::scene_text("periodic_lattice_dump"), dir.path()), Error);
+}
+
+TEST(LammpsDump, ABoxPeriodicOnAllThreeAxesIsAPeriodicCell) {
+  // Issue 36: `kind = "periodic"` was for lattices only. A dump whose BOX BOUNDS say pp pp pp is a periodic cell:
+  // the 6 x 6 x 6 sc lattice as such a dump gives the periodic lattice's own k_eff (the same spheres) for the
+  // seed's chain in vacuum and for radical_face's faces (voro++'s periodic tessellation) in air.
+  test::TempDir dir;
+  dir.write("lattice.dump", lattice_dump("pp pp pp"));
+  const std::string lattice =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [6, 6, 6]\nradius_m = 1e-3\n"
+      "contact_force_N = 1.0\n";
+  for (const auto& [model, fluid] : std::vector<std::pair<std::string, std::string>>{
+           {"vargas2002", ""}, {"radical_face", "[fluid]\ngas = \"air\"\npressure_Pa = 101325\n"}}) {
+    const std::string common = "[solid]\nmaterial = \"glass\"\n[conduction]\nmodel = \"" + model + "\"\n" + fluid +
+                               "[boundary]\nkind = \"periodic\"\naxis = \"z\"\n";
+    const RunResult from_dump = test::run_text(
+        common +
+            "[packing]\nsource = \"file\"\nformat = \"liggghts\"\npath = \"lattice.dump\"\ncontact_force_N = 1.0\n",
+        dir.path());
+    const RunResult from_lattice = test::run_text(common + lattice);
+    ASSERT_TRUE(from_dump.ok() && from_lattice.ok()) << model;
+    EXPECT_NEAR(from_dump.keff.k_eff_W_per_mK / from_lattice.keff.k_eff_W_per_mK, 1.0, 1e-10) << model;
+  }
+  // Walls on one axis: no periodic cell, and the axis is named.
+  dir.write("lattice.dump", lattice_dump("pp pp ff"));
+  try {
+    test::run_text(
+        test::scene_text("periodic_lattice_dump")
+            .replace(test::scene_text("periodic_lattice_dump").find("kind = \"slab\""), 13, "kind = \"periodic\""),
+        dir.path());
+    ADD_FAILURE() << "a box walled along z was taken as a periodic cell";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("periodic on all three axes, and z is not"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LammpsDump, ARandomPeriodicBedAtEqualConductivitiesConductsAsTheFluid) {
+  // 216 polydisperse spheres (r 0.95-1 mm) jittered off an sc lattice of 2.4 mm in a pp pp pp box, none
+  // touching, k_s = k_f in a continuum gas: radical_face gives k_f to its face quadrature's 1e-6 (measured
+  // -1.0e-6), and no bound warning for that part in a million.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> jitter(-1.5e-4, 1.5e-4), radius(0.95e-3, 1e-3);
+  const double L = 6 * 2.4e-3;
+  std::string dump = "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n216\nITEM: BOX BOUNDS pp pp pp\n0 " + test::num(L) +
+                     "\n0 " + test::num(L) + "\n0 " + test::num(L) + "\nITEM: ATOMS id type x y z radius\n";
+  for (int id = 1, k = 0; k < 6; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i, ++id) {
+        dump += std::to_string(id) + " 1";
+        for (int c : {i, j, k}) dump += " " + test::num(std::fmod(1.2e-3 + 2.4e-3 * c + jitter(random) + L, L));
+        dump += " " + test::num(radius(random)) + "\n";
+      }
+  test::TempDir dir;
+  dir.write("random.dump", dump);
+  const RunResult r = test::run_text(
+      "[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = 0.0262\n[conduction]\nmodel = \"radical_face\"\n"
+      "[fluid]\ngas = \"air\"\npressure_Pa = 1e7\ntemperature_K = 300\n[boundary]\nkind = \"periodic\"\naxis = \"z\"\n"
+      "[packing]\nsource = \"file\"\nformat = \"liggghts\"\npath = \"random.dump\"\ncontact_force_N = 1.0\n",
+      dir.path());
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r.contacts->size(), 0u);
+  EXPECT_NEAR(r.keff.k_eff_W_per_mK / r.fluid.gas_conductivity_W_per_mK, 1.0, 1e-5);
+  for (const auto& w : r.warnings) EXPECT_EQ(w.find("Hashin-Shtrikman"), std::string::npos) << w;
 }
 
 // Real LIGGGHTS 3.8 dumps (tests/data/liggghts/small.in: 59 spheres of two types, poured and settled).

@@ -173,8 +173,12 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
   if (spec.kind == BoundaryKind::periodic) {
     // A periodic cell under a mean gradient along the axis: every particle free but one, pinned at cold_K
     // (the jump across the period sets the rest).
-    if (!packing.box.periodic[static_cast<std::size_t>(spec.axis)])
-      throw Error("[boundary] kind", "periodic needs a packing periodic along the axis (a periodic lattice)");
+    for (int d = 0; d < 3; ++d)
+      if (!packing.box.periodic[static_cast<std::size_t>(d)])
+        throw Error("[boundary] kind", std::string("periodic needs a packing periodic on all three axes, and ") +
+                                           "xyz"[d] +
+                                           " is not (a lattice, or a LIGGGHTS/LAMMPS dump whose BOX BOUNDS say pp pp "
+                                           "pp; a CSV bed has no periodic box)");
     BoundaryAssignment out;
     out.role.assign(packing.size(), NodeRole::free);
     if (packing.size() == 0) throw Error("boundary", "the packing is empty");

@@ -419,7 +419,9 @@ ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_
 Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) {
   const PackingOptions& p = scene.packing;
   if (p.source != PackingSource::lattice || p.lattice == LatticeKind::hex2d)
-    throw Error("[boundary] kind", "periodic needs [packing] source = \"lattice\" with lattice = sc, bcc or fcc");
+    throw Error("[boundary] kind",
+                "the resolve's periodic cell is a lattice's (sc, bcc or fcc): a periodic bed read from a file is "
+                "solved by the network (tpdnet run) but not resolved yet");
   const MaterialLibrary materials = with_scene_materials(library, scene);
   const Solid& solid = materials.solid(scene.material);
   const double r = p.radius_m;

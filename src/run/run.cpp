@@ -753,13 +753,16 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
     if (out.has_keff() && bed_.dimension == 3) {
       const double k = out.keff.k_eff_W_per_mK;
       const double hi = c.hashin_shtrikman_upper_W_per_mK, lo = c.hashin_shtrikman_lower_W_per_mK;
-      if (k > hi)
+      // A part in 1e5 is the face quadrature's own accuracy (radical_face gives k_f to 1e-6 on a random periodic
+      // bed at k_s = k_f, where both bounds are k_f), not a miss of the physics.
+      constexpr double slack = 1e-5;
+      if (k > hi * (1.0 + slack))
         out.warnings.push_back("k_eff = " + fmt("%.4g", k) + " W/(m K) lies above the Hashin-Shtrikman upper bound " +
                                fmt("%.4g", hi) + " W/(m K) at porosity " + fmt("%.3g", e) + " (ratio " +
                                fmt("%.3g", k / hi) + "): no isotropic bed of these phases conducts that well; the " +
                                out.conduction_model +
                                " model over-predicts here (tpdnet models lists the alternatives)");
-      else if (k < lo) {
+      else if (k < lo * (1.0 - slack)) {
         // The bounds are the continuum gas's. A rarefied gas (its temperature jump M not small against the
         // pores, taken as a diameter) adds a resistance at every surface, which lowers k_eff: the upper bound
         // still holds, the lower one does not, and a k_eff below it is no miss of the model by itself.

@@ -11,7 +11,8 @@ std::vector<SceneKey> boundary_keys() {
   return {
       // [boundary]
       {{"boundary", "kind", K::string, "", "slab", "slab | coaxial | periodic",
-        "the hot and cold sets' geometry (periodic: a sc/bcc/fcc lattice's cells under a mean gradient along axis)"},
+        "the hot and cold sets' geometry (periodic: a sc/bcc/fcc lattice's cells, or a dump whose box is pp pp pp, "
+        "under a mean gradient along axis)"},
        [](T t, N k, Scene& s) { s.boundary.kind = enum_key(t, k, boundary_kind_from_string); },
        [](const Scene& s) -> SceneValue { return to_string(s.boundary.kind); }},
       {{"boundary", "axis", K::string, "", "z", "x | y | z", "heat flows along +axis (hot at the low end)"},

@@ -254,11 +254,15 @@ void validate_scene(const Scene& s) {
   }
   if (s.boundary.kind == BoundaryKind::periodic && s.solve.mode != SolveMode::steady)
     throw Error("[solve] mode", "a periodic cell is solved steady only (the explicit update has no periodic jump)");
+  // A periodic cell: a lattice of the cubic family, or a file bed whose box is periodic on all three axes
+  // (checked when the bed is read: a LIGGGHTS/LAMMPS dump whose BOX BOUNDS say pp pp pp).
   if (s.boundary.kind == BoundaryKind::periodic &&
-      (s.packing.source != PackingSource::lattice || s.packing.lattice == LatticeKind::hex2d))
+      (s.packing.source == PackingSource::dem ||
+       (s.packing.source == PackingSource::lattice && s.packing.lattice == LatticeKind::hex2d)))
     throw Error("[boundary] kind",
-                "periodic needs a lattice of the cubic family: [packing] source = \"lattice\" with lattice = sc, "
-                "bcc or fcc (a bed that is not a lattice has no periodic cell)");
+                "periodic needs a lattice of the cubic family ([packing] source = \"lattice\" with lattice = sc, "
+                "bcc or fcc) or a file bed whose box is periodic on all three axes (a LIGGGHTS/LAMMPS dump with "
+                "BOX BOUNDS pp pp pp); the DEM packer makes bounded beds only");
   if (s.boundary.kind == BoundaryKind::coaxial && !(s.boundary.R2_m > s.boundary.R1_m))
     throw Error("[boundary] R2_m", "R2_m = " + fmt(s.boundary.R2_m) + " must exceed R1_m = " + fmt(s.boundary.R1_m));
   const FluidOptions& f = s.fluid;
