@@ -139,6 +139,7 @@ add_library(tpdnet_lib SHARED
   src/run/run.cpp
   src/run/sweep.cpp
   src/run/uniform_medium.cpp
+  src/run/keff_tensor.cpp
   src/output/results.cpp
   src/output/plot.cpp
   src/output/sweep_output.cpp

@@ -46,7 +46,8 @@ set(TPDNET_TESTS
   test_face_model
   test_uniform_medium
   test_compare
-  test_interior_keff)
+  test_interior_keff
+  test_keff_tensor)
 foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tpdnet_apps GTest::gtest_main Eigen3::Eigen)  # the apps bring src/: tests see private headers

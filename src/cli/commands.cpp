@@ -31,6 +31,7 @@
 #include "tpdnet/output/vtk_output.hpp"
 #include "tpdnet/physics/conduction_model.hpp"
 #include "tpdnet/resolve/resolve.hpp"
+#include "tpdnet/run/keff_tensor.hpp"
 #include "tpdnet/run/run.hpp"
 #include "tpdnet/run/sweep.hpp"
 #include "tpdnet/scene/scene.hpp"
@@ -114,6 +115,10 @@ int run_command(const RunArgs& args) {
     throw Error(scene.source + ": [solve] mode",
                 "--out writes transient outputs: it needs mode = \"transient\" or "
                 "\"explicit\" (use --temperatures for a steady field)");
+  if (args.tensor && scene.boundary.kind != BoundaryKind::periodic)
+    throw Error(scene.source + ": [boundary] kind",
+                "--tensor needs a periodic cell (kind = \"periodic\"): a bounded bed has one gradient, between its "
+                "sets");
   const MaterialLibrary materials = MaterialLibrary::builtin();
   const bool root = parallel::is_root();  // under mpirun, only rank 0 reports and writes
   const bool json_to_stdout = args.json_path && *args.json_path == "-";
@@ -140,7 +145,12 @@ int run_command(const RunArgs& args) {
     std::cerr << "tpdnet: " << scene.source << ": solve failed: " << result.failure() << "\n";
     return exit_numerical_error;
   }
-  const nlohmann::json json = result_to_json(scene, result);
+  nlohmann::json json = result_to_json(scene, result);
+  std::optional<KeffTensor> tensor;
+  if (args.tensor) {
+    tensor = periodic_keff_tensor(scene, materials, result);
+    json["k_eff_tensor"] = tensor_to_json(*tensor);
+  }
   require_finite(json, scene.source);
   if (temperatures_tmp) write_temperatures_csv(result, *temperatures_tmp);
   if (contacts_tmp) write_contacts_csv(result, *contacts_tmp);
@@ -149,7 +159,7 @@ int run_command(const RunArgs& args) {
   if (json_tmp) write_text_atomically(*json_tmp, json.dump(2) + "\n");
   outputs.commit();
   if (json_to_stdout) std::cout << json.dump(2) << "\n" << std::flush;
-  if (!args.quiet) human << summary_text(scene, result) << std::flush;
+  if (!args.quiet) human << summary_text(scene, result) << (tensor ? tensor_summary_text(*tensor) : "") << std::flush;
   return exit_ok;
 }
 

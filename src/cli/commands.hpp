@@ -26,6 +26,7 @@ struct RunArgs {
   std::optional<std::string> out_dir;            // transient outputs (CSV, VTK)
   std::optional<std::string> vtk_path;           // the final field with the network's edges (VTU)
   bool quiet = false;                            // no human summary
+  bool tensor = false;                           // a periodic cell's full k_eff tensor (three gradients)
 };
 
 int run_command(const RunArgs& args);

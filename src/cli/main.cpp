@@ -119,6 +119,9 @@ int main(int argc, char** argv) {
                   "flows as VTK (.vtu) to PATH, for ParaView")
       ->type_name("PATH");
   run->add_flag("-q,--quiet", run_args.quiet, "No human summary");
+  run->add_flag("--tensor", run_args.tensor,
+                "A periodic cell's k_eff tensor: the gradient along x, y and z in turn (JSON k_eff_tensor, with "
+                "its eigenvalues and anisotropy)");
 
   SweepArgs sweep_args;
   CLI::App* sweep =

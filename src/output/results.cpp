@@ -477,4 +477,28 @@ void write_contacts_csv(const RunResult& r, const std::filesystem::path& path) {
   });
 }
 
+nlohmann::json tensor_to_json(const KeffTensor& t) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& row : t.k_W_per_mK) rows.push_back({row[0], row[1], row[2]});
+  return {{"k_W_per_mK", rows},
+          {"eigenvalues_W_per_mK", {t.eigenvalues_W_per_mK[0], t.eigenvalues_W_per_mK[1], t.eigenvalues_W_per_mK[2]}},
+          {"anisotropy", t.anisotropy},
+          {"asymmetry", t.asymmetry},
+          {"rows", "flux along x, y, z per unit mean gradient along x, y, z (columns)"}};
+}
+
+std::string tensor_summary_text(const KeffTensor& t) {
+  char buf[256];
+  std::string out;
+  for (std::size_t b = 0; b < 3; ++b) {
+    std::snprintf(buf, sizeof buf, "%s %11.6g %11.6g %11.6g   W/(m K)\n", b == 0 ? "tensor      " : "            ",
+                  t.k_W_per_mK[b][0], t.k_W_per_mK[b][1], t.k_W_per_mK[b][2]);
+    out += buf;
+  }
+  std::snprintf(buf, sizeof buf, "eigenvalues  %.6g, %.6g, %.6g W/(m K); anisotropy %.4g, asymmetry %.2g\n",
+                t.eigenvalues_W_per_mK[0], t.eigenvalues_W_per_mK[1], t.eigenvalues_W_per_mK[2], t.anisotropy,
+                t.asymmetry);
+  return out + buf;
+}
+
 }  // namespace tpdnet

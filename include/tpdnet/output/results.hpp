@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tpdnet/run/keff_tensor.hpp"
 #include "tpdnet/run/run.hpp"
 #include "tpdnet/scene/scene.hpp"
 #include "tpdnet/scene/scene_keys.hpp"
@@ -23,6 +24,10 @@ nlohmann::json dem_summary_to_json(const dem::DemSummary& summary);
 nlohmann::json result_to_json(const Scene& scene, const RunResult& result);
 // A few lines for a person.
 std::string summary_text(const Scene& scene, const RunResult& result);
+// A periodic cell's k_eff tensor (run --tensor): the matrix by rows (flux along b, gradient along a), the
+// eigenvalues of its symmetric part, the anisotropy and the asymmetry; and its lines of the summary.
+nlohmann::json tensor_to_json(const KeffTensor& tensor);
+std::string tensor_summary_text(const KeffTensor& tensor);
 nlohmann::json fluid_to_json(const FluidReport& fluid);
 nlohmann::json correlations_to_json(const CorrelationReport& correlations);
 // Every particle kept in the network, in input row order (`particle` is the input row).
