@@ -17,6 +17,7 @@
 #include "tpdnet/output/resolve_output.hpp"
 #include "tpdnet/output/results.hpp"
 #include "tpdnet/resolve/resolve.hpp"
+#include "tpdnet/run/keff_tensor.hpp"
 #include "tpdnet/run/run.hpp"
 #include "tpdnet/run/sweep.hpp"
 #include "tpdnet/scene/scene.hpp"
@@ -458,6 +459,17 @@ PYBIND11_MODULE(_tpdnet, m) {
   m.def(
       "run", [](const Scene& s, const GivenPacking* p) { return run_scene_py(s, p); }, py::arg("scene"),
       py::arg("packing") = nullptr);
+
+  // A periodic cell's k_eff tensor (run --tensor): the JSON's k_eff_tensor as a dict.
+  m.def("keff_tensor", [](const Scene& scene) {
+    const PyResult along = run_scene_py(scene, nullptr);
+    KeffTensor t;
+    {
+      py::gil_scoped_release release;
+      t = periodic_keff_tensor(scene, library(), along.result);
+    }
+    return py::module_::import("json").attr("loads")(tensor_to_json(t).dump());
+  });
 
   py::class_<Model>(m, "_Model")
       .def(py::init<const Scene&, const GivenPacking*>(), py::arg("scene"), py::arg("packing") = nullptr)

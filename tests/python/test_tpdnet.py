@@ -174,6 +174,17 @@ def test_interior_k_eff_matches_the_json_the_sweep_and_the_seeds_chain():
     assert tpdnet.run(tpdnet.Scene(LATTICE)).k_eff_interior_W_per_mK is None  # 4 x 4 x 5: no interior
 
 
+def test_keff_tensor_matches_the_cli_on_a_periodic_lattice(tmp_path):
+    cell = {"packing": {"source": "lattice", "lattice": "bcc", "cells": [3, 3, 3], "radius_m": 1e-3,
+                        "contact_force_N": 1.0},
+            "solid": {"material": "glass"}, "fluid": {"gas": "air", "pressure_Pa": 101325.0},
+            "conduction": {"model": "radical_face"}, "boundary": {"kind": "periodic", "axis": "z"}}
+    t = tpdnet.keff_tensor(tpdnet.Scene(cell))
+    k = tpdnet.run(tpdnet.Scene(cell)).k_eff_W_per_mK
+    np.testing.assert_allclose(np.diag(t["k_W_per_mK"]), [k, k, k], rtol=1e-10)
+    assert t["anisotropy"] == pytest.approx(1.0, abs=1e-10)
+
+
 def test_transient_and_explicit_reach_the_steady_state():
     scene = tpdnet.Scene(LATTICE)
     steady = tpdnet.run(scene).k_eff_W_per_mK

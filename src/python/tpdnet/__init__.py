@@ -248,6 +248,12 @@ class Model:
         return self._m.analyses
 
 
+def keff_tensor(scene):
+    """A periodic cell's k_eff tensor (`tpdnet run --tensor`): a dict with k_W_per_mK (rows: flux along x, y, z;
+    columns: the mean gradient along x, y, z), eigenvalues_W_per_mK, anisotropy and asymmetry."""
+    return _tpdnet.keff_tensor(scene._s)
+
+
 def sweep(scene, key, values):
     """k_eff over values of one sweepable key, on one bed: a dict of numpy arrays (values, k_eff_W_per_mK,
     k_eff_interior_W_per_mK (NaN without an interior), k_eff_normalized_W_per_mK with [boundary] normalize,
