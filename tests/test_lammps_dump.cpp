@@ -342,19 +342,19 @@ TEST(LammpsDump, ABoxPeriodicOnAllThreeAxesIsAPeriodicCell) {
 }
 
 TEST(LammpsDump, ARandomPeriodicBedAtEqualConductivitiesConductsAsTheFluid) {
-  // 216 polydisperse spheres (r 0.95-1 mm) jittered off an sc lattice of 2.4 mm in a pp pp pp box, none
-  // touching, k_s = k_f in a continuum gas: radical_face gives k_f to its face quadrature's 1e-6 (measured
-  // -1.0e-6), and no bound warning for that part in a million.
+  // 216 polydisperse spheres (r 95-100 mm) jittered off an sc lattice of 240 mm in a pp pp pp box, none touching,
+  // k_s = k_f in air at 10 MPa: radical_face gives k_f less the temperature jump's share (3 nm against gaps of
+  // 10-50 mm; measured -1.03e-8 here, -1.03e-6 with the same bed at 1 mm), and no bound warning.
   std::mt19937 random(5);
-  std::uniform_real_distribution<double> jitter(-1.5e-4, 1.5e-4), radius(0.95e-3, 1e-3);
-  const double L = 6 * 2.4e-3;
+  std::uniform_real_distribution<double> jitter(-1.5e-2, 1.5e-2), radius(0.095, 0.1);
+  const double L = 6 * 0.24;
   std::string dump = "ITEM: TIMESTEP\n100\nITEM: NUMBER OF ATOMS\n216\nITEM: BOX BOUNDS pp pp pp\n0 " + test::num(L) +
                      "\n0 " + test::num(L) + "\n0 " + test::num(L) + "\nITEM: ATOMS id type x y z radius\n";
   for (int id = 1, k = 0; k < 6; ++k)
     for (int j = 0; j < 6; ++j)
       for (int i = 0; i < 6; ++i, ++id) {
         dump += std::to_string(id) + " 1";
-        for (int c : {i, j, k}) dump += " " + test::num(std::fmod(1.2e-3 + 2.4e-3 * c + jitter(random) + L, L));
+        for (int c : {i, j, k}) dump += " " + test::num(std::fmod(0.12 + 0.24 * c + jitter(random) + L, L));
         dump += " " + test::num(radius(random)) + "\n";
       }
   test::TempDir dir;
@@ -366,7 +366,7 @@ TEST(LammpsDump, ARandomPeriodicBedAtEqualConductivitiesConductsAsTheFluid) {
       dir.path());
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r.contacts->size(), 0u);
-  EXPECT_NEAR(r.keff.k_eff_W_per_mK / r.fluid.gas_conductivity_W_per_mK, 1.0, 1e-5);
+  EXPECT_NEAR(r.keff.k_eff_W_per_mK / r.fluid.gas_conductivity_W_per_mK, 1.0, 5e-8);
   for (const auto& w : r.warnings) EXPECT_EQ(w.find("Hashin-Shtrikman"), std::string::npos) << w;
 }
 

@@ -753,8 +753,8 @@ RunResult SceneRunner::run(const Scene& scene, const TimeProgressFn& progress) {
     if (out.has_keff() && bed_.dimension == 3) {
       const double k = out.keff.k_eff_W_per_mK;
       const double hi = c.hashin_shtrikman_upper_W_per_mK, lo = c.hashin_shtrikman_lower_W_per_mK;
-      // A part in 1e5 is the face quadrature's own accuracy (radical_face gives k_f to 1e-6 on a random periodic
-      // bed at k_s = k_f, where both bounds are k_f), not a miss of the physics.
+      // A part in 1e5 is below what the bounds are meant to catch: at k_s = k_f, where both bounds are k_f, the
+      // temperature jump alone puts radical_face 1e-6 under them on a random periodic bed of 1 mm spheres.
       constexpr double slack = 1e-5;
       if (k > hi * (1.0 + slack))
         out.warnings.push_back("k_eff = " + fmt("%.4g", k) + " W/(m K) lies above the Hashin-Shtrikman upper bound " +
