@@ -116,6 +116,51 @@ TEST(Scene, LowerLayerErrorsComeBackInTheScenesTerms) {
   EXPECT_EQ(said(Error("bed.toml:4", "bad")), "bed.toml:4: bad");
 }
 
+TEST(Scene, APeriodicCsvBedIsThePeriodicLattice) {
+  // Issue 36: a CSV bed with [packing] periodic_box_m is a periodic cell. The 4^3 sc lattice written as CSV (a
+  // column shifted by one period: it is wrapped back) gives the periodic lattice's k_eff to 1e-10 with the seed's
+  // chain in vacuum and radical_face's periodic faces in air.
+  TempDir dir;
+  std::string csv = "x_m,y_m,z_m,radius_m\n";
+  for (int k = 0; k < 4; ++k)
+    for (int j = 0; j < 4; ++j)
+      for (int i = 0; i < 4; ++i)
+        csv += num(1e-3 + 2e-3 * i + (i == 0 ? 8e-3 : 0.0)) + "," + num(1e-3 + 2e-3 * j) + "," + num(1e-3 + 2e-3 * k) +
+               ",0.001\n";
+  dir.write("bed.csv", csv);
+  for (const auto& [model, fluid] : std::vector<std::pair<std::string, std::string>>{
+           {"vargas2002", ""}, {"radical_face", "[fluid]\ngas = \"air\"\npressure_Pa = 101325\n"}}) {
+    const std::string common = "[solid]\nmaterial = \"glass\"\n[conduction]\nmodel = \"" + model + "\"\n" + fluid +
+                               "[boundary]\nkind = \"periodic\"\naxis = \"z\"\n";
+    const RunResult from_csv = run_text(common +
+                                            "[packing]\nsource = \"file\"\npath = \"bed.csv\"\ncontact_force_N = 1.0\n"
+                                            "periodic_box_m = [0.008, 0.008, 0.008]\n",
+                                        dir.path());
+    const RunResult lattice = run_text(common +
+                                       "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [4, 4, 4]\n"
+                                       "radius_m = 1e-3\ncontact_force_N = 1.0\n");
+    ASSERT_TRUE(from_csv.ok() && lattice.ok()) << model;
+    EXPECT_EQ(from_csv.contacts->size(), lattice.contacts->size()) << model;
+    EXPECT_NEAR(from_csv.keff.k_eff_W_per_mK / lattice.keff.k_eff_W_per_mK, 1.0, 1e-10) << model;
+  }
+  // Refused: a box a sphere meets its own image in, the key on a dump or a DEM bed, and a CSV bed without it.
+  auto refused = [&](const std::string& packing, const std::string& needle) {
+    try {
+      run_text("[boundary]\nkind = \"periodic\"\n[packing]\n" + packing, dir.path());
+      ADD_FAILURE() << packing;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+  };
+  refused("source = \"file\"\npath = \"bed.csv\"\ncontact_force_N = 1.0\nperiodic_box_m = [0.008, 0.008, 0.003]\n",
+          "a sphere would meet its own image");
+  refused("source = \"file\"\nformat = \"liggghts\"\npath = \"bed.csv\"\nperiodic_box_m = [1, 1, 1]\n",
+          "only for format = \"csv\"");
+  refused("source = \"dem\"\ngenerator = \"bed2d\"\nload_kg = 1.0\nperiodic_box_m = [1, 1, 1]\n",
+          "not for source = \"dem\"");
+  refused("source = \"file\"\npath = \"bed.csv\"\ncontact_force_N = 1.0\n", "periodic_box_m");
+}
+
 TEST(Scene, FilePacking) {
   TempDir dir;
   const auto path = dir.write("s.toml", "[packing]\nsource = \"file\"\npath = \"nope.csv\"\n[boundary]\n");

@@ -177,8 +177,8 @@ BoundaryAssignment assign_boundary(const Packing& packing, const BoundarySpec& s
       if (!packing.box.periodic[static_cast<std::size_t>(d)])
         throw Error("[boundary] kind", std::string("periodic needs a packing periodic on all three axes, and ") +
                                            "xyz"[d] +
-                                           " is not (a lattice, or a LIGGGHTS/LAMMPS dump whose BOX BOUNDS say pp pp "
-                                           "pp; a CSV bed has no periodic box)");
+                                           " is not (a lattice, a LIGGGHTS/LAMMPS dump whose BOX BOUNDS say pp pp "
+                                           "pp, or a CSV bed with [packing] periodic_box_m)");
     BoundaryAssignment out;
     out.role.assign(packing.size(), NodeRole::free);
     if (packing.size() == 0) throw Error("boundary", "the packing is empty");

@@ -1,5 +1,7 @@
 // The [packing] keys: the bed's source, a lattice, a packing file or dump, and a DEM bed's generator.
 // Rows of the options schema (scene/key_rows.hpp); scene_keys.cpp joins them in reading order.
+#include <cmath>
+
 #include "scene/key_rows.hpp"
 
 namespace tpdnet::detail::keys {
@@ -121,6 +123,21 @@ std::vector<SceneKey> packing_file_keys() {
          s.packing.contacts_path.reset();
          s.packing.contacts_embedded = false;
        }},
+      {{"packing", "periodic_box_m", K::numbers, "m", "none (a bounded bed)", "three numbers > 0",
+        "csv: the bed is periodic in the box [0, Lx) x [0, Ly) x [0, Lz) (centres wrapped into it)"},
+       [](T t, N k, Scene& s) {
+         const auto L = number_array(t, k);
+         if (L.size() != 3) throw Error(t.place(k), "expected three lengths [Lx, Ly, Lz] in m");
+         for (double x : L)
+           if (!(x > 0.0) || !std::isfinite(x)) throw Error(t.place(k), "each length must be positive and finite");
+         s.packing.periodic_box_m = std::array<double, 3>{L[0], L[1], L[2]};
+       },
+       [](const Scene& s) -> SceneValue {
+         if (!s.packing.periodic_box_m) return {};
+         const auto& L = *s.packing.periodic_box_m;
+         return std::vector<double>{L[0], L[1], L[2]};
+       },
+       [](Scene& s) { s.packing.periodic_box_m.reset(); }},
       {{"packing", "pair_id_columns", K::integers, "", "by the column count (12: [7, 8]; 25: [13, 14])",
         "two 1-based columns", "liggghts: the pair dump's particle id columns"},
        [](T t, N k, Scene& s) {

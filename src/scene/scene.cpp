@@ -34,7 +34,8 @@ void check_packing_keys(const TableView& t, const std::filesystem::path& base_di
     if (!t.has(key)) throw Error(t.place(key), why);
   };
   if (p.source == PackingSource::lattice) {
-    only_for({"path", "contacts", "format", "timestep", "type_materials", "dem_youngs_modulus_Pa", "dem_poisson_ratio"},
+    only_for({"path", "contacts", "format", "timestep", "type_materials", "dem_youngs_modulus_Pa", "dem_poisson_ratio",
+              "periodic_box_m"},
              "only for source = \"file\"");
     required("lattice", "missing required key (sc, bcc, fcc or hex2d)");
     required("cells", "missing required key");
@@ -60,6 +61,8 @@ void check_packing_keys(const TableView& t, const std::filesystem::path& base_di
     if (p.format != PackingFormat::liggghts)
       only_for({"pair_id_columns", "pair_force_columns", "timestep", "type_materials"},
                "only for format = \"liggghts\"");
+    else
+      only_for({"periodic_box_m"}, "only for format = \"csv\" (a dump declares its box in BOX BOUNDS)");
     for (const char* key : {"dem_youngs_modulus_Pa", "dem_poisson_ratio"})
       if (t.has(key) && (p.contacts_path || p.contact_force_N))
         throw Error(t.place(key), std::string("only for forces from the overlaps: this scene gives its forces (") +
@@ -69,9 +72,9 @@ void check_packing_keys(const TableView& t, const std::filesystem::path& base_di
   } else {
     if (t.has("contact_force_N"))
       throw Error(t.place("contact_force_N"), "a DEM packing computes its contact forces; drop this key");
-    only_for(
-        {"lattice", "cells", "path", "contacts", "format", "timestep", "dem_youngs_modulus_Pa", "dem_poisson_ratio"},
-        "not for source = \"dem\"");
+    only_for({"lattice", "cells", "path", "contacts", "format", "timestep", "dem_youngs_modulus_Pa",
+              "dem_poisson_ratio", "periodic_box_m"},
+             "not for source = \"dem\"");
     required("generator", "missing required key (bed2d or coaxial3d)");
     required("load_kg", "missing required key (the piston load, in kg)");
     const bool two_d = p.bed.generator == dem::Generator::bed2d;
@@ -255,14 +258,15 @@ void validate_scene(const Scene& s) {
   if (s.boundary.kind == BoundaryKind::periodic && s.solve.mode != SolveMode::steady)
     throw Error("[solve] mode", "a periodic cell is solved steady only (the explicit update has no periodic jump)");
   // A periodic cell: a lattice of the cubic family, or a file bed whose box is periodic on all three axes
-  // (checked when the bed is read: a LIGGGHTS/LAMMPS dump whose BOX BOUNDS say pp pp pp).
+  // (checked when the bed is read: a dump whose BOX BOUNDS say pp pp pp, a CSV bed with periodic_box_m).
   if (s.boundary.kind == BoundaryKind::periodic &&
       (s.packing.source == PackingSource::dem ||
        (s.packing.source == PackingSource::lattice && s.packing.lattice == LatticeKind::hex2d)))
     throw Error("[boundary] kind",
                 "periodic needs a lattice of the cubic family ([packing] source = \"lattice\" with lattice = sc, "
                 "bcc or fcc) or a file bed whose box is periodic on all three axes (a LIGGGHTS/LAMMPS dump with "
-                "BOX BOUNDS pp pp pp); the DEM packer makes bounded beds only");
+                "BOX BOUNDS pp pp pp, or a CSV bed with [packing] periodic_box_m); the DEM packer makes bounded beds "
+                "only");
   if (s.boundary.kind == BoundaryKind::coaxial && !(s.boundary.R2_m > s.boundary.R1_m))
     throw Error("[boundary] R2_m", "R2_m = " + fmt(s.boundary.R2_m) + " must exceed R1_m = " + fmt(s.boundary.R1_m));
   const FluidOptions& f = s.fluid;

@@ -1,6 +1,8 @@
 // Where a scene's packing and contact forces come from: lattice, CSV, LIGGGHTS dump, embedded file, DEM.
 #include "scene/scene_bed.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +17,28 @@
 namespace tpdnet {
 
 namespace {
+
+// [packing] periodic_box_m: the CSV bed lives in the periodic box [0, L) per axis; centres outside it are
+// wrapped in (a bed written with its images unwrapped is the same bed).
+void apply_periodic_box(Packing& packing, const std::array<double, 3>& length_m, const std::string& source) {
+  packing.box.periodic = {true, true, true};
+  packing.box.lo_m = {0.0, 0.0, 0.0};
+  for (std::size_t d = 0; d < 3; ++d) packing.box.length_m[d] = length_m[d];
+  for (auto& particle : packing.particles)
+    for (std::size_t d = 0; d < 3; ++d) {
+      double& x = particle.position_m[d];
+      x -= length_m[d] * std::floor(x / length_m[d]);
+      if (x >= length_m[d]) x = 0.0;  // -tiny rounds up to L
+    }
+  for (std::size_t d = 0; d < 3; ++d) {
+    double r_max = 0.0;
+    for (const auto& particle : packing.particles) r_max = std::max(r_max, particle.radius_m);
+    if (!(length_m[d] > 4.0 * r_max))
+      throw Error(source + ": [packing] periodic_box_m",
+                  std::string("the box along ") + "xyz"[d] + " (" + detail::format_number(length_m[d], "%g") +
+                      " m) is not more than two diameters of the largest sphere: a sphere would meet its own image");
+  }
+}
 
 // The text of an embedded data file named by a path that ends in "packings/NAME".
 std::string embedded_text(const std::filesystem::path& path) {
@@ -183,6 +207,7 @@ SceneBed make_scene_bed(const Scene& scene, const MaterialLibrary& materials, co
         out.packing = read_packing_csv(p.path, scene.material);
         if (p.contacts_path) out.contact_forces = read_contact_forces_csv(*p.contacts_path, out.packing.size());
       }
+      if (p.periodic_box_m) apply_periodic_box(out.packing, *p.periodic_box_m, scene.source);
       break;
   }
   return out;

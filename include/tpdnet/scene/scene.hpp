@@ -47,10 +47,12 @@ struct PackingOptions {
   PackingFormat format = PackingFormat::csv;
   std::filesystem::path path;
   std::optional<std::filesystem::path> contacts_path;  // csv: i,j,force_N; liggghts: a pair dump
-  std::optional<PairDumpColumns> pair_columns;         // liggghts pair dump layout (default: by column count)
-  std::optional<long long> timestep;                   // liggghts: the snapshot to read (default: the last)
-  TypeMaterials type_materials;                        // liggghts: the solid of each atom type (default: all
-                                                       //   of [solid] material)
+  // csv: the bed's periodic box [Lx, Ly, Lz] from the origin (a dump declares its own in BOX BOUNDS)
+  std::optional<std::array<double, 3>> periodic_box_m;
+  std::optional<PairDumpColumns> pair_columns;  // liggghts pair dump layout (default: by column count)
+  std::optional<long long> timestep;            // liggghts: the snapshot to read (default: the last)
+  TypeMaterials type_materials;                 // liggghts: the solid of each atom type (default: all
+                                                //   of [solid] material)
   bool embedded = false;           // path names a file compiled into the library ("embedded:packings/NAME.csv")
   bool contacts_embedded = false;  // contacts_path does (both or neither)
   // dem: the generator and its settling numerics ([dem] table)
