@@ -30,9 +30,9 @@ void apply_periodic_box(Packing& packing, const std::array<double, 3>& length_m,
       x -= length_m[d] * std::floor(x / length_m[d]);
       if (x >= length_m[d]) x = 0.0;  // -tiny rounds up to L
     }
+  double r_max = 0.0;
+  for (const auto& particle : packing.particles) r_max = std::max(r_max, particle.radius_m);
   for (std::size_t d = 0; d < 3; ++d) {
-    double r_max = 0.0;
-    for (const auto& particle : packing.particles) r_max = std::max(r_max, particle.radius_m);
     if (!(length_m[d] > 4.0 * r_max))
       throw Error(source + ": [packing] periodic_box_m",
                   std::string("the box along ") + "xyz"[d] + " (" + detail::format_number(length_m[d], "%g") +

@@ -217,13 +217,13 @@ StructGridSolution solve_struct_grid(StructGridSystem& s) {
   out.setup_s = seconds_since(t0);
   out.x.assign(n, 0.0);
   run_cg(h, s, comm, lo, hi, out);
+  std::string pfmg_stop;  // how PFMG-CG stopped short, when SMG-CG had to solve the system again
   if (!out.converged && !s.smg && out.message.empty()) {
     // PFMG's red-black smoothing can break CG down on strongly graded grids (measured: a touching fcc cell
     // in vacuum, CG stopped after 1 iteration at a true residual of 3e-3); SMG's line and plane smoothing is
     // slower and robust: the same system again, from a zero guess.
-    const std::string pfmg = "PFMG-CG stopped at a relative residual of " +
-                             detail::format_number(out.relative_residual, "%.3g") + " after " +
-                             std::to_string(out.iterations) + " iterations";
+    pfmg_stop = "PFMG-CG stopped at a relative residual of " + detail::format_number(out.relative_residual, "%.3g") +
+                " after " + std::to_string(out.iterations) + " iterations";
     const auto t2 = Clock::now();
     set_up_cg(h, s, comm, true);
     HYPRE_StructVectorSetConstantValues(h.x, 0.0);
@@ -232,13 +232,13 @@ StructGridSolution solve_struct_grid(StructGridSystem& s) {
     out.iterations = 0;
     run_cg(h, s, comm, lo, hi, out);
     out.solve_s += pfmg_s;
-    out.note = pfmg + "; solved again with SMG-CG (" + std::to_string(out.iterations) + " iterations)";
+    out.note = pfmg_stop + "; solved again with SMG-CG (" + std::to_string(out.iterations) + " iterations)";
   }
   if (!out.converged && out.message.empty())
     out.message = std::string(h.smg ? "SMG" : "PFMG") + "-CG did not reach the relative residual " +
                   detail::format_number(out.final_tolerance, "%.3g") + " in " + std::to_string(out.iterations) +
                   " iterations (reached " + detail::format_number(out.relative_residual, "%.3g") + ")" +
-                  (out.note.empty() ? "" : " after " + out.note.substr(0, out.note.find(';')));
+                  (pfmg_stop.empty() ? "" : " after " + pfmg_stop);
   return out;
 }
 
