@@ -41,6 +41,7 @@ set(TPDNET_TESTS
   test_validation_data
   test_validate
   test_resolve
+  test_resolve_jump
   test_csv
   test_tessellation
   test_face_model

@@ -69,7 +69,12 @@ TEST(Richardson, AnOrderOutsideTheRangeIsNotClampedIntoAnEstimate) {
   EXPECT_GT(e.observed_order, 4.0);
   EXPECT_DOUBLE_EQ(e.value, 1.951);
   EXPECT_GE(e.error_estimate, 2.0 - 1.951);
-  EXPECT_NE(e.not_asymptotic.find("outside [0.5, 4]"), std::string::npos) << e.not_asymptotic;
+  EXPECT_NE(e.not_asymptotic.find("outside [0.5, 2.2]"), std::string::npos) << e.not_asymptotic;
+  // Above the scheme's second order (with a tenth for noise): a staircase's uneven convergence. The levels of
+  // the concentric spheres with g = r1 at 21, 32 and 48 cells per diameter (exact 3.5904) give order 3.75.
+  const auto staircase = resolve::richardson({3.536637, 3.564406, 3.570698}, spacings_for({43.0, 64.0, 96.0}));
+  EXPECT_FALSE(staircase.asymptotic);
+  EXPECT_GE(staircase.error_estimate, 3.590392 - staircase.value);
 }
 
 TEST(Richardson, AcceleratingOrAlternatingLevelsAreNotAsymptotic) {
@@ -136,12 +141,15 @@ TEST(ResolveGrid, GradedNodesSpanTheDomainAndRefineAtTheFoci) {
 }
 
 TEST(Resolve, UniformMediumGivesTheFluidConductivityOnEveryLattice) {
-  // k_s = k_f: every face takes k_f, whatever the phases, so the field is linear and k_eff = k_f.
+  // k_s = k_f in the continuum gas: every face takes k_f, whatever the phases, so the field is linear and
+  // k_eff = k_f. (The gas's temperature jump, on by default, is an interface resistance at the sphere surfaces
+  // even at k_s = k_f: a medium with it is not uniform.)
   for (const std::string kind : {"sc", "bcc", "fcc"})
     for (const double c : {0.3, 0.5}) {
       resolve::ResolveOptions o;
       o.cells_per_diameter = 24.0;
       o.levels = 2;
+      o.temperature_jump = false;
       const auto r = resolve_text(cell_scene(kind, c, 1.0), o);
       for (const auto& level : r.levels)
         EXPECT_NEAR(level.k_eff_W_per_mK / air_k_300K, 1.0, 1e-8) << kind << " c " << c;

@@ -74,6 +74,10 @@ void add_resolve_options(CLI::App* app, tpdnet::resolve::ResolveOptions& o) {
   app->add_flag(
       "--omit-necks", o.omit_necks,
       "Solve without the contact necks (then the network's solid contacts are not in it; said in the result)");
+  app->add_flag_callback(
+      "--no-temperature-jump", [&o] { o.temperature_jump = false; },
+      "Solve the gas as the continuum's, without its temperature jump at the solid surfaces (the network keeps "
+      "its Kennard term)");
   app->add_flag("--overlap-contacts", o.overlap_contacts,
                 "Overlapping spheres of a bed meet over their whole overlap circle (default: over the network's Hertz "
                 "contact radius, the rest of the lens fluid)");

@@ -29,6 +29,7 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
   j["asymptotic"] = r.k_eff.asymptotic;  // false: the estimate is a guess, not a bound (the warnings say why)
   j["fluid_W_per_mK"] = r.fluid_W_per_mK;
   j["solid_W_per_mK"] = r.solid_W_per_mK;
+  j["wall_jump_m"] = r.wall_jump_m;  // the gas's temperature-jump distance at each solid surface (0: none)
   if (r.fluid_W_per_mK > 0.0) {
     j["k_eff_over_fluid"] = r.k_eff.value / r.fluid_W_per_mK;
     j["contrast_solid_over_fluid"] = r.solid_W_per_mK / r.fluid_W_per_mK;
@@ -52,6 +53,7 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
                   {"neck_min_cells", o.neck_min_cells},
                   {"grading", r.grading},
                   {"omit_necks", o.omit_necks},
+                  {"temperature_jump", o.temperature_jump},
                   {"tolerance", o.tolerance},
                   {"balance_tolerance", o.balance_tolerance},
                   {"preconditioner", o.smg ? "smg" : "pfmg"}};
@@ -159,6 +161,11 @@ std::string resolve_summary_text(const Scene& scene, const resolve::ResolveResul
   if (r.fluid_W_per_mK > 0.0) {
     std::snprintf(buf, sizeof buf, "k_eff / k_f = %.6g at k_s / k_f = %.6g\n", r.k_eff.value / r.fluid_W_per_mK,
                   r.solid_W_per_mK / r.fluid_W_per_mK);
+    os << buf;
+  }
+  if (r.wall_jump_m > 0.0) {
+    std::snprintf(buf, sizeof buf, "gas: temperature jump g = %.3g m at every solid surface (M = 2 g = %.3g m)\n",
+                  r.wall_jump_m, 2.0 * r.wall_jump_m);
     os << buf;
   }
   if (r.network_k_eff_W_per_mK) {

@@ -537,6 +537,8 @@ PYBIND11_MODULE(_tpdnet, m) {
             o.grading = value.cast<double>();
           else if (k == "omit_necks")
             o.omit_necks = value.cast<bool>();
+          else if (k == "temperature_jump")
+            o.temperature_jump = value.cast<bool>();
           else if (k == "overlap_contacts")
             o.overlap_contacts = value.cast<bool>();
           else if (k == "smg")
@@ -548,7 +550,7 @@ PYBIND11_MODULE(_tpdnet, m) {
           else
             throw Error("resolve: " + k,
                         "unknown option (cells_per_diameter, levels, refinement, samples, neck_min_cells, grading, "
-                        "omit_necks, overlap_contacts, smg, tolerance, max_memory_GB)");
+                        "omit_necks, temperature_jump, overlap_contacts, smg, tolerance, max_memory_GB)");
         }
         resolve::ResolveResult r;
         {

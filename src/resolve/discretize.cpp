@@ -16,6 +16,7 @@ namespace {
 
 constexpr std::int32_t fluid_label = -1;
 constexpr std::int32_t mixed_label = -2;
+constexpr std::int32_t shell_label = -3;
 
 double sq(double x) { return x * x; }
 
@@ -29,6 +30,37 @@ struct NeckShape {
   double k_i, k_j;  // the two halves' conductivities
   Box box;          // encloses the part outside both spheres
 };
+
+// A point where a segment along an axis is cut, and the axis's component |n_a| of the unit normal of the
+// solid surface it crosses there (0: not a surface, a radical or split plane, an end).
+struct Break {
+  double t = 0.0;
+  double normal_along_axis = 0.0;
+  bool operator<(const Break& o) const { return t < o.t; }
+};
+
+// The phase at a point: its conductivity, the sphere holding it (-1: none) and whether it is solid.
+struct Phase {
+  double k = 0.0;
+  std::int32_t sphere = -1;
+  bool solid = false;
+};
+
+// What a segment along axis a that crosses a solid-gas surface adds to its resistance times area, in units of
+// the surface's g / k_g: the jump g q_n / k_g over the flux q_a the face carries. Where the flux crosses the
+// surface along its normal, as it does where k_s >> k_g (a nearly isothermal solid) and in the concentric
+// spheres, q_n / q_a = 1 / |n_a|. Where the flux is not normal it is less: for a sphere in a gradient along the
+// axis (Maxwell's field inside, uniform), q_n / q_a = n_a / (n_a^2 + beta (1 - n_a^2)) with beta = k_g / k_s,
+// for segments along the mean gradient; that is 1 / n_a at beta -> 0 and n_a at k_s = k_f, where the first-
+// order change of k_eff, -(solid fraction) g / r for any arrangement of spheres of radius r, is the exact
+// energy of the uniform field (the 1 / n_a weight gives 3 times it). Segments across the mean gradient carry
+// little flux at a surface; they keep 1 / n_a. A segment that grazes a sphere (|n_a| below about one over the
+// cells per diameter) is nearly blocked by it at beta -> 0, a first-order error at the surface.
+double jump_weight(double n_along_axis, double beta, bool along_mean_gradient) {
+  const double n = n_along_axis;
+  if (!along_mean_gradient) return 1.0 / n;
+  return n / (n * n + beta * (1.0 - n * n));
+}
 
 // Spheres (and the necks on them) by bucket, for the objects near a box.
 class Locator {
@@ -125,10 +157,14 @@ class Locator {
     necks.erase(std::unique(necks.begin(), necks.end()), necks.end());
   }
 
-  // The conductivity at p among the listed objects; `sphere` gets the sphere holding p (-1: none).
-  double conductivity_at(const Vec3& p, const std::vector<std::int32_t>& spheres,
-                         const std::vector<std::int32_t>& necks, std::int32_t& sphere) const {
-    sphere = -1;
+  // The phase at p among the listed objects (and the shell, which holds everything beyond its radius).
+  Phase phase_at(const Vec3& p, const std::vector<std::int32_t>& spheres,
+                 const std::vector<std::int32_t>& necks) const {
+    const SolidShell& shell = g_.shell;
+    if (shell.radius_m > 0.0 &&
+        sq(p[0] - shell.centre_m[0]) + sq(p[1] - shell.centre_m[1]) + sq(p[2] - shell.centre_m[2]) > sq(shell.radius_m))
+      return {shell.conductivity_W_per_mK, -1, true};
+    std::int32_t sphere = -1;
     std::int32_t second = -1;
     double best_power = 0.0, second_power = 0.0;
     for (const std::int32_t s : spheres) {
@@ -153,36 +189,37 @@ class Locator {
         const NeckShape& nk = necks_[static_cast<std::size_t>(n)];
         const Vec3 v{p[0] - nk.start_m[0], p[1] - nk.start_m[1], p[2] - nk.start_m[2]};
         const double t = v[0] * nk.unit[0] + v[1] * nk.unit[1] + v[2] * nk.unit[2];
-        if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - t * t > nk.radius2) {
-          sphere = -1;
-          return g_.fluid_conductivity_W_per_mK;
-        }
+        if (v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - t * t > nk.radius2)
+          return {g_.fluid_conductivity_W_per_mK, -1, false};
         break;
       }
     }
-    if (sphere >= 0) return g_.spheres[static_cast<std::size_t>(sphere)].conductivity_W_per_mK;
+    if (sphere >= 0) return {g_.spheres[static_cast<std::size_t>(sphere)].conductivity_W_per_mK, sphere, true};
     for (const std::int32_t n : necks) {
       const NeckShape& s = necks_[static_cast<std::size_t>(n)];
       const Vec3 v{p[0] - s.start_m[0], p[1] - s.start_m[1], p[2] - s.start_m[2]};
       const double t = v[0] * s.unit[0] + v[1] * s.unit[1] + v[2] * s.unit[2];
       if (t <= 0.0 || t >= s.length_m) continue;
       const double rho2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - t * t;
-      if (rho2 < s.radius2) return t < s.split_m ? s.k_i : s.k_j;
+      if (rho2 < s.radius2) return {t < s.split_m ? s.k_i : s.k_j, -1, true};
     }
-    return g_.fluid_conductivity_W_per_mK;
+    return {g_.fluid_conductivity_W_per_mK, -1, false};
   }
 
   // The resistance times area (m^2 K/W per unit area, i.e. the integral of 1/k) of the segment
   // p + t e_axis, t in [t0, t1], through the listed objects, exactly: the segment is cut where it enters
-  // or leaves a sphere or a neck and where it crosses a radical plane or a neck's split plane, and each
-  // piece takes the phase at its midpoint. Infinite where a piece is vacuum.
+  // or leaves a sphere, a neck or the shell and where it crosses a radical plane or a neck's split plane,
+  // and each piece takes the phase at its midpoint. Infinite where a piece is vacuum.
+  //
+  // With a temperature jump (wall_jump_m > 0) each crossing between solid and gas adds g / k_g times
+  // jump_weight (see there).
   double line_resistance(Vec3 p, int axis, double t0, double t1, const std::vector<std::int32_t>& spheres,
-                         const std::vector<std::int32_t>& necks, std::vector<double>& breaks) const {
+                         const std::vector<std::int32_t>& necks, std::vector<Break>& breaks) const {
     breaks.clear();
-    breaks.push_back(t0);
-    breaks.push_back(t1);
-    auto add = [&](double t) {
-      if (t > t0 && t < t1) breaks.push_back(t);
+    breaks.push_back({t0, 0.0});
+    breaks.push_back({t1, 0.0});
+    auto add = [&](double t, double normal_along_axis = 0.0) {
+      if (t > t0 && t < t1) breaks.push_back({t, normal_along_axis});
     };
     const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
     for (std::size_t m = 0; m < spheres.size(); ++m) {
@@ -191,8 +228,8 @@ class Locator {
       const double r2 = sq(sp.radius_m);
       if (rho2 >= r2) continue;
       const double half = std::sqrt(r2 - rho2);
-      add(sp.centre_m[axis] - half);
-      add(sp.centre_m[axis] + half);
+      add(sp.centre_m[axis] - half, half / sp.radius_m);
+      add(sp.centre_m[axis] + half, half / sp.radius_m);
       // Radical planes with the other spheres, |x - c_a|^2 - r_a^2 = |x - c_b|^2 - r_b^2, linear in t:
       // 2 t (c_b - c_a)_axis = r_a^2 - r_b^2 - sum_(d != axis) 2 p_d (c_b - c_a)_d + sum_d (c_b,d^2 - c_a,d^2).
       for (std::size_t q = m + 1; q < spheres.size(); ++q) {
@@ -225,9 +262,9 @@ class Locator {
       if (qa > 0.0) {
         const double disc = qb * qb - 4.0 * qa * qc;
         if (disc > 0.0) {
-          const double root = std::sqrt(disc);
-          add(t0 + (-qb - root) / (2.0 * qa));
-          add(t0 + (-qb + root) / (2.0 * qa));
+          const double root = std::sqrt(disc), radius = std::sqrt(nk.radius2);
+          for (const double s : {(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)})
+            add(t0 + s, std::abs(A[axis] + s * B[axis]) / radius);
         }
       }
       if (eu != 0.0) {  // the axial ends and the split plane: w0u + s eu = 0, length, split
@@ -236,16 +273,40 @@ class Locator {
         add(t0 + (nk.split_m - w0u) / eu);
       }
     }
+    const SolidShell& shell = g_.shell;
+    if (shell.radius_m > 0.0) {
+      const double rho2 = sq(p[a1] - shell.centre_m[a1]) + sq(p[a2] - shell.centre_m[a2]);
+      const double r2 = sq(shell.radius_m);
+      if (rho2 < r2) {
+        const double half = std::sqrt(r2 - rho2);
+        add(shell.centre_m[axis] - half, half / shell.radius_m);
+        add(shell.centre_m[axis] + half, half / shell.radius_m);
+      }
+    }
     std::sort(breaks.begin(), breaks.end());
-    double resistance = 0.0;
-    std::int32_t unused = -1;
+    const double jump_resistance =
+        g_.fluid_conductivity_W_per_mK > 0.0 ? g_.wall_jump_m / g_.fluid_conductivity_W_per_mK : 0.0;
+    // The mean gradient's axis where it has one (unit cells and slabs; a coaxial bed's is radial).
+    const bool along_gradient = g_.cylinder_radius_m <= 0.0 && axis == g_.axis;
+    double resistance = 0.0, normal_here = 0.0, previous_k = 0.0;
+    bool have_previous = false, previous_solid = false;
     for (std::size_t m = 0; m + 1 < breaks.size(); ++m) {
-      const double len = breaks[m + 1] - breaks[m];
+      normal_here = std::max(normal_here, breaks[m].normal_along_axis);  // of the breaks where this piece starts
+      const double len = breaks[m + 1].t - breaks[m].t;
       if (!(len > 0.0)) continue;
-      p[axis] = 0.5 * (breaks[m] + breaks[m + 1]);
-      const double k = conductivity_at(p, spheres, necks, unused);
-      if (!(k > 0.0)) return std::numeric_limits<double>::infinity();
-      resistance += len / k;
+      p[axis] = 0.5 * (breaks[m].t + breaks[m + 1].t);
+      const Phase phase = phase_at(p, spheres, necks);
+      if (!(phase.k > 0.0)) return std::numeric_limits<double>::infinity();
+      resistance += len / phase.k;
+      if (jump_resistance > 0.0 && have_previous && phase.solid != previous_solid) {
+        const double n = std::max(normal_here > 0.0 ? normal_here : 1.0, 1e-12);
+        const double k_solid = phase.solid ? phase.k : previous_k;
+        resistance += jump_resistance * jump_weight(n, g_.fluid_conductivity_W_per_mK / k_solid, along_gradient);
+      }
+      have_previous = true;
+      previous_solid = phase.solid;
+      previous_k = phase.k;
+      normal_here = 0.0;
     }
     return resistance;
   }
@@ -278,6 +339,19 @@ class Locator {
 // The label of the cell [lo, hi]: the sphere that holds all of it, fluid when nothing meets it, else mixed.
 std::int32_t cell_label(const Geometry& g, const Vec3& lo, const Vec3& hi, const std::vector<std::int32_t>& spheres,
                         const std::vector<std::int32_t>& necks) {
+  if (g.shell.radius_m > 0.0) {
+    double near2 = 0.0, far2 = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double c = g.shell.centre_m[d];
+      const double dn = c < lo[d] ? lo[d] - c : c > hi[d] ? c - hi[d] : 0.0;
+      const double df = std::max(std::abs(c - lo[d]), std::abs(c - hi[d]));
+      near2 += dn * dn;
+      far2 += df * df;
+    }
+    const double r2 = sq(g.shell.radius_m);
+    if (near2 >= r2) return shell_label;  // all of it in the shell
+    if (far2 > r2) return mixed_label;
+  }
   if (spheres.empty()) return fluid_label;
   int meeting = 0;
   std::int32_t holder = fluid_label;
@@ -389,11 +463,14 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
         const Vec3 hi{grid.nodes_m[0][i + 1], grid.nodes_m[1][j + 1], grid.nodes_m[2][k + 1]};
         locator.near(lo, hi, spheres, necks);
         label[c] = cell_label(g, lo, hi, spheres, necks);
-        std::int32_t at = -1;
-        locator.conductivity_at(grid.centre(i, j, k), spheres, {}, at);
-        out.sphere_at[c] = at;
-        if (at >= 0 && g.fixed_by == FixedBy::spheres)
-          out.fixed[c] = static_cast<std::int8_t>(g.spheres[static_cast<std::size_t>(at)].fixed);
+        const Phase at = locator.phase_at(grid.centre(i, j, k), spheres, {});
+        out.sphere_at[c] = at.sphere;
+        if (g.fixed_by == FixedBy::spheres) {
+          if (at.sphere >= 0)
+            out.fixed[c] = static_cast<std::int8_t>(g.spheres[static_cast<std::size_t>(at.sphere)].fixed);
+          else if (at.solid)  // the shell
+            out.fixed[c] = static_cast<std::int8_t>(g.shell.fixed);
+        }
         if (g.cylinder_radius_m > 0.0) {
           const Vec3 p = grid.centre(i, j, k);
           double rho2 = 0.0;
@@ -405,8 +482,9 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
   }
 
   auto uniform_k = [&](std::int32_t l) {
-    return l == fluid_label ? g.fluid_conductivity_W_per_mK
-                            : g.spheres[static_cast<std::size_t>(l)].conductivity_W_per_mK;
+    return l == fluid_label   ? g.fluid_conductivity_W_per_mK
+           : l == shell_label ? g.shell.conductivity_W_per_mK
+                              : g.spheres[static_cast<std::size_t>(l)].conductivity_W_per_mK;
   };
   // The conductivity of a face for flux along `axis` from the box [lo, hi] between two cell centres: the
   // exact harmonic mean along `samples` x `samples` segments parallel to the axis (one: the segment joining
@@ -415,7 +493,7 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
   // Comput. Phys. 160 (2000) 151); segments beside it that run through solid short-circuit a node in the
   // fluid at large k_s/k_f.
   auto sampled_k = [&](const Vec3& lo, const Vec3& hi, int axis, std::vector<std::int32_t>& spheres,
-                       std::vector<std::int32_t>& necks, std::vector<double>& breaks) {
+                       std::vector<std::int32_t>& necks, std::vector<Break>& breaks) {
     locator.near(lo, hi, spheres, necks);
     const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
     const double length = hi[axis] - lo[axis];
@@ -440,7 +518,7 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : sampled)
   for (int k = 0; k < nz; ++k) {
     std::vector<std::int32_t> spheres, necks;
-    std::vector<double> cuts;
+    std::vector<Break> cuts;
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i) {
         const std::size_t c = grid.index(i, j, k);
@@ -478,7 +556,7 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
     out.low_plane.assign(layer, 0.0);
     out.high_plane.assign(layer, 0.0);
     std::vector<std::int32_t> spheres, necks;
-    std::vector<double> cuts;
+    std::vector<Break> cuts;
     for (int side = 0; side < 2; ++side)
       for (int v = 0; v < grid.cells[a2]; ++v)
         for (int u = 0; u < grid.cells[a1]; ++u) {

@@ -17,6 +17,7 @@
 #include "solvers/solver_module.hpp"
 #include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/correlations.hpp"
+#include "tpdnet/physics/gas_models.hpp"
 #include "tpdnet/physics/hertz.hpp"
 #include "tpdnet/run/run.hpp"
 
@@ -221,6 +222,26 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
   return level;
 }
 
+// The scene's gas's temperature-jump distance at one wall: the network's M (the same Kennard form, gas data,
+// pressure, temperature and accommodation) over its two walls. 0 in vacuum.
+double gas_wall_jump_m(const Scene& scene, const MaterialLibrary& materials) {
+  if (!scene.fluid.has_gas()) return 0.0;
+  const Gas& gas = materials.gas(scene.fluid.gas);
+  const double acc = scene.fluid.accommodation.value_or(gas.accommodation);
+  if (!(acc > 0.0))
+    throw Error("[fluid] accommodation",
+                "no accommodation coefficient is on record for " + scene.fluid.gas + "; set one in (0, 1]");
+  const double T = scene.fluid_temperature_K();
+  const double mfp = gas::mean_free_path_m(T, scene.fluid.pressure_Pa, gas.molecular_diameter_m);
+  const double M =
+      gas::temperature_jump_distance_m(scene.models.kennard, acc, acc, gas.heat_capacity_ratio, gas.prandtl, mfp);
+  if (!std::isfinite(M))
+    throw Error("[fluid] pressure_Pa", "the temperature-jump distance overflows (mean free path " +
+                                           detail::format_number(mfp, "%.3g") +
+                                           " m): the gas conducts nothing; use gas = \"vacuum\" for that limit");
+  return 0.5 * M;
+}
+
 // The widest side of the cell holding p; 0 outside the grid.
 double local_width(const Grid& grid, const Vec3& p) {
   double w = 0.0;
@@ -269,9 +290,16 @@ double finest_cells_per_diameter(const Geometry& g, const ResolveOptions& o) {
 
 }  // namespace
 
-ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_K, double k_per_heat_flow,
+ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double cold_K, double k_per_heat_flow,
                                const ResolveOptions& options, const ResolveProgressFn& progress) {
   const auto t0 = Clock::now();
+  const bool drop_jump = !options.temperature_jump && given.wall_jump_m > 0.0;
+  Geometry continuum;  // the geometry without its temperature jump (options.temperature_jump off)
+  if (drop_jump) {
+    continuum = given;
+    continuum.wall_jump_m = 0.0;
+  }
+  const Geometry& g = drop_jump ? continuum : given;
   if (options.levels < 1 || options.levels > 6) throw Error("resolve: levels", "must lie in [1, 6]");
   if (!(options.refinement > 1.0 && options.refinement <= 4.0))
     throw Error("resolve: refinement", "must lie in (1, 4]");
@@ -279,6 +307,21 @@ ResolveResult resolve_geometry(const Geometry& g, double delta_T_K, double cold_
   if (g.spheres.empty()) throw Error("resolve", "the bed has no particles");
   ResolveResult out;
   out.fluid_W_per_mK = g.fluid_conductivity_W_per_mK;
+  out.wall_jump_m = g.wall_jump_m;
+  if (g.fluid_conductivity_W_per_mK > 0.0 && given.wall_jump_m > 0.0) {
+    const std::string M = detail::format_number(2.0 * given.wall_jump_m, "%.3g") + " m";
+    if (!options.temperature_jump)
+      out.warnings.push_back(
+          "--no-temperature-jump: the gas is the continuum's, with no jump at the solid surfaces "
+          "(the network's temperature-jump distance is M = " +
+          M + ")");
+    else if (2.0 * given.wall_jump_m > 0.01 * g.mean_diameter_m)
+      out.warnings.push_back(
+          "the gas is rarefied at the particles' scale (temperature-jump distance M = " + M +
+          ", M/d = " + detail::format_number(2.0 * given.wall_jump_m / g.mean_diameter_m, "%.2g") +
+          "): the resolve carries it as a jump g = M/2 at every solid surface, the slip regime's physics (a gap's "
+          "Knudsen number up to about 0.1) and Kennard's interpolation beyond it, as the network does");
+  }
   out.solid_W_per_mK = g.spheres.front().conductivity_W_per_mK;
   for (const auto& s : g.spheres)
     if (s.fixed == 0) {
@@ -447,9 +490,11 @@ Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) 
   Geometry g;
   g.axis = scene.boundary.axis;
   g.fixed_by = FixedBy::planes;
-  if (scene.fluid.has_gas())  // the continuum gas at the fluid temperature; vacuum conducts nothing
+  if (scene.fluid.has_gas()) {  // the gas at the fluid temperature, its jump at every wall; vacuum conducts nothing
     g.fluid_conductivity_W_per_mK =
         materials.gas(scene.fluid.gas).conductivity_W_per_mK.at(scene.fluid_temperature_K(), "[fluid] gas");
+    g.wall_jump_m = gas_wall_jump_m(scene, materials);
+  }
   g.mean_diameter_m = 2.0 * r;
   const double half = 0.5 * a;
   g.domain.lo = {0.0, 0.0, 0.0};
@@ -524,6 +569,7 @@ Geometry bed_geometry(const Scene& scene, const MaterialLibrary& library, const 
   g.axis = scene.boundary.axis;
   g.fixed_by = FixedBy::spheres;
   g.fluid_conductivity_W_per_mK = net.fluid.gas_conductivity_W_per_mK;
+  g.wall_jump_m = 0.5 * net.fluid.jump_distance_m;  // the network's M over its two walls
   double diameter_sum = 0.0;
   for (std::size_t i = 0; i < packing.size(); ++i) {
     const Particle& p = packing.particles[i];
@@ -637,12 +683,6 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   // The network's hot and cold sets, once: for the geometry's fixed spheres and for the rows' roles.
   const BoundaryAssignment boundary = assign_boundary(*net.packing, scene.boundary);
   const Geometry g = bed_geometry(scene, materials, net, boundary, options, warnings);
-  if (net.fluid.mean_free_path_m > 0.0)
-    warnings.push_back(
-        "the fluid is the continuum gas (k_g = " + detail::format_number(g.fluid_conductivity_W_per_mK, "%.4g") +
-        " W/(m K)): no rarefaction in narrow gaps, where the network's Kennard term has it (mean free "
-        "path " +
-        detail::format_number(net.fluid.mean_free_path_m, "%.3g") + " m)");
   const KeffResult& k = net.keff;
   const double k_per_heat_flow =
       scene.boundary.kind == BoundaryKind::slab

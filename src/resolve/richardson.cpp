@@ -70,7 +70,8 @@ Extrapolation richardson(const std::vector<double>& values, const std::vector<do
     out.not_asymptotic = "the differences between the levels grow: they accelerate";
   else if (!(p >= min_asymptotic_order && p <= max_asymptotic_order))
     out.not_asymptotic = "the observed order " + (std::isfinite(p) ? detail::format_number(p, "%.3g") : "(none)") +
-                         " lies outside [0.5, 4]";
+                         " lies outside [" + detail::format_number(min_asymptotic_order, "%g") + ", " +
+                         detail::format_number(max_asymptotic_order, "%g") + "]";
   else if (std::abs(correction) > std::abs(d1 + d2))
     out.not_asymptotic = "the extrapolation (" + detail::format_number(correction, "%+.3g") +
                          ") reaches further than the levels span (" + detail::format_number(d1 + d2, "%+.3g") +

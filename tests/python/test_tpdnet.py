@@ -247,7 +247,8 @@ def test_ctrl_c_stops_long_work(work):
 
 
 def test_resolve_matches_the_cli_and_a_uniform_cell_gives_k_f(tmp_path):
-    # k_s = k_f in a periodic sc cell: the resolved k_eff is the fluid's to the solver's tolerance.
+    # k_s = k_f in a periodic sc cell of the continuum gas: the resolved k_eff is the fluid's to the solver's
+    # tolerance. With the gas's temperature jump at the sphere surfaces (the default) it is lower.
     cell = {
         "name": "sc-cell-uniform",
         "packing": {"source": "lattice", "lattice": "sc", "cells": [3, 3, 3], "radius_m": 0.5e-3,
@@ -256,8 +257,11 @@ def test_resolve_matches_the_cli_and_a_uniform_cell_gives_k_f(tmp_path):
         "fluid": {"gas": "air", "pressure_Pa": 1.0e7, "temperature_K": 300.0},
         "boundary": {"kind": "periodic"},
     }
-    r = tpdnet.resolve(tpdnet.Scene(cell), cells_per_diameter=16, levels=2)
+    r = tpdnet.resolve(tpdnet.Scene(cell), cells_per_diameter=16, levels=2, temperature_jump=False)
     assert r["k_eff_W_per_mK"] == pytest.approx(0.0262, rel=1e-8)
+    assert r["wall_jump_m"] == 0.0 and r["options"]["temperature_jump"] is False
+    jump = tpdnet.resolve(tpdnet.Scene(cell), cells_per_diameter=16, levels=2)
+    assert jump["wall_jump_m"] > 0.0 and jump["k_eff_W_per_mK"] < r["k_eff_W_per_mK"]
     assert len(r["levels"]) == 2
     path = tmp_path / "cell.toml"
     path.write_text(

@@ -28,6 +28,15 @@ struct SolidNeck {
   double radius_m = 0.0;
 };
 
+// A solid outside a sphere: the outer wall of a concentric-sphere cell, the classical apparatus for a gas's
+// conductivity and its temperature jump (radius 0: none). Everything beyond radius_m from centre_m is solid.
+struct SolidShell {
+  Vec3 centre_m{0.0, 0.0, 0.0};
+  double radius_m = 0.0;
+  double conductivity_W_per_mK = 0.0;
+  int fixed = 0;  // as SolidSphere::fixed (FixedBy::spheres)
+};
+
 // How the domain's faces and the fixed sets are held.
 enum class FixedBy {
   spheres,  // cells whose centre lies in a fixed sphere hold its temperature; every face insulated
@@ -39,7 +48,12 @@ struct Geometry {
   std::vector<SolidSphere> spheres;
   std::vector<SolidNeck> necks;
   double fluid_conductivity_W_per_mK = 0.0;  // 0: vacuum
-  Box domain;                                // the region the field is solved in
+  // The gas's temperature-jump distance at one solid wall, g = ((2 - a)/a) (2 gamma/(gamma + 1)) Lambda / Pr
+  // (half the network's M for equal accommodation): every solid-gas surface adds the interface resistance
+  // g / k_g per unit area in series (T_gas - T_solid = g dT/dn). 0: no jump (the continuum gas).
+  double wall_jump_m = 0.0;
+  SolidShell shell;
+  Box domain;  // the region the field is solved in
   // A coaxial bed's cylinder (radius > 0): cells whose centre lies outside it are not part of the bed.
   double cylinder_radius_m = 0.0;
   Vec3 cylinder_axis_point_m{0.0, 0.0, 0.0};

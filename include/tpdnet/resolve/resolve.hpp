@@ -33,9 +33,10 @@ struct ResolveOptions {
   double tolerance = 1e-10;       // CG's relative residual, tightened (down to 1e-15) until the heat flows balance:
   double balance_tolerance = 1e-7;  // |Q_hot + Q_cold| / Q_hot
   int max_iterations = 5000;
-  bool smg = false;             // SMG instead of PFMG as the preconditioner
-  double max_memory_GB = 16.0;  // refuse a level whose estimated memory exceeds this
-  bool keep_field = false;      // keep the finest level's temperatures (for VTK)
+  bool smg = false;              // SMG instead of PFMG as the preconditioner
+  double max_memory_GB = 16.0;   // refuse a level whose estimated memory exceeds this
+  bool keep_field = false;       // keep the finest level's temperatures (for VTK)
+  bool temperature_jump = true;  // the gas's temperature jump at every solid surface (off: the continuum gas)
 };
 
 struct LevelResult {
@@ -62,6 +63,7 @@ struct ResolveResult {
   std::vector<LevelResult> levels;  // coarsest first
   Extrapolation k_eff;              // extrapolated k_eff and its error estimate
   double fluid_W_per_mK = 0.0;
+  double wall_jump_m = 0.0;     // the gas's temperature-jump distance at one wall (0: none, or switched off)
   double solid_W_per_mK = 0.0;  // of the first free sphere's material (for the contrast)
   std::size_t spheres = 0, necks = 0;
   double grading = 1.0;   // coarse over fine spacing (1: uniform)
@@ -97,7 +99,7 @@ using ResolveProgressFn = std::function<void(const std::string& stage, double fr
 
 // The geometry of a scene's unit cell (`[boundary] kind = "periodic"`, sc/bcc/fcc lattices): the
 // eighth of the cubic cell between mirror planes, hot and cold faces normal to the axis; the scene's gas
-// as the fluid (continuum k_g at the fluid temperature; vacuum 0).
+// as the fluid (k_g at the fluid temperature and its temperature jump at every wall; vacuum 0).
 Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& materials);
 
 // Solves `scene` resolved. Throws tpdnet::Error for a scene it cannot take (liquid bridges, a 2-D bed),

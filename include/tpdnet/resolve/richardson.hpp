@@ -22,10 +22,13 @@ struct Extrapolation {
 };
 
 // Outside this range of observed orders the levels are taken as not yet asymptotic (the scheme is second
-// order where the fields are smooth and about first where a neck or a thin gap limits it); so are levels
-// whose extrapolation reaches further beyond the finest than the three levels span (an order well under 1).
+// order where the fields are smooth and about first where a neck, a thin gap or a staircase surface limits
+// it); so are levels whose extrapolation reaches further beyond the finest than the three levels span (an
+// order well under 1). An order above the scheme's second (with a tenth for noise) is a staircase's uneven
+// convergence, not the asymptotic range: on concentric spheres with a temperature jump, observed orders 2.41
+// and 3.75 gave extrapolations that missed the exact value by 1.8 and 8 times their estimates.
 inline constexpr double min_asymptotic_order = 0.5;
-inline constexpr double max_asymptotic_order = 4.0;
+inline constexpr double max_asymptotic_order = 2.2;
 // Roache's safety factors (Verification and Validation in Computational Science and Engineering, 1998):
 // 1.25 with an observed order from three grids, 3 with an assumed order from two.
 inline constexpr double safety_factor_three_levels = 1.25;
