@@ -150,4 +150,26 @@ TEST(ResolveJump, TheJumpIsTheNetworksAndVanishesInADenseGas) {
   EXPECT_TRUE(said);
 }
 
+TEST(ResolveJump, PastTheSlipRegimeAtTheParticlesScaleTheSceneIsRefused) {
+  // M/d = 0.025 at 1 kPa (warned of), 0.25 at 100 Pa: refused, naming the key and the pressure it holds from.
+  // (At 10 Pa the continuum-with-jump gas gave 0.0172 W/(m K) on this cell against the network's 0.0091: the
+  // insulated spheres' pore conduction, not a vanishing gas.)
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = 24.0;
+  o.levels = 2;
+  const auto warned = resolve_text(cell_scene("sc", 1.1e-3, 100.0 * air_k_300K, 1e3), o);
+  bool said = false;
+  for (const auto& w : warned.warnings) said = said || w.find("rarefied at the particles' scale") != std::string::npos;
+  EXPECT_TRUE(said);
+  try {
+    resolve_text(cell_scene("sc", 1.1e-3, 100.0 * air_k_300K, 100.0), o);
+    FAIL() << "no refusal at M/d = 0.25";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("[fluid] pressure_Pa"), std::string::npos) << what;
+    EXPECT_NE(what.find("slip regime"), std::string::npos) << what;
+    EXPECT_NE(what.find("from pressure_Pa = 254"), std::string::npos) << what;
+  }
+}
+
 }  // namespace

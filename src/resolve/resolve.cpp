@@ -242,6 +242,25 @@ double gas_wall_jump_m(const Scene& scene, const MaterialLibrary& materials) {
   return 0.5 * M;
 }
 
+// A scene's gas whose jump distance reaches a tenth of the mean diameter is refused: in the pores the gas is
+// then no continuum (molecules cross a pore from wall to wall), and a continuum of k_g with a jump at the walls
+// keeps conducting through the pores as the pressure falls (insulated spheres in a continuous gas: about 0.4
+// k_g on an sc cell at c = 0.5), where the gas's conduction vanishes with the pressure.
+constexpr double max_jump_over_diameter = 0.1;
+void check_slip_regime(const Geometry& g, const Scene& scene, const ResolveOptions& options) {
+  if (!options.temperature_jump || !(g.fluid_conductivity_W_per_mK > 0.0)) return;
+  const double M = 2.0 * g.wall_jump_m, ratio = M / g.mean_diameter_m;
+  if (ratio <= max_jump_over_diameter) return;
+  throw Error("[fluid] pressure_Pa",
+              "pressure_Pa = " + detail::format_number(scene.fluid.pressure_Pa, "%.4g") +
+                  " puts the gas past the slip regime at the particles' scale (temperature-jump distance M = " +
+                  detail::format_number(M, "%.3g") + " m, M/d = " + detail::format_number(ratio, "%.3g") +
+                  "): the resolve's continuum gas with a jump at the walls would keep conducting through the pores, "
+                  "where molecules cross them wall to wall; it holds up to M/d = 0.1, from pressure_Pa = " +
+                  detail::format_number(scene.fluid.pressure_Pa * ratio / max_jump_over_diameter, "%.3g") +
+                  " here. Below that no reference resolves the gas");
+}
+
 // The widest side of the cell holding p; 0 outside the grid.
 double local_width(const Grid& grid, const Vec3& p) {
   double w = 0.0;
@@ -319,8 +338,10 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
       out.warnings.push_back(
           "the gas is rarefied at the particles' scale (temperature-jump distance M = " + M +
           ", M/d = " + detail::format_number(2.0 * given.wall_jump_m / g.mean_diameter_m, "%.2g") +
-          "): the resolve carries it as a jump g = M/2 at every solid surface, the slip regime's physics (a gap's "
-          "Knudsen number up to about 0.1) and Kennard's interpolation beyond it, as the network does");
+          "): the resolve carries it as a jump g = M/2 at every solid surface, the slip regime's physics, which "
+          "across a gap narrower than M is Kennard's interpolation k_g / (1 + M/l), as in the network; the gas "
+          "inside the pores stays a continuum of k_g, which overstates its own conduction by about M over the "
+          "pore size");
   }
   out.solid_W_per_mK = g.spheres.front().conductivity_W_per_mK;
   for (const auto& s : g.spheres)
@@ -641,6 +662,7 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
   if (scene.boundary.kind == BoundaryKind::periodic) {
     Geometry g = unit_cell_geometry(scene, materials);
+    check_slip_regime(g, scene, options);
     if (options.omit_necks) g.necks.clear();
     const double L = g.domain.hi[g.axis] - g.domain.lo[g.axis];
     double A = 1.0;
@@ -683,6 +705,7 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   // The network's hot and cold sets, once: for the geometry's fixed spheres and for the rows' roles.
   const BoundaryAssignment boundary = assign_boundary(*net.packing, scene.boundary);
   const Geometry g = bed_geometry(scene, materials, net, boundary, options, warnings);
+  check_slip_regime(g, scene, options);
   const KeffResult& k = net.keff;
   const double k_per_heat_flow =
       scene.boundary.kind == BoundaryKind::slab
