@@ -30,6 +30,7 @@ set(TPDNET_TESTS
   test_scene
   test_scene_keys
   test_dem
+  test_dem_periodic
   test_amg
   test_lammps_dump
   test_liggghts
@@ -71,6 +72,7 @@ foreach(t ${TPDNET_TESTS})
 endforeach()
 add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(test_dem_periodic PRIVATE OpenMP::OpenMP_CXX)
 add_dependencies(test_robustness tpdnet)
 add_dependencies(test_vtk_output tpdnet)
 # test_liggghts runs a real LIGGGHTS pour (TPDNET_LIGGGHTS_EXECUTABLE: the top-level CMakeLists finds it).

@@ -278,10 +278,12 @@ TEST(Cli, PackRejectsBadDemScenes) {
     std::string packing, expect;
   };
   const Case cases[] = {
-      {"source = \"dem\"\ngenerator = \"bed3d\"\nload_kg = 1.0", "unknown DEM generator (known: bed2d, coaxial3d)"},
+      {"source = \"dem\"\ngenerator = \"bed3d\"\nload_kg = 1.0",
+       "unknown DEM generator (known: bed2d, coaxial3d, periodic3d)"},
       {"source = \"dem\"\ngenerator = \"bed2d\"", "[packing] load_kg: missing required key"},
       {"source = \"dem\"\ngenerator = \"bed2d\"\nload_kg = 1.0\nremoval_fraction = 0.7", "removal_fraction"},
-      {"source = \"dem\"\ngenerator = \"bed2d\"\nload_kg = 1.0\nparticles = 10", "only for generator = \"coaxial3d\""},
+      {"source = \"dem\"\ngenerator = \"bed2d\"\nload_kg = 1.0\nparticles = 10",
+       "only for generator = \"coaxial3d\" or \"periodic3d\""},
       {"source = \"dem\"\ngenerator = \"coaxial3d\"\nload_kg = 1.0\nradius_m = -1.0", "radius_m: must be positive"},
       {"source = \"lattice\"\nlattice = \"sc\"\ncells = [2, 2, 2]\nradius_m = 1e-3\ncontact_force_N = 1.0",
        "tpdnet pack needs source = \"dem\""},

@@ -49,8 +49,12 @@ dem::SettleProgressFn settle_progress() {
     const auto now = std::chrono::steady_clock::now();
     if (now - *last < std::chrono::milliseconds(250)) return;
     *last = now;
-    std::fprintf(stderr, "\rDEM step %ld  t %.4g s  kinetic %.2e  unbalanced %.2e  piston %.5g / %.5g N   ", p.step,
-                 p.time_s, p.kinetic_ratio, p.force_ratio, p.piston_force_N, p.load_N);
+    if (p.target_stress_Pa > 0.0)
+      std::fprintf(stderr, "\rDEM step %ld  t %.4g s  kinetic %.2e  unbalanced %.2e  stress %.5g / %.5g Pa   ", p.step,
+                   p.time_s, p.kinetic_ratio, p.force_ratio, p.stress_Pa, p.target_stress_Pa);
+    else
+      std::fprintf(stderr, "\rDEM step %ld  t %.4g s  kinetic %.2e  unbalanced %.2e  piston %.5g / %.5g N   ", p.step,
+                   p.time_s, p.kinetic_ratio, p.force_ratio, p.piston_force_N, p.load_N);
     std::fflush(stderr);
   };
 }
@@ -326,10 +330,17 @@ int pack_command(const PackArgs& args) {
               static_cast<unsigned long long>(scene.packing.bed.seed));
   std::printf("settled      %ld steps of %.3g s in %.3g s wall (%.3g particle-steps/s)\n", r.steps, r.time_step_s,
               r.wall_s, r.particle_steps_per_s);
-  std::printf(
-      "criteria     piston %.6g N for a load of %.6g N; largest unbalanced force %.2e of the mean contact "
-      "force; kinetic energy %.2e of load x radius\n",
-      r.piston_force_N, r.load_N, r.force_ratio, r.kinetic_ratio);
+  const bool periodic = r.target_stress_Pa > 0.0;
+  if (periodic)
+    std::printf(
+        "criteria     mean stress %.6g Pa for a target of %.6g Pa; largest unbalanced force %.2e of the mean "
+        "contact force; kinetic energy %.2e of a contact force x radius\n",
+        r.stress_Pa, r.target_stress_Pa, r.force_ratio, r.kinetic_ratio);
+  else
+    std::printf(
+        "criteria     piston %.6g N for a load of %.6g N; largest unbalanced force %.2e of the mean contact "
+        "force; kinetic energy %.2e of load x radius\n",
+        r.piston_force_N, r.load_N, r.force_ratio, r.kinetic_ratio);
   std::printf(
       "bed          solid fraction %.4f, coordination %.3f (%.3f without the %zu rattlers), largest overlap "
       "%.3g of a radius (modulus scaled by %.3g for the dynamics)\n",
@@ -338,6 +349,20 @@ int pack_command(const PackArgs& args) {
   std::printf("wrote        %s, %s, %s\n", packing_path.string().c_str(), contacts_path.string().c_str(),
               report_path.string().c_str());
   // The way on: the same scene with this bed as its packing runs, sweeps and resolves it.
+  if (periodic) {
+    const Vec3& L = bed.summary.periodic_length_m;
+    std::printf(
+        "next         to run this periodic cell, give a scene with [boundary] kind = \"periodic\" the packing table\n"
+        "               [packing]\n"
+        "               source = \"file\"\n"
+        "               path = \"%s\"\n"
+        "               contacts = \"%s\"\n"
+        "               periodic_box_m = [%.17g, %.17g, %.17g]\n"
+        "             (paths relative to that scene) and drop [dem]; then tpdnet run SCENE (--tensor for the whole\n"
+        "             k_eff tensor)\n",
+        packing_path.filename().string().c_str(), contacts_path.filename().string().c_str(), L[0], L[1], L[2]);
+    return exit_ok;
+  }
   std::printf(
       "next         to run this bed, give a scene with a [boundary] table (this one, if it has it) the packing table\n"
       "               [packing]\n"

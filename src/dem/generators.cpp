@@ -137,6 +137,105 @@ Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
   return out;
 }
 
+// Random sequential placement in a periodic box: a bin grid of edge >= the largest diameter, wrapped.
+class PeriodicPlacement {
+ public:
+  PeriodicPlacement(const Vec3& length_m, double edge_m) : length_(length_m) {
+    for (int d = 0; d < 3; ++d) n_[d] = std::max(1, static_cast<int>(std::floor(length_m[d] / edge_m)));
+    bins_.resize(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
+  }
+  // Whether a sphere of radius r at p overlaps none placed (by the minimum image).
+  bool free(const Vec3& p, double r, const std::vector<Vec3>& pos, const std::vector<double>& radius) const {
+    const auto b = bin_of(p);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::array<int, 3> c{wrap(b[0] + dx, 0), wrap(b[1] + dy, 1), wrap(b[2] + dz, 2)};
+          for (const int j : bins_[index(c)]) {
+            Vec3 d = pos[static_cast<std::size_t>(j)] - p;
+            for (int k = 0; k < 3; ++k) d[k] -= length_[k] * std::nearbyint(d[k] / length_[k]);
+            const double reach = r + radius[static_cast<std::size_t>(j)];
+            if (dot(d, d) < reach * reach * 1.0001) return false;
+          }
+        }
+    return true;
+  }
+  void insert(int i, const Vec3& p) { bins_[index(bin_of(p))].push_back(i); }
+
+ private:
+  std::array<int, 3> bin_of(const Vec3& p) const {
+    std::array<int, 3> b{};
+    for (int d = 0; d < 3; ++d) b[d] = std::clamp(static_cast<int>(p[d] / length_[d] * n_[d]), 0, n_[d] - 1);
+    return b;
+  }
+  int wrap(int i, int d) const { return ((i % n_[d]) + n_[d]) % n_[d]; }
+  std::size_t index(const std::array<int, 3>& c) const {
+    return static_cast<std::size_t>(c[0]) +
+           static_cast<std::size_t>(n_[0]) * (c[1] + static_cast<std::size_t>(n_[1]) * c[2]);
+  }
+  Vec3 length_;
+  std::array<int, 3> n_{1, 1, 1};
+  std::vector<std::vector<int>> bins_;
+};
+
+Setup setup_periodic3d(const BedSpec& s, std::mt19937_64& rng) {
+  const double r = s.radius_m;
+  if (s.particles < 100) throw Error("DEM bed", "particles: periodic3d needs at least 100 particles");
+  if (!(s.radius_spread >= 0.0 && s.radius_spread <= 0.5))
+    throw Error("DEM bed", "radius_spread: must lie in [0, 0.5], got " + detail::format_number(s.radius_spread, "%g"));
+  if (!(s.initial_fraction > 0.0 && s.initial_fraction <= 0.3))
+    throw Error("DEM bed", "initial_fraction: random placement in a periodic cell works up to 0.3, got " +
+                               detail::format_number(s.initial_fraction, "%g"));
+  if (!(s.stress_Pa > 0.0 && std::isfinite(s.stress_Pa))) throw Error("DEM bed", "stress_Pa: must be positive");
+  for (int d = 0; d < 3; ++d)
+    if (!(s.box_aspect[d] >= 0.25 && s.box_aspect[d] <= 4.0))
+      throw Error("DEM bed", "box_aspect: each edge's share must lie in [0.25, 4]");
+  Setup out;
+  auto& radius = out.system.radius_m;
+  double volume = 0.0;
+  for (int i = 0; i < s.particles; ++i) {
+    radius.push_back(r * (1.0 + s.radius_spread * (2.0 * unit(rng) - 1.0)));
+    volume += 4.0 / 3.0 * pi * radius.back() * radius.back() * radius.back();
+  }
+  const double r_max = r * (1.0 + s.radius_spread);
+  const double scale = std::cbrt(volume / s.initial_fraction / (s.box_aspect[0] * s.box_aspect[1] * s.box_aspect[2]));
+  PeriodicCell cell;
+  for (int d = 0; d < 3; ++d) cell.length_m[d] = scale * s.box_aspect[d];
+  // The cell must stay wider than two neighbour searches (the minimum image) when compressed to a solid
+  // fraction of 0.7 (beyond any random packing).
+  for (int d = 0; d < 3; ++d)
+    if (!(cell.length_m[d] * std::cbrt(s.initial_fraction / 0.7) > 2.0 * (2.0 * r_max * 1.2)))
+      throw Error("DEM bed",
+                  "particles: too few for the periodic cell's shortest edge to stay more than four of the "
+                  "largest diameters long; add particles or make box_aspect less uneven");
+  PeriodicPlacement placed(cell.length_m, 2.0 * r_max);
+  auto& pos = out.system.position_m;
+  const long long max_attempts = 2000LL * s.particles;
+  long long attempts = 0;
+  for (int i = 0; i < s.particles; ++i) {
+    for (;;) {
+      if (++attempts > max_attempts)
+        throw Error("DEM bed",
+                    "initial_fraction: random placement could not fit the particles; lower initial_fraction");
+      const Vec3 p{cell.length_m[0] * unit(rng), cell.length_m[1] * unit(rng), cell.length_m[2] * unit(rng)};
+      if (!placed.free(p, radius[static_cast<std::size_t>(i)], pos, radius)) continue;
+      placed.insert(i, p);
+      pos.push_back(p);
+      break;
+    }
+  }
+  // A mean contact force from the stress: sigma = (N Z / 2) <f> <l> / (3 V) with l = 2 r, at a solid
+  // fraction of about 0.6 and Z = 6: <f> = 4 pi r^2 sigma / (0.6 x 6).
+  out.reference_force_N = 4.0 * pi * r * r * s.stress_Pa / 3.6;
+  // The strain's mass: the particles on one face of the cell, as the piston's.
+  const double face = std::cbrt(cell.length_m[0] * cell.length_m[1] * cell.length_m[2]);
+  cell.mass_kg = (face / (2.0 * r)) * (face / (2.0 * r));  // scaled below by the particle mass
+  cell.stress_Pa = s.stress_Pa;
+  out.system.periodic = cell;
+  out.wall_area_or_length = 0.0;
+  return out;
+}
+
 }  // namespace
 
 LoadDirection load_direction_from_string(std::string_view name) {
@@ -149,17 +248,24 @@ std::string to_string(LoadDirection d) { return d == LoadDirection::parallel ? "
 Generator generator_from_string(std::string_view name) {
   if (name == "bed2d") return Generator::bed2d;
   if (name == "coaxial3d") return Generator::coaxial3d;
-  throw Error("generator \"" + std::string(name) + "\"", "unknown DEM generator (known: bed2d, coaxial3d)");
+  if (name == "periodic3d") return Generator::periodic3d;
+  throw Error("generator \"" + std::string(name) + "\"", "unknown DEM generator (known: bed2d, coaxial3d, periodic3d)");
 }
-std::string to_string(Generator g) { return g == Generator::bed2d ? "bed2d" : "coaxial3d"; }
+std::string to_string(Generator g) {
+  return g == Generator::bed2d ? "bed2d" : g == Generator::coaxial3d ? "coaxial3d" : "periodic3d";
+}
 
 GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSettings& settings,
                           const SettleProgressFn& progress) {
   if (!(spec.radius_m > 0.0 && std::isfinite(spec.radius_m)))
     throw Error("DEM bed", "radius_m: must be a positive finite number");
-  if (!(spec.load_N > 0.0 && std::isfinite(spec.load_N))) throw Error("DEM bed", "load_N: must be positive");
+  const bool periodic = spec.generator == Generator::periodic3d;
+  if (!periodic && !(spec.load_N > 0.0 && std::isfinite(spec.load_N)))
+    throw Error("DEM bed", "load_N: must be positive");
   std::mt19937_64 rng(spec.seed);
-  Setup setup = spec.generator == Generator::bed2d ? setup_bed2d(spec, rng) : setup_coaxial3d(spec, rng);
+  Setup setup = spec.generator == Generator::bed2d       ? setup_bed2d(spec, rng)
+                : spec.generator == Generator::coaxial3d ? setup_coaxial3d(spec, rng)
+                                                         : setup_periodic3d(spec, rng);
   setup.system.gravity_m_per_s2 = settings.gravity_m_per_s2;
   if (setup.system.planar && settings.gravity_m_per_s2[2] != 0.0)
     throw Error("DEM settling",
@@ -181,13 +287,19 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
   }
   const DemContactLaw law = make_contact_law(solid, settings.restitution, scale);
 
-  PistonWall& piston = *setup.system.piston;
-  piston.mass_kg *= mass;
   // Compaction speed: a particle struck at this speed by the piston overlaps it by at most twenty target overlaps.
-  // (the energy a Hertz wall contact stores up to overlap d is 0.4 F(d) d)
+  // (the energy a Hertz wall contact stores up to overlap d is 0.4 F(d) d); a periodic cell's strain brings
+  // neighbours together no faster.
   const double d = 20.0 * target;
-  piston.max_speed_m_per_s =
+  const double max_speed =
       std::sqrt(2.0 * 0.4 * hertz::force_from_overlap_N(d, r, law.wall_effective_modulus_Pa) * d / mass);
+  if (setup.system.piston) {
+    setup.system.piston->mass_kg *= mass;
+    setup.system.piston->max_speed_m_per_s = max_speed;
+  } else {
+    setup.system.periodic->mass_kg *= mass;
+    setup.system.periodic->max_speed_m_per_s = max_speed;
+  }
 
   DemParameters parameters;
   parameters.time_step_s = settings.time_step_s;
@@ -222,7 +334,18 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
 
   // Solid fraction inside the walls.
   const Vec3& pp = state.piston_point_m;
-  if (spec.generator == Generator::bed2d) {
+  if (periodic) {
+    // Wrapped into the cell [0, L): the packing's box, periodic along every axis.
+    const Vec3& L = state.periodic_length_m;
+    bed.packing.box.periodic = {true, true, true};
+    bed.packing.box.lo_m = {0.0, 0.0, 0.0};
+    bed.packing.box.length_m = L;
+    double volume = 0.0;
+    for (const double ri : setup.system.radius_m) volume += 4.0 / 3.0 * pi * ri * ri * ri;
+    sum.solid_fraction = volume / (L[0] * L[1] * L[2]);
+    sum.core_porosity = 1.0 - sum.solid_fraction;  // the whole cell is its core: no walls
+    sum.periodic_length_m = L;
+  } else if (spec.generator == Generator::bed2d) {
     const bool parallel = spec.direction == LoadDirection::parallel;
     const double extent =
         parallel ? pp[1] - setup.system.planes[2].point_m[1] : pp[0] - setup.system.planes[2].point_m[0];

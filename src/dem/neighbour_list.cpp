@@ -10,7 +10,7 @@
 namespace tpdnet::dem {
 
 NeighbourList rebuild_neighbour_list(const NeighbourList& previous, const std::vector<Vec3>& position_m,
-                                     const std::vector<double>& radius_m, double skin_m) {
+                                     const std::vector<double>& radius_m, double skin_m, const PeriodicBox& box) {
   const std::size_t n = position_m.size();
   double r_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -20,12 +20,13 @@ NeighbourList rebuild_neighbour_list(const NeighbourList& previous, const std::v
     r_max = std::max(r_max, radius_m[i]);
   }
   NeighbourList out;
-  const CellGrid grid(position_m, 2.0 * r_max + skin_m);
+  const CellGrid grid(position_m, 2.0 * r_max + skin_m, box);
   grid.for_each_candidate_pair([&](int i, int j) {
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(j);
     const double reach = radius_m[a] + radius_m[b] + skin_m;
+    const Vec3 between = box.displacement(position_m[a], position_m[b]);
     double d2 = 0.0;
-    for (int d = 0; d < 3; ++d) d2 += (position_m[b][d] - position_m[a][d]) * (position_m[b][d] - position_m[a][d]);
+    for (int d = 0; d < 3; ++d) d2 += between[d] * between[d];
     if (d2 <= reach * reach) out.pairs.emplace_back(i, j);
   });
   sort_by_pair(

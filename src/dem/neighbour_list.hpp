@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "tpdnet/base/spatial_index.hpp"
 #include "tpdnet/bed/packing.hpp"
 
 namespace tpdnet::dem {
@@ -16,7 +17,8 @@ struct NeighbourList {
   std::vector<std::pair<int, bool>> incidence;  // (pair index, i is the pair's first particle)
 };
 
+// `box`: periodic axes, whose pairs are found and measured by the minimum image.
 NeighbourList rebuild_neighbour_list(const NeighbourList& previous, const std::vector<Vec3>& position_m,
-                                     const std::vector<double>& radius_m, double skin_m);
+                                     const std::vector<double>& radius_m, double skin_m, const PeriodicBox& box = {});
 
 }  // namespace tpdnet::dem

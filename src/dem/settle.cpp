@@ -1,6 +1,6 @@
-// Quasi-static DEM settling: velocity Verlet over particles (and the piston), a Verlet neighbour list
-// carrying each contact's tangential spring, pair forces in parallel, gathered per particle in a fixed
-// order so that results do not depend on the number of threads.
+// Quasi-static DEM settling: velocity Verlet over particles (and the piston, or a periodic cell's strain), a
+// Verlet neighbour list carrying each contact's tangential spring, pair forces in parallel, gathered per
+// particle in a fixed order so that results do not depend on the number of threads.
 #include <omp.h>
 
 #include <algorithm>
@@ -67,6 +67,16 @@ class Integrator {
       piston_ = sys_.piston->plane;
       if (!(sys_.piston->mass_kg > 0.0)) throw Error("DEM piston", "mass must be positive");
     }
+    if (sys_.periodic) {
+      if (sys_.piston || !sys_.planes.empty() || !sys_.cylinders.empty() || sys_.planar)
+        throw InternalError("DEM", "a periodic cell has no walls and is three-dimensional");
+      if (!(sys_.periodic->mass_kg > 0.0) || !(sys_.periodic->stress_Pa > 0.0))
+        throw InternalError("DEM", "a periodic cell needs a strain mass and a target stress");
+      box_.periodic = {true, true, true};
+      box_.length_m = sys_.periodic->length_m;
+      for (std::size_t i = 0; i < n_; ++i) wrap(x_[i]);
+    }
+    for (std::size_t i = 0; i < n_; ++i) r_max_ = std::max(r_max_, system.radius_m[i]);
     skin_m_ = p.skin_fraction * r_min_;
     threaded_ = n_ >= 500;  // below this, starting threads costs more than it saves
     dt_ = p.time_step_s > 0.0 ? p.time_step_s : automatic_time_step();
@@ -108,6 +118,8 @@ class Integrator {
     rep.kinetic_ratio = s.kinetic_ratio;
     rep.force_ratio = s.force_ratio;
     rep.piston_force_N = s.piston_force_N;
+    rep.stress_Pa = s.stress_Pa;
+    rep.target_stress_Pa = s.target_stress_Pa;
     rep.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     rep.particle_steps_per_s = static_cast<double>(step) * static_cast<double>(n_) / std::max(rep.wall_s, 1e-9);
     return finish(rep);
@@ -128,24 +140,38 @@ class Integrator {
     return dt;
   }
 
+  // A particle has moved half the skin since the list was built; in a periodic cell, its move besides the
+  // cell's strain (by the minimum image), with the strain's own change of the pair distances.
   bool needs_rebuild() const {
+    const double s = sys_.periodic ? box_.length_m[0] / built_length_m_[0] : 1.0;
     double worst = 0.0;
 #pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads()) reduction(max : worst)
     for (long i = 0; i < static_cast<long>(n_); ++i) {
-      const Vec3 d = x_[i] - x_built_[i];
+      const Vec3 d = box_.displacement(s * x_built_[i], x_[i]);
       worst = std::max(worst, dot(d, d));
     }
-    return std::sqrt(worst) > 0.5 * skin_m_;
+    return 2.0 * std::sqrt(worst) + std::abs(1.0 - s) * (2.0 * r_max_ + skin_m_) > skin_m_;
+  }
+
+  // Into the periodic cell [0, L) along every axis.
+  void wrap(Vec3& x) const {
+    for (int d = 0; d < 3; ++d) {
+      const double L = box_.length_m[d];
+      x[d] -= L * std::floor(x[d] / L);
+      if (x[d] >= L) x[d] = 0.0;  // -tiny rounds up to L
+    }
   }
 
   void rebuild() {
-    list_ = rebuild_neighbour_list(list_, x_, sys_.radius_m, skin_m_);
+    list_ = rebuild_neighbour_list(list_, x_, sys_.radius_m, skin_m_, box_);
     x_built_ = x_;
+    built_length_m_ = box_.length_m;
     pair_force_.assign(list_.pairs.size(), {0.0, 0.0, 0.0});
     pair_torque_.assign(list_.pairs.size(), {0.0, 0.0, 0.0});
     pair_tangential_.assign(list_.pairs.size(), {0.0, 0.0, 0.0});
     pair_elastic_.assign(list_.pairs.size(), 0.0);
     pair_active_.assign(list_.pairs.size(), 0);
+    pair_virial_.assign(list_.pairs.size(), 0.0);
   }
 
   void kick() {
@@ -160,12 +186,26 @@ class Integrator {
       const double cap = sys_.piston->max_speed_m_per_s;
       if (cap > 0.0) piston_speed_ = std::clamp(piston_speed_, -cap, cap);
     }
+    if (sys_.periodic) {
+      strain_rate_ += h * strain_accel_;
+      const double cap = sys_.periodic->max_speed_m_per_s / (2.0 * r_mean_);
+      if (cap > 0.0) strain_rate_ = std::clamp(strain_rate_, -cap, cap);
+    }
   }
 
   void drift() {
 #pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads())
     for (long i = 0; i < static_cast<long>(n_); ++i) x_[i] += dt_ * v_[i];
     if (piston_) piston_->point_m += (dt_ * piston_speed_) * piston_->normal;
+    if (sys_.periodic) {  // the cell and every position with it (the velocities are relative to that flow)
+      const double s = 1.0 + dt_ * strain_rate_;
+      for (double& L : box_.length_m) L *= s;
+#pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads())
+      for (long i = 0; i < static_cast<long>(n_); ++i) {
+        x_[i] = s * x_[i];
+        wrap(x_[i]);
+      }
+    }
   }
 
   void compute_forces() {
@@ -174,7 +214,7 @@ class Integrator {
 #pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads())
     for (long k = 0; k < np; ++k) {
       const int i = pairs[k].first, j = pairs[k].second;
-      const Vec3 d = x_[j] - x_[i];
+      const Vec3 d = box_.displacement(x_[i], x_[j]);
       const double ri = sys_.radius_m[i], rj = sys_.radius_m[j];
       const double d2 = dot(d, d);
       if (d2 >= (ri + rj) * (ri + rj) || d2 == 0.0) {  // apart: no force, the spring is released
@@ -184,6 +224,7 @@ class Integrator {
           pair_elastic_[k] = 0.0;
           pair_active_[k] = 0;
         }
+        pair_virial_[k] = 0.0;
         continue;
       }
       const double dist = std::sqrt(d2);
@@ -193,12 +234,14 @@ class Integrator {
       kin.normal = (1.0 / dist) * d;
       kin.effective_radius_m = ri * rj / (ri + rj);
       kin.effective_mass_kg = mass_[i] * mass_[j] / (mass_[i] + mass_[j]);
-      kin.relative_velocity_m_per_s = v_[i] - v_[j] + cross(ri * w_[i] + rj * w_[j], kin.normal);
+      // (in a periodic cell the strain's flow adds -rate d to i's velocity relative to j's)
+      kin.relative_velocity_m_per_s = v_[i] - v_[j] - strain_rate_ * d + cross(ri * w_[i] + rj * w_[j], kin.normal);
       const PairForce pf = pair_force(kin, law_, dt_, list_.shear_m[k]);
       pair_force_[k] = pf.force_on_i_N;
       pair_torque_[k] = cross(kin.normal, pf.tangential_N);
       pair_tangential_[k] = pf.tangential_N;
       pair_elastic_[k] = pf.elastic_normal_N;
+      pair_virial_[k] = -dot(pf.force_on_i_N, d);  // f . l of the pair, positive when it pushes apart
     }
 
     const double alpha = relaxing_ ? p_.relax_local_damping : p_.local_damping;
@@ -269,6 +312,19 @@ class Integrator {
       a -= alpha * std::abs(a) * sign(piston_speed_);
       piston_accel_ = a;
     }
+    if (sys_.periodic) {
+      // The mean stress summed in pair order (any team gives the same bits), and the cell's strain driven
+      // like a piston on each face: (stress - target) x face area over the mass, per edge length.
+      double virial = 0.0;
+      for (const double v : pair_virial_) virial += v;
+      const Vec3& L = box_.length_m;
+      const double volume = L[0] * L[1] * L[2];
+      stress_Pa_ = virial / (3.0 * volume);
+      const double face = std::cbrt(volume) * std::cbrt(volume);
+      double a = (stress_Pa_ - sys_.periodic->stress_Pa) * face / (sys_.periodic->mass_kg * std::cbrt(volume));
+      a -= alpha * std::abs(a) * sign(strain_rate_);
+      strain_accel_ = a;
+    }
   }
 
   SettleProgress status(long step) const {
@@ -289,12 +345,15 @@ class Integrator {
     s.force_ratio = mean_force > 0.0 ? worst / mean_force : std::numeric_limits<double>::infinity();
     s.piston_force_N = piston_reaction_;
     s.load_N = sys_.piston ? sys_.piston->load_N : 0.0;
+    if (sys_.periodic) s.stress_Pa = stress_Pa_, s.target_stress_Pa = sys_.periodic->stress_Pa;
     return s;
   }
 
   bool settled(const SettleProgress& s) const {
     if (s.kinetic_ratio > p_.stop.kinetic_ratio || s.force_ratio > p_.stop.force_ratio) return false;
     if (sys_.piston && std::abs(s.piston_force_N - s.load_N) > p_.stop.load_ratio * s.load_N) return false;
+    if (sys_.periodic && std::abs(s.stress_Pa - s.target_stress_Pa) > p_.stop.load_ratio * s.target_stress_Pa)
+      return false;
     return true;
   }
 
@@ -309,13 +368,14 @@ class Integrator {
       out.contacts.push_back({i, j, pair_elastic_[k]});
       out.tangential_N.push_back(pair_tangential_[k]);
       ++degree[i], ++degree[j];
-      const Vec3 d = x_[j] - x_[i];
+      const Vec3 d = box_.displacement(x_[i], x_[j]);
       const double overlap = sys_.radius_m[i] + sys_.radius_m[j] - norm(d);
       rep.max_overlap_ratio = std::max(rep.max_overlap_ratio, overlap / std::min(sys_.radius_m[i], sys_.radius_m[j]));
     }
     rep.contacts = out.contacts.size();
     rep.rattlers = static_cast<std::size_t>(std::count_if(degree.begin(), degree.end(), [](int d) { return d < 2; }));
     if (piston_) out.piston_point_m = piston_->point_m;
+    if (sys_.periodic) out.periodic_length_m = box_.length_m;
     out.report = rep;
     return out;
   }
@@ -330,6 +390,11 @@ class Integrator {
   bool threaded_ = false;
   TeamSize team_{omp_get_max_threads()};
   bool relaxing_ = false;  // past compaction: the stronger local damping applies
+  PeriodicBox box_;        // the periodic cell's axes and current edges (none: walls)
+  Vec3 built_length_m_{0.0, 0.0, 0.0};
+  double strain_rate_ = 0.0, strain_accel_ = 0.0, stress_Pa_ = 0.0;  // d ln L / dt, its rate, the mean stress
+  std::vector<double> pair_virial_;                                  // f . l per pair (periodic cell)
+  double r_max_ = 0.0;
   double r_min_ = 0.0, r_mean_ = 0.0, skin_m_ = 0.0, dt_ = 0.0, viscous_rate_ = 0.0, rattler_rate_ = 0.0;
   NeighbourList list_;
   std::vector<Vec3> pair_force_, pair_torque_, pair_tangential_;

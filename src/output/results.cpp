@@ -93,8 +93,14 @@ nlohmann::json dem_summary_to_json(const dem::DemSummary& d) {
   j["reference_force_N"] = d.reference_force_N;
   j["kinetic_ratio"] = r.kinetic_ratio;
   j["max_unbalanced_force_ratio"] = r.force_ratio;
-  j["piston_force_N"] = r.piston_force_N;
-  j["load_N"] = r.load_N;
+  if (r.target_stress_Pa > 0.0) {  // a periodic cell
+    j["stress_Pa"] = r.stress_Pa;
+    j["target_stress_Pa"] = r.target_stress_Pa;
+    j["periodic_box_m"] = {d.periodic_length_m[0], d.periodic_length_m[1], d.periodic_length_m[2]};
+  } else {
+    j["piston_force_N"] = r.piston_force_N;
+    j["load_N"] = r.load_N;
+  }
   j["max_overlap_ratio"] = r.max_overlap_ratio;
   j["contacts"] = r.contacts;
   j["rattlers"] = r.rattlers;
@@ -296,11 +302,15 @@ std::string summary_text(const Scene& scene, const RunResult& r) {
   os << buf;
   if (r.dem) {
     const dem::SettleReport& d = r.dem->settle;
-    std::snprintf(
-        buf, sizeof buf,
-        "DEM          settled in %ld steps (%.3g s): piston %.5g N of %.5g N, unbalanced force %.2g of the mean, "
-        "solid fraction %.4f, coordination %.3f\n",
-        d.steps, d.wall_s, d.piston_force_N, d.load_N, d.force_ratio, r.dem->solid_fraction, r.dem->mean_coordination);
+    char load[96];
+    if (d.target_stress_Pa > 0.0)  // a periodic cell
+      std::snprintf(load, sizeof load, "mean stress %.5g Pa of %.5g Pa", d.stress_Pa, d.target_stress_Pa);
+    else
+      std::snprintf(load, sizeof load, "piston %.5g N of %.5g N", d.piston_force_N, d.load_N);
+    std::snprintf(buf, sizeof buf,
+                  "DEM          settled in %ld steps (%.3g s): %s, unbalanced force %.2g of the mean, solid fraction "
+                  "%.4f, coordination %.3f\n",
+                  d.steps, d.wall_s, load, d.force_ratio, r.dem->solid_fraction, r.dem->mean_coordination);
     os << buf;
   }
   if (!r.ok()) {

@@ -53,6 +53,7 @@ inline bool is_lattice(const Scene& s) { return s.packing.source == PackingSourc
 inline bool is_file(const Scene& s) { return s.packing.source == PackingSource::file; }
 inline bool is_bed2d(const Scene& s) { return is_dem(s) && s.packing.bed.generator == dem::Generator::bed2d; }
 inline bool is_coaxial3d(const Scene& s) { return is_dem(s) && s.packing.bed.generator == dem::Generator::coaxial3d; }
+inline bool is_periodic3d(const Scene& s) { return is_dem(s) && s.packing.bed.generator == dem::Generator::periodic3d; }
 // Of a layer thickness or radius where 0 means "not given".
 inline SceneValue given(double x) { return x > 0.0 ? SceneValue(x) : SceneValue(); }
 

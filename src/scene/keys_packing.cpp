@@ -32,7 +32,8 @@ std::vector<SceneKey> packing_bed_keys() {
        [](const Scene& s) -> SceneValue {
          return is_file(s) ? SceneValue(to_string(s.packing.format)) : SceneValue();
        }},
-      {{"packing", "generator", K::string, "", "required for dem", "bed2d | coaxial3d", "dem: the bed to settle"},
+      {{"packing", "generator", K::string, "", "required for dem", "bed2d | coaxial3d | periodic3d",
+        "dem: the bed to settle (periodic3d: a periodic cell, [boundary] kind = \"periodic\")"},
        [](T t, N k, Scene& s) { s.packing.bed.generator = enum_key(t, k, dem::generator_from_string); },
        [](const Scene& s) -> SceneValue {
          return is_dem(s) ? SceneValue(to_string(s.packing.bed.generator)) : SceneValue();
@@ -212,10 +213,12 @@ std::vector<SceneKey> packing_dem_keys() {
        [](const Scene& s) -> SceneValue {
          return is_dem(s) ? SceneValue(static_cast<long long>(s.packing.bed.seed)) : SceneValue();
        }},
-      {{"packing", "load_kg", K::number, "kg", "required for dem", "> 0", "dem: the piston load (times 9.80665 m/s2)"},
+      {{"packing", "load_kg", K::number, "kg", "required for bed2d, coaxial3d", "> 0",
+        "bed2d, coaxial3d: the piston load (times 9.80665 m/s2)"},
        [](T t, N k, Scene& s) { s.packing.bed.load_N = *t.positive_number(k) * standard_gravity_m_per_s2; },
        [](const Scene& s) -> SceneValue {
-         return is_dem(s) ? SceneValue(s.packing.bed.load_N / standard_gravity_m_per_s2) : SceneValue();
+         return is_dem(s) && !is_periodic3d(s) ? SceneValue(s.packing.bed.load_N / standard_gravity_m_per_s2)
+                                               : SceneValue();
        }},
       {{"packing", "per_row", K::integer, "", "32", "[2, 100000]", "bed2d: spheres per row of the start"},
        [](T t, N k, Scene& s) { s.packing.bed.per_row = static_cast<int>(*t.integer(k, 2, 100000)); },
@@ -238,10 +241,11 @@ std::vector<SceneKey> packing_dem_keys() {
        [](const Scene& s) -> SceneValue {
          return is_bed2d(s) ? SceneValue(to_string(s.packing.bed.direction)) : SceneValue();
        }},
-      {{"packing", "particles", K::integer, "", "10000", "[10, 10000000]", "coaxial3d: spheres"},
+      {{"packing", "particles", K::integer, "", "10000", "[10, 10000000]", "coaxial3d, periodic3d: spheres"},
        [](T t, N k, Scene& s) { s.packing.bed.particles = static_cast<int>(*t.integer(k, 10, 10000000)); },
        [](const Scene& s) -> SceneValue {
-         return is_coaxial3d(s) ? SceneValue(static_cast<long long>(s.packing.bed.particles)) : SceneValue();
+         return is_coaxial3d(s) || is_periodic3d(s) ? SceneValue(static_cast<long long>(s.packing.bed.particles))
+                                                    : SceneValue();
        }},
       {{"packing", "cylinder_radius_m", K::number, "m", "22 radius_m (11 diameters)", "(3, 1e4] radius_m",
         "coaxial3d: the container"},
@@ -249,10 +253,42 @@ std::vector<SceneKey> packing_dem_keys() {
        [](const Scene& s) -> SceneValue {
          return is_coaxial3d(s) ? SceneValue(s.packing.bed.cylinder_radius_m) : SceneValue();
        }},
-      {{"packing", "initial_fraction", K::number, "", "0.32", "> 0", "coaxial3d: solid fraction of the random start"},
+      {{"packing", "initial_fraction", K::number, "", "0.32 (periodic3d: 0.25)", "> 0",
+        "coaxial3d, periodic3d: solid fraction of the random start"},
        [](T t, N k, Scene& s) { s.packing.bed.initial_fraction = *t.positive_number(k); },
        [](const Scene& s) -> SceneValue {
-         return is_coaxial3d(s) ? SceneValue(s.packing.bed.initial_fraction) : SceneValue();
+         return is_coaxial3d(s) || is_periodic3d(s) ? SceneValue(s.packing.bed.initial_fraction) : SceneValue();
+       }},
+      {{"packing", "radius_spread", K::number, "", "0 (one radius)", "[0, 0.5]",
+        "periodic3d: radii uniform in radius_m (1 -+ radius_spread)"},
+       [](T t, N k, Scene& s) {
+         const double x = *t.non_negative_number(k);
+         in_range(t, k, x, x <= 0.5, "[0, 0.5]");
+         s.packing.bed.radius_spread = x;
+       },
+       [](const Scene& s) -> SceneValue {
+         return is_periodic3d(s) ? SceneValue(s.packing.bed.radius_spread) : SceneValue();
+       }},
+      {{"packing", "box_aspect", K::numbers, "", "[1, 1, 1] (a cube)", "three numbers in [0.25, 4]",
+        "periodic3d: the cell's edges in this ratio"},
+       [](T t, N k, Scene& s) {
+         const auto a = number_array(t, k);
+         if (a.size() != 3) throw Error(t.place(k), "expected three numbers [ax, ay, az]");
+         for (std::size_t d = 0; d < 3; ++d) {
+           in_range(t, k, a[d], a[d] >= 0.25 && a[d] <= 4.0, "three numbers in [0.25, 4]");
+           s.packing.bed.box_aspect[d] = a[d];
+         }
+       },
+       [](const Scene& s) -> SceneValue {
+         if (!is_periodic3d(s)) return {};
+         const auto& a = s.packing.bed.box_aspect;
+         return std::vector<double>{a[0], a[1], a[2]};
+       }},
+      {{"packing", "stress_Pa", K::number, "Pa", "1e4", "> 0",
+        "periodic3d: the isotropic mean stress the cell is compressed to"},
+       [](T t, N k, Scene& s) { s.packing.bed.stress_Pa = *t.positive_number(k); },
+       [](const Scene& s) -> SceneValue {
+         return is_periodic3d(s) ? SceneValue(s.packing.bed.stress_Pa) : SceneValue();
        }},
   };
 }

@@ -75,12 +75,19 @@ void check_packing_keys(const TableView& t, const std::filesystem::path& base_di
     only_for({"lattice", "cells", "path", "contacts", "format", "timestep", "dem_youngs_modulus_Pa",
               "dem_poisson_ratio", "periodic_box_m"},
              "not for source = \"dem\"");
-    required("generator", "missing required key (bed2d or coaxial3d)");
-    required("load_kg", "missing required key (the piston load, in kg)");
+    required("generator", "missing required key (bed2d, coaxial3d or periodic3d)");
     const bool two_d = p.bed.generator == dem::Generator::bed2d;
+    const bool periodic = p.bed.generator == dem::Generator::periodic3d;
+    if (periodic)
+      only_for({"load_kg"}, "a periodic3d cell has no piston: its load is [packing] stress_Pa");
+    else
+      required("load_kg", "missing required key (the piston load, in kg)");
     if (!two_d) only_for({"per_row", "rows", "removal_fraction", "direction"}, "only for generator = \"bed2d\"");
-    if (two_d) only_for({"particles", "cylinder_radius_m", "initial_fraction"}, "only for generator = \"coaxial3d\"");
+    if (two_d) only_for({"particles", "initial_fraction"}, "only for generator = \"coaxial3d\" or \"periodic3d\"");
+    if (two_d || periodic) only_for({"cylinder_radius_m"}, "only for generator = \"coaxial3d\"");
+    if (!periodic) only_for({"radius_spread", "box_aspect", "stress_Pa"}, "only for generator = \"periodic3d\"");
     if (!two_d && !t.has("cylinder_radius_m")) p.bed.cylinder_radius_m = 22.0 * p.bed.radius_m;  // 11 diameters
+    if (periodic && !t.has("initial_fraction")) p.bed.initial_fraction = 0.25;
   }
 }
 
@@ -192,10 +199,19 @@ Scene detail::parse_scene_table(const toml::value& root, const std::string& sour
   }
 
   const auto boundary = top.subtable("boundary");
-  if (!boundary && use == SceneUse::solve) throw Error(source_name, "missing required table [boundary]");
+  // A periodic3d bed is a periodic cell: no [boundary] means kind = "periodic" (its defaults are whole).
+  const bool periodic_dem =
+      scene.packing.source == PackingSource::dem && scene.packing.bed.generator == dem::Generator::periodic3d;
+  if (!boundary && use == SceneUse::solve && !periodic_dem)
+    throw Error(source_name, "missing required table [boundary]");
+  if (periodic_dem && !boundary) scene.boundary.kind = BoundaryKind::periodic;
   if (boundary) {
     const TableView& b = *boundary;
     detail::read_section(b, "boundary", scene);
+    if (periodic_dem && scene.boundary.kind != BoundaryKind::periodic)
+      throw Error(b.place("kind"),
+                  "a periodic3d bed is a periodic cell with no ends for hot and cold sets: set "
+                  "kind = \"periodic\" (its bulk k_eff along axis; tpdnet run --tensor for all three)");
     if (scene.boundary.kind == BoundaryKind::coaxial) {
       if (!b.has("R1_m")) throw Error(b.place("R1_m"), "missing: coaxial needs the hot core radius");
       if (!b.has("R2_m")) throw Error(b.place("R2_m"), "missing: coaxial needs the cold shell radius");
@@ -259,14 +275,17 @@ void validate_scene(const Scene& s) {
     throw Error("[solve] mode", "a periodic cell is solved steady only (the explicit update has no periodic jump)");
   // A periodic cell: a lattice of the cubic family, or a file bed whose box is periodic on all three axes
   // (checked when the bed is read: a dump whose BOX BOUNDS say pp pp pp, a CSV bed with periodic_box_m).
+  const bool periodic_dem =
+      s.packing.source == PackingSource::dem && s.packing.bed.generator == dem::Generator::periodic3d;
   if (s.boundary.kind == BoundaryKind::periodic &&
-      (s.packing.source == PackingSource::dem ||
+      ((s.packing.source == PackingSource::dem && !periodic_dem) ||
        (s.packing.source == PackingSource::lattice && s.packing.lattice == LatticeKind::hex2d)))
     throw Error("[boundary] kind",
                 "periodic needs a lattice of the cubic family ([packing] source = \"lattice\" with lattice = sc, "
-                "bcc or fcc) or a file bed whose box is periodic on all three axes (a LIGGGHTS/LAMMPS dump with "
-                "BOX BOUNDS pp pp pp, or a CSV bed with [packing] periodic_box_m); the DEM packer makes bounded beds "
-                "only");
+                "bcc or fcc), a DEM bed of generator = \"periodic3d\", or a file bed whose box is periodic on all "
+                "three axes (a LIGGGHTS/LAMMPS dump with BOX BOUNDS pp pp pp, or a CSV bed with [packing] "
+                "periodic_box_m)");
+
   if (s.boundary.kind == BoundaryKind::coaxial && !(s.boundary.R2_m > s.boundary.R1_m))
     throw Error("[boundary] R2_m", "R2_m = " + fmt(s.boundary.R2_m) + " must exceed R1_m = " + fmt(s.boundary.R1_m));
   const FluidOptions& f = s.fluid;

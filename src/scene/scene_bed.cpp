@@ -72,8 +72,8 @@ dem::GeneratedBed settle_to_porosity(const Scene& scene, Solid solid, const dem:
   const dem::DemSettings& settings = scene.packing.dem;
   const double target = *settings.target_porosity, tol = settings.target_porosity_tolerance;
   const std::string where = scene.source + ": [dem] target_porosity";
-  if (scene.packing.bed.generator != dem::Generator::coaxial3d)
-    throw Error(where, "only the coaxial3d generator has a core to measure the porosity in");
+  if (scene.packing.bed.generator == dem::Generator::bed2d)
+    throw Error(where, "only the coaxial3d and periodic3d generators have a core to measure the porosity in");
   int settles = 0;
   auto trial = [&](double friction) {
     dem::GeneratedBed bed;

@@ -1,5 +1,6 @@
 // Isothermal discrete-element settling: Hertz-Mindlin contacts with restitution damping and Coulomb
-// friction, plane, cylinder and piston walls, velocity Verlet. Produces a packing and its contact forces.
+// friction, plane, cylinder and piston walls or a periodic cell strained towards a mean stress, velocity
+// Verlet. Produces a packing and its contact forces.
 #pragma once
 
 #include <functional>
@@ -32,6 +33,16 @@ struct PistonWall {
   double max_speed_m_per_s = 0.0;  // speed limit while compacting (0: none)
 };
 
+// A periodic cell [0, L) per axis without walls: every displacement by the minimum image, positions kept in
+// the cell. Its edges are strained by one common factor (the shape kept), driven like a piston on every face
+// towards an isotropic mean stress: the virial (1/3V) sum over contacts of f . l (compressive positive).
+struct PeriodicCell {
+  Vec3 length_m{0.0, 0.0, 0.0};
+  double stress_Pa = 0.0;          // the target mean stress
+  double mass_kg = 0.0;            // inertia of the strain, as the piston's mass
+  double max_speed_m_per_s = 0.0;  // limit on the speed the strain gives neighbours a mean diameter apart (0: none)
+};
+
 // The particles' state and the walls around them.
 struct DemSystem {
   std::vector<Vec3> position_m;
@@ -40,6 +51,7 @@ struct DemSystem {
   std::vector<PlaneWall> planes;
   std::vector<CylinderWall> cylinders;
   std::optional<PistonWall> piston;
+  std::optional<PeriodicCell> periodic;  // instead of walls
   bool planar = false;                   // motion restricted to the x-y plane (the seed's 2-D bed, one particle deep)
   Vec3 gravity_m_per_s2{0.0, 0.0, 0.0};  // off by default: the seed's beds are horizontal
 };
@@ -95,6 +107,8 @@ struct SettleProgress {
   double force_ratio = 0.0;
   double piston_force_N = 0.0;
   double load_N = 0.0;
+  double stress_Pa = 0.0;         // a periodic cell's mean stress (0: walls)
+  double target_stress_Pa = 0.0;  // and its target
 };
 using SettleProgressFn = std::function<void(const SettleProgress&)>;
 
@@ -107,6 +121,8 @@ struct SettleReport {
   double force_ratio = 0.0;    // at the end
   double piston_force_N = 0.0;
   double load_N = 0.0;
+  double stress_Pa = 0.0;  // a periodic cell's mean stress at the end, and its target
+  double target_stress_Pa = 0.0;
   double max_overlap_ratio = 0.0;  // largest overlap / smaller radius (softened contacts)
   std::size_t contacts = 0;
   std::size_t rattlers = 0;  // particles with fewer than two contacts (walls included)
@@ -120,6 +136,7 @@ struct SettledState {
   std::vector<Vec3> tangential_N;       // per contact: the tangential force on contacts[k].i
   std::vector<int> wall_contact_count;  // per particle
   Vec3 piston_point_m{0.0, 0.0, 0.0};
+  Vec3 periodic_length_m{0.0, 0.0, 0.0};  // a periodic cell's edges at the end
   SettleReport report;
 };
 
