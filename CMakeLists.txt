@@ -149,6 +149,8 @@ add_library(tpdnet_lib SHARED
   src/tessellation/laguerre.cpp
   src/tessellation/face_pairs.cpp
   src/resolve/discretize.cpp
+  src/resolve/level.cpp
+  src/resolve/periodic.cpp
   src/resolve/richardson.cpp
   src/resolve/resolve.cpp
   "${TPDNET_EMBEDDED_CPP}"

@@ -43,6 +43,7 @@ set(TPDNET_TESTS
   test_validate
   test_resolve
   test_resolve_jump
+  test_resolve_periodic
   test_csv
   test_tessellation
   test_face_model

@@ -514,6 +514,9 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
   out.south.assign(n, 0.0);
   out.down.assign(n, 0.0);
   std::vector<double>* faces[3] = {&out.west, &out.south, &out.down};
+  const bool periodic = g.fixed_by == FixedBy::periodic;
+  Vec3 period{};
+  for (int d = 0; d < 3; ++d) period[d] = g.domain.hi[d] - g.domain.lo[d];
   long long sampled = 0;
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : sampled)
   for (int k = 0; k < nz; ++k) {
@@ -524,21 +527,25 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
         const std::size_t c = grid.index(i, j, k);
         const std::array<int, 3> ijk{i, j, k};
         for (int axis = 0; axis < 3; ++axis) {
-          if (ijk[axis] == 0) continue;
+          // A periodic cell's first layer meets its last across the face at lo: the last layer's image
+          // lies one period lower.
+          const bool wraps = ijk[axis] == 0;
+          if (wraps && !periodic) continue;
           std::array<int, 3> m = ijk;
-          --m[axis];
+          m[axis] = wraps ? grid.cells[axis] - 1 : m[axis] - 1;
           const std::size_t b = grid.index(m[0], m[1], m[2]);
           if (!out.active[c] || !out.active[b]) continue;
           const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-          const double area_over_length = grid.width(a1, ijk[a1]) * grid.width(a2, ijk[a2]) /
-                                          (grid.mid(axis, ijk[axis]) - grid.mid(axis, ijk[axis] - 1));
+          const double below = grid.mid(axis, m[axis]) - (wraps ? period[axis] : 0.0);
+          const double area_over_length =
+              grid.width(a1, ijk[a1]) * grid.width(a2, ijk[a2]) / (grid.mid(axis, ijk[axis]) - below);
           double k_face = 0.0;
           if (label[c] == label[b] && label[c] != mixed_label) {
             k_face = uniform_k(label[c]);
           } else {
             Vec3 lo{grid.nodes_m[0][i], grid.nodes_m[1][j], grid.nodes_m[2][k]};
             Vec3 hi{grid.nodes_m[0][i + 1], grid.nodes_m[1][j + 1], grid.nodes_m[2][k + 1]};
-            lo[axis] = grid.mid(axis, ijk[axis] - 1);
+            lo[axis] = below;
             hi[axis] = grid.mid(axis, ijk[axis]);
             k_face = sampled_k(lo, hi, axis, spheres, necks, cuts);
             ++sampled;

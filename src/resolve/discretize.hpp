@@ -44,7 +44,8 @@ Grid make_grid(const Geometry& geometry, double cells_per_diameter, const Gradin
 
 struct Discretization {
   // Conductance (W/K) of the face between cell c and its -x, -y, -z neighbour; 0 on the grid's low faces
-  // and where either cell lies outside the bed's region.
+  // (FixedBy::periodic: there the neighbour is the last cell along the axis, one period lower) and where
+  // either cell lies outside the bed's region.
   std::vector<double> west, south, down;
   // FixedBy::planes: conductance between each cell of the first (last) layer along the axis and the low
   // (high) face of the domain, numbered as the cells of that layer (axis + 1 fastest, then axis + 2).

@@ -14,6 +14,7 @@
 
 #include "base/format.hpp"
 #include "resolve/discretize.hpp"
+#include "resolve/periodic.hpp"
 #include "solvers/solver_module.hpp"
 #include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/correlations.hpp"
@@ -40,29 +41,17 @@ struct FixedFace {
   double conductance_W_per_K;
 };
 
-struct LevelField {
-  std::vector<double> rise_K;  // T - T_cold per cell; NaN where not solved
-  std::vector<std::int32_t> sphere_at;
-};
-
 LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, double k_per_heat_flow,
                         const ResolveOptions& options, LevelField* field) {
   LevelResult level;
-  level.cells = grid.cells;
-  level.cell_count = static_cast<long long>(grid.size());
   const auto t0 = Clock::now();
-  const int samples = options.samples > 0 ? options.samples : g.fluid_conductivity_W_per_mK > 0.0 ? 1 : 4;
-  Discretization disc = discretize(g, grid, samples);
-  level.sampled_faces = disc.sampled_faces;
-  const std::size_t n = grid.size();
-  const std::array<std::size_t, 3> stride{1, static_cast<std::size_t>(grid.cells[0]),
-                                          static_cast<std::size_t>(grid.cells[0]) * grid.cells[1]};
+  LevelCells cells = discretize_level(g, grid, options, level);
+  Discretization& disc = cells.disc;
+  const std::size_t n = cells.size();
+  const auto& stride = cells.stride;
   std::vector<double>* faces[3] = {&disc.west, &disc.south, &disc.down};
   const int axis = g.axis, a1 = (axis + 1) % 3;
-  auto coords = [&](std::size_t c) {
-    return std::array<int, 3>{static_cast<int>(c % stride[1]), static_cast<int>((c / stride[1]) % grid.cells[1]),
-                              static_cast<int>(c / stride[2])};
-  };
+  auto coords = [&](std::size_t c) { return cells.coords(c); };
   auto layer_slot = [&](const std::array<int, 3>& ijk) {
     return static_cast<std::size_t>(ijk[a1]) + static_cast<std::size_t>(grid.cells[a1]) * ijk[(axis + 2) % 3];
   };
@@ -188,15 +177,7 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     flows(x, hot, cold);
     return hot == 0.0 || std::abs(hot + cold) <= options.balance_tolerance * std::abs(hot);
   };
-  const SolverModule& module = solver_module(ModuleName::amg);
-  if (!module.solve_struct_grid) throw InternalError("resolve", "the hypre module has no structured-grid solve");
-  StructGridSolution sol = module.solve_struct_grid(sys);
-  level.iterations = sol.iterations;
-  level.relative_residual = sol.relative_residual;
-  level.setup_s = sol.setup_s;
-  level.solve_s = sol.solve_s;
-  level.solver_note = sol.note;
-  if (!sol.converged) throw SolverFailure("resolve", sol.message);
+  StructGridSolution sol = solve_level_system(sys, level);
   std::vector<double>& u = sol.x;
   for (std::size_t c = 0; c < n; ++c)
     if (disc.fixed[c] != 0) u[c] = fixed_rise(c);
@@ -212,7 +193,6 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
   level.heat_flow_cold_W = q_cold;
   level.energy_balance = q_hot != 0.0 ? std::abs(q_hot + q_cold) / std::abs(q_hot) : 0.0;
   level.k_eff_W_per_mK = 0.5 * (q_hot - q_cold) * k_per_heat_flow;
-  level.final_tolerance = sol.final_tolerance;
   if (field) {
     for (std::size_t c = 0; c < n; ++c)
       if (!unknown[c] && disc.fixed[c] == 0) u[c] = std::numeric_limits<double>::quiet_NaN();
@@ -424,7 +404,10 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
                work_done / work_total);
     const bool last = l + 1 == grids.size();
     LevelField field;
-    LevelResult level = solve_level(g, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr);
+    LevelResult level =
+        g.fixed_by == FixedBy::periodic
+            ? solve_periodic_level(g, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr)
+            : solve_level(g, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr);
     level.cells_per_diameter = cpd[l];
     level.estimated_memory_GB = static_cast<double>(grids[l].size()) * bytes_per_cell / 1e9;
     k_levels.push_back(level.k_eff_W_per_mK);
@@ -654,12 +637,44 @@ Geometry bed_geometry(const Scene& scene, const MaterialLibrary& library, const 
   return g;
 }
 
+// A bed whose box is periodic on all three axes (a file bed, a periodic3d DEM cell): the cell with its images
+// under a mean gradient along the axis, the network's contacts as necks, beside the network's own value.
+ResolveResult resolve_periodic_bed(const Scene& scene, const MaterialLibrary& materials, const ResolveOptions& options,
+                                   const ResolveProgressFn& progress) {
+  SceneRunner runner(scene, materials);
+  const RunResult net = runner.run(scene);
+  if (!net.ok()) throw SolverFailure("resolve", "the network solve of the same scene failed: " + net.failure());
+  const Packing& packing = *net.packing;
+  BoundaryAssignment free;  // no sets: every sphere conducts as its material
+  free.role.assign(packing.size(), NodeRole::free);
+  std::vector<std::string> warnings;
+  Geometry base = bed_geometry(scene, materials, net, free, options, warnings);
+  base.axis = scene.boundary.axis;
+  const Vec3 L = packing.box.length_m;
+  const Geometry g = periodize(base, L);
+  check_slip_regime(g, scene, options);
+  const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
+  const int a = g.axis;
+  const double area = L[(a + 1) % 3] * L[(a + 2) % 3];
+  ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, L[a] / (area * dT), options, progress);
+  set_bounds(out, net.porosity.porosity);
+  out.scene = scene.name;
+  out.domain = "the bed's periodic cell (" + std::to_string(packing.size()) +
+               " spheres and their images) under a mean gradient along " + std::string(1, "xyz"[a]);
+  out.network_k_eff_W_per_mK = net.keff.k_eff_W_per_mK;
+  out.network_model = net.conduction_model;
+  out.warnings.insert(out.warnings.begin(), warnings.begin(), warnings.end());
+  return out;
+}
+
 }  // namespace
 
 ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials, const ResolveOptions& options,
                             const ResolveProgressFn& progress) {
   if (scene.fluid.liquid) throw Error("[fluid] liquid", "the resolved solve has no liquid bridges: solve the dry bed");
   const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
+  if (scene.boundary.kind == BoundaryKind::periodic && scene.packing.source != PackingSource::lattice)
+    return resolve_periodic_bed(scene, materials, options, progress);
   if (scene.boundary.kind == BoundaryKind::periodic) {
     Geometry g = unit_cell_geometry(scene, materials);
     check_slip_regime(g, scene, options);

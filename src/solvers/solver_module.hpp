@@ -24,7 +24,7 @@ struct SolverModule {
   // The resolved solve's structured-grid CG (the AMG module only): consumes the system's arrays.
   StructGridSolution (*solve_struct_grid)(StructGridSystem& system) = nullptr;
 };
-inline constexpr int solver_module_abi = 4;
+inline constexpr int solver_module_abi = 5;
 
 enum class ModuleName { amg = 0, cholmod = 1 };
 

@@ -168,6 +168,8 @@ StructGridSolution solve_struct_grid(StructGridSystem& s) {
   HYPRE_Int lo[3] = {0, 0, 0}, hi[3] = {nx - 1, ny - 1, nz - 1};
   HYPRE_StructGridCreate(comm, 3, &h.grid);
   HYPRE_StructGridSetExtents(h.grid, lo, hi);
+  HYPRE_Int period[3] = {s.periodic[0] ? nx : 0, s.periodic[1] ? ny : 0, s.periodic[2] ? nz : 0};
+  if (s.periodic[0] || s.periodic[1] || s.periodic[2]) HYPRE_StructGridSetPeriodic(h.grid, period);
   HYPRE_StructGridAssemble(h.grid);
 
   // Symmetric storage: the centre and the three lower neighbours.

@@ -13,11 +13,13 @@ namespace tpdnet {
 // Cells are numbered x fastest, then y, then z. Row c reads
 //   diagonal[c] x_c - west[c] x_{c-x} - south[c] x_{c-y} - down[c] x_{c-z} - (the same of the +x, +y, +z
 //   neighbours, whose own west/south/down entries hold them) = rhs[c],
-// so the matrix is symmetric by construction. An entry that would reach outside the grid must be 0.
+// so the matrix is symmetric by construction. An entry that would reach outside the grid must be 0, but
+// along a periodic axis, where the first cell's west (south, down) entry couples it to the last cell.
 struct StructGridSystem {
   std::array<int, 3> cells{0, 0, 0};
-  std::vector<double> west, south, down;  // couplings to the -x, -y, -z neighbour (>= 0)
-  std::vector<double> diagonal;           // > 0 on every row
+  std::array<bool, 3> periodic{false, false, false};  // axes whose last cell neighbours the first
+  std::vector<double> west, south, down;              // couplings to the -x, -y, -z neighbour (>= 0)
+  std::vector<double> diagonal;                       // > 0 on every row
   std::vector<double> rhs;
   std::vector<double> guess;          // initial iterate (empty: zero)
   double relative_tolerance = 1e-10;  // of ||b - A x||_2 / ||b||_2

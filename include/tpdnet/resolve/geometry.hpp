@@ -39,9 +39,11 @@ struct SolidShell {
 
 // How the domain's faces and the fixed sets are held.
 enum class FixedBy {
-  spheres,  // cells whose centre lies in a fixed sphere hold its temperature; every face insulated
-  planes,   // the domain's low and high faces normal to `axis` are held hot and cold; the others insulated
-            // (the unit cell of a lattice with mirror planes: sc, bcc and fcc along a cube axis)
+  spheres,   // cells whose centre lies in a fixed sphere hold its temperature; every face insulated
+  planes,    // the domain's low and high faces normal to `axis` are held hot and cold; the others insulated
+             // (the unit cell of a lattice with mirror planes: sc, bcc and fcc along a cube axis)
+  periodic,  // the domain is a periodic cell on all three axes, [lo, hi) each, under a mean gradient along
+             // `axis`: T(x + L e_axis) = T(x) - delta T; its spheres include the images that reach into it
 };
 
 struct Geometry {

@@ -1,0 +1,36 @@
+// What both level solves share (see level.hpp).
+#include "resolve/level.hpp"
+
+#include "solvers/solver_module.hpp"
+#include "tpdnet/base/error.hpp"
+
+namespace tpdnet::resolve {
+
+LevelCells discretize_level(const Geometry& g, const Grid& grid, const ResolveOptions& options, LevelResult& level) {
+  level.cells = grid.cells;
+  level.cell_count = static_cast<long long>(grid.size());
+  const int samples = options.samples > 0 ? options.samples : g.fluid_conductivity_W_per_mK > 0.0 ? 1 : 4;
+  LevelCells out;
+  out.disc = discretize(g, grid, samples);
+  level.sampled_faces = out.disc.sampled_faces;
+  out.cells = grid.cells;
+  out.stride = {1, static_cast<std::size_t>(grid.cells[0]),
+                static_cast<std::size_t>(grid.cells[0]) * static_cast<std::size_t>(grid.cells[1])};
+  return out;
+}
+
+StructGridSolution solve_level_system(StructGridSystem& system, LevelResult& level) {
+  const SolverModule& module = solver_module(ModuleName::amg);
+  if (!module.solve_struct_grid) throw InternalError("resolve", "the hypre module has no structured-grid solve");
+  StructGridSolution sol = module.solve_struct_grid(system);
+  level.iterations = sol.iterations;
+  level.relative_residual = sol.relative_residual;
+  level.setup_s = sol.setup_s;
+  level.solve_s = sol.solve_s;
+  level.solver_note = sol.note;
+  level.final_tolerance = sol.final_tolerance;
+  if (!sol.converged) throw SolverFailure("resolve", sol.message);
+  return sol;
+}
+
+}  // namespace tpdnet::resolve

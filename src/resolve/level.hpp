@@ -1,0 +1,42 @@
+// Private: what the resolved solve's two level solves (held sets or planes, resolve.cpp; a periodic cell,
+// periodic.cpp) share: a level's discretization with the grid's index arithmetic, hypre's solve of its
+// system with the level's statistics, and the finest level's field.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "resolve/discretize.hpp"
+#include "solvers/struct_grid_system.hpp"
+#include "tpdnet/resolve/resolve.hpp"
+
+namespace tpdnet::resolve {
+
+struct LevelField {
+  std::vector<double> rise_K;  // T - T_cold per cell; NaN where not solved
+  std::vector<std::int32_t> sphere_at;
+};
+
+// A level's face conductances and its cells' numbering (x fastest).
+struct LevelCells {
+  Discretization disc;
+  std::array<int, 3> cells{0, 0, 0};
+  std::array<std::size_t, 3> stride{1, 1, 1};
+  std::size_t size() const { return stride[2] * static_cast<std::size_t>(cells[2]); }
+  std::array<int, 3> coords(std::size_t c) const {
+    return {static_cast<int>(c % stride[1]), static_cast<int>((c / stride[1]) % static_cast<std::size_t>(cells[1])),
+            static_cast<int>(c / stride[2])};
+  }
+};
+
+// Discretizes `g` on `grid` (options.samples segments per face, or 1 in a fluid and 4 in vacuum) and records
+// the grid's size and sampled faces in `level`.
+LevelCells discretize_level(const Geometry& g, const Grid& grid, const ResolveOptions& options, LevelResult& level);
+
+// hypre's CG with structured multigrid on `system`; the iterations, residual, times and solver note go to
+// `level`. Throws SolverFailure when CG does not converge.
+StructGridSolution solve_level_system(StructGridSystem& system, LevelResult& level);
+
+}  // namespace tpdnet::resolve
