@@ -55,7 +55,8 @@ TEST(ResolvePeriodic, ARandomCellAtKsEqualKfGivesKfAndTheJumpsExactShare) {
 TEST(ResolvePeriodic, AShiftedScLatticeAsAFileBedMatchesKushch) {
   // 27 spheres (c = 0.5) written as a CSV bed with periodic_box_m, their centres at (0.3, 0.6, 0.45) of a
   // lattice cell from the grid's origin: nothing of the unit cell's mirror planes. Measured at 24 cells per
-  // diameter: +0.12% +- 1.7% at k_s/k_f = 10, +0.09% +- 0.36% at 1000.
+  // diameter (32, 48 and 72 cells a side): -0.30% +- 1.2% at k_s/k_f = 10, -0.04% +- 2.5% at 1000 (not
+  // asymptotic: the finest level with the guess).
   TempDir dir;
   const double r = 0.5e-3, a = r * std::cbrt(4.0 * std::numbers::pi / (3.0 * 0.5));
   std::ofstream csv(dir.path() / "sc.csv");

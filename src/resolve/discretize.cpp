@@ -402,7 +402,11 @@ Grid make_grid(const Geometry& g, double cells_per_diameter, const Grading& grad
     std::vector<double>& x = grid.nodes_m[d];
     const auto& foci = grading.foci_m[d];
     if (grading.grading <= 1.0 || foci.empty()) {
-      const double n = std::max(1.0, std::round(length / h));
+      // A periodic cell's axes in multiples of 8 cells: PFMG coarsens a periodic axis only while its length
+      // halves evenly (measured on an sc cell of 27 spheres: 31 CG iterations at 64 cells a side, 335 at 63,
+      // 344 at 65, 63 at 72).
+      const double n = g.fixed_by == FixedBy::periodic ? std::max(8.0, 8.0 * std::round(length / h / 8.0))
+                                                       : std::max(1.0, std::round(length / h));
       if (n > 1e5) throw Error("resolve", "more than 1e5 cells along one axis");
       grid.cells[d] = static_cast<int>(n);
       x.resize(static_cast<std::size_t>(n) + 1);

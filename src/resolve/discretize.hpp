@@ -38,7 +38,8 @@ struct Grading {
 };
 
 // The domain cut into cells of about mean_diameter / cells_per_diameter (a whole number of cells along
-// each edge, so the domain's faces are cell faces), graded about `grading`'s foci. `scale` >= 1 coarsens
+// each edge, so the domain's faces are cell faces; a multiple of 8 for a periodic cell), graded about
+// `grading`'s foci. `scale` >= 1 coarsens
 // the finest level's spacing function as a whole (the levels of one Richardson family).
 Grid make_grid(const Geometry& geometry, double cells_per_diameter, const Grading& grading = {}, double scale = 1.0);
 
