@@ -5,6 +5,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "tpdnet/base/error.hpp"
 
@@ -38,10 +40,19 @@ KeffTensor periodic_keff_tensor(const Scene& scene, const MaterialLibrary& mater
     throw Error("--tensor", "the k_eff tensor is a periodic cell's ([boundary] kind = \"periodic\")");
   KeffTensor out;
   const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
+  // A DEM cell is settled once: the other two runs take the first one's packing and contact forces (a file or
+  // a lattice is read or built again, at little cost).
+  std::optional<std::vector<ContactForce>> forces;
+  if (scene.packing.source == PackingSource::dem && along_axis.packing && along_axis.contacts) {
+    forces.emplace();
+    for (const Contact& c : *along_axis.contacts) forces->push_back({c.i, c.j, c.force_N});
+  }
   for (int a = 0; a < 3; ++a) {
     Scene s = scene;
     s.boundary.axis = a;
-    const RunResult r = a == scene.boundary.axis ? RunResult{} : run_scene(s, materials);
+    RunResult r;
+    if (a != scene.boundary.axis)
+      r = forces ? SceneRunner(s, materials, *along_axis.packing, forces).run(s) : run_scene(s, materials);
     const RunResult& run = a == scene.boundary.axis ? along_axis : r;
     if (!run.ok())
       throw SolverFailure("--tensor",
