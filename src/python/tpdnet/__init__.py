@@ -271,6 +271,6 @@ def pack(scene, progress=None):
 def resolve(scene, **options):
     """The resolved solve of the scene (tpdnet resolve): the conduction field on a grid over the bed's own
     geometry, at several resolutions with Richardson extrapolation. Options as the CLI's, by name
-    (cells_per_diameter=..., levels=..., omit_necks=True, ...). Returns the result JSON as a dict:
-    k_eff_W_per_mK, k_eff_error_estimate_W_per_mK, levels, network, ..."""
+    (cells_per_diameter=..., levels=..., omit_necks=True, temperature_jump=False, ...). Returns the result
+    JSON as a dict: k_eff_W_per_mK, k_eff_error_estimate_W_per_mK, levels, network, ..."""
     return json.loads(_tpdnet.resolve(scene._s, options))
