@@ -467,8 +467,8 @@ Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) 
   const PackingOptions& p = scene.packing;
   if (p.source != PackingSource::lattice || p.lattice == LatticeKind::hex2d)
     throw Error("[boundary] kind",
-                "the resolve's periodic cell is a lattice's (sc, bcc or fcc): a periodic bed read from a file is "
-                "solved by the network (tpdnet run) but not resolved yet");
+                "the unit cell is a lattice's (sc, bcc or fcc); another periodic bed (a file's, a periodic3d cell) is "
+                "resolved as its own periodic cell by resolve_scene");
   const MaterialLibrary materials = with_scene_materials(library, scene);
   const Solid& solid = materials.solid(scene.material);
   const double r = p.radius_m;
