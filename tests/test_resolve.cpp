@@ -92,6 +92,14 @@ TEST(Richardson, AcceleratingOrAlternatingLevelsAreNotAsymptotic) {
   const auto same = resolve::richardson({2.0, 2.0, 2.0}, spacings_for({1.0, 1.5, 2.25}));
   EXPECT_TRUE(same.asymptotic);
   EXPECT_EQ(same.error_estimate, 0.0);
+  // A uniform medium's levels differ in their last bits (measured on a periodic random cell: 3e-18 of
+  // 0.0262 W/(m K), the sign changing): round-off, not a sequence that fails to converge.
+  const auto rounded =
+      resolve::richardson({0.0262, 0.0262 * (1.0 + 2e-16), 0.0262 * (1.0 - 1e-16)}, spacings_for({1.0, 1.5, 2.25}));
+  EXPECT_TRUE(rounded.asymptotic) << rounded.not_asymptotic;
+  EXPECT_LE(rounded.error_estimate, 1e-15 * 0.0262);
+  // Differences of 1e-9 relative still count as levels that change sign.
+  EXPECT_FALSE(resolve::richardson({1.0, 1.0 + 1e-9, 1.0 - 1e-9}, spacings_for({1.0, 1.5, 2.25})).asymptotic);
 }
 
 TEST(ResolveSolver, APfmgBreakdownIsCaughtAndSolvedWithSmg) {

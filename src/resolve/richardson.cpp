@@ -54,9 +54,12 @@ Extrapolation richardson(const std::vector<double>& values, const std::vector<do
     return out;
   }
   const double d1 = values[n - 2] - values[n - 3], h0 = spacings[n - 3];
-  if (d1 == 0.0 && d2 == 0.0) {
+  // Levels that agree to round-off (a uniform medium, whose linear field every grid holds exactly) have no
+  // order to observe: their spread is the estimate.
+  if (std::max(std::abs(d1), std::abs(d2)) <= 1e-12 * std::abs(finest)) {
     out.monotone = out.asymptotic = true;
-    out.note = "the last three levels agree exactly";
+    out.error_estimate = std::max(std::abs(d1), std::abs(d2));
+    out.note = "the last three levels agree to round-off";
     return out;
   }
   const double spread = std::max(std::abs(d1), std::abs(d2));
