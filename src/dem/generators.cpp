@@ -29,6 +29,7 @@ struct Setup {
   DemSystem system;
   double reference_force_N = 0.0;
   double wall_area_or_length = 0.0;  // piston face (3-D area, 2-D length) for the solid fraction
+  double solid_volume_m3 = 0.0;      // periodic3d: the spheres' (for the solid fraction of the cell)
 };
 
 Setup setup_bed2d(const BedSpec& s, std::mt19937_64& rng) {
@@ -140,7 +141,9 @@ Setup setup_coaxial3d(const BedSpec& s, std::mt19937_64& rng) {
 // Random sequential placement in a periodic box: a bin grid of edge >= the largest diameter, wrapped.
 class PeriodicPlacement {
  public:
-  PeriodicPlacement(const Vec3& length_m, double edge_m) : length_(length_m) {
+  PeriodicPlacement(const Vec3& length_m, double edge_m) {
+    box_.periodic = {true, true, true};
+    box_.length_m = length_m;
     for (int d = 0; d < 3; ++d) n_[d] = std::max(1, static_cast<int>(std::floor(length_m[d] / edge_m)));
     bins_.resize(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2]);
   }
@@ -152,8 +155,7 @@ class PeriodicPlacement {
         for (int dx = -1; dx <= 1; ++dx) {
           const std::array<int, 3> c{wrap(b[0] + dx, 0), wrap(b[1] + dy, 1), wrap(b[2] + dz, 2)};
           for (const int j : bins_[index(c)]) {
-            Vec3 d = pos[static_cast<std::size_t>(j)] - p;
-            for (int k = 0; k < 3; ++k) d[k] -= length_[k] * std::nearbyint(d[k] / length_[k]);
+            const Vec3 d = box_.displacement(p, pos[static_cast<std::size_t>(j)]);
             const double reach = r + radius[static_cast<std::size_t>(j)];
             if (dot(d, d) < reach * reach * 1.0001) return false;
           }
@@ -165,7 +167,7 @@ class PeriodicPlacement {
  private:
   std::array<int, 3> bin_of(const Vec3& p) const {
     std::array<int, 3> b{};
-    for (int d = 0; d < 3; ++d) b[d] = std::clamp(static_cast<int>(p[d] / length_[d] * n_[d]), 0, n_[d] - 1);
+    for (int d = 0; d < 3; ++d) b[d] = std::clamp(static_cast<int>(p[d] / box_.length_m[d] * n_[d]), 0, n_[d] - 1);
     return b;
   }
   int wrap(int i, int d) const { return ((i % n_[d]) + n_[d]) % n_[d]; }
@@ -173,7 +175,7 @@ class PeriodicPlacement {
     return static_cast<std::size_t>(c[0]) +
            static_cast<std::size_t>(n_[0]) * (c[1] + static_cast<std::size_t>(n_[1]) * c[2]);
   }
-  Vec3 length_;
+  PeriodicBox box_;
   std::array<int, 3> n_{1, 1, 1};
   std::vector<std::vector<int>> bins_;
 };
@@ -232,7 +234,7 @@ Setup setup_periodic3d(const BedSpec& s, std::mt19937_64& rng) {
   cell.mass_kg = (face / (2.0 * r)) * (face / (2.0 * r));  // scaled below by the particle mass
   cell.stress_Pa = s.stress_Pa;
   out.system.periodic = cell;
-  out.wall_area_or_length = 0.0;
+  out.solid_volume_m3 = volume;
   return out;
 }
 
@@ -340,9 +342,7 @@ GeneratedBed generate_bed(const BedSpec& spec, const Solid& solid, const DemSett
     bed.packing.box.periodic = {true, true, true};
     bed.packing.box.lo_m = {0.0, 0.0, 0.0};
     bed.packing.box.length_m = L;
-    double volume = 0.0;
-    for (const double ri : setup.system.radius_m) volume += 4.0 / 3.0 * pi * ri * ri * ri;
-    sum.solid_fraction = volume / (L[0] * L[1] * L[2]);
+    sum.solid_fraction = setup.solid_volume_m3 / (L[0] * L[1] * L[2]);
     sum.core_porosity = 1.0 - sum.solid_fraction;  // the whole cell is its core: no walls
     sum.periodic_length_m = L;
   } else if (spec.generator == Generator::bed2d) {

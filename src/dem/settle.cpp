@@ -74,7 +74,7 @@ class Integrator {
         throw InternalError("DEM", "a periodic cell needs a strain mass and a target stress");
       box_.periodic = {true, true, true};
       box_.length_m = sys_.periodic->length_m;
-      for (std::size_t i = 0; i < n_; ++i) wrap(x_[i]);
+      for (std::size_t i = 0; i < n_; ++i) box_.wrap(x_[i]);
     }
     for (std::size_t i = 0; i < n_; ++i) r_max_ = std::max(r_max_, system.radius_m[i]);
     skin_m_ = p.skin_fraction * r_min_;
@@ -153,15 +153,6 @@ class Integrator {
     return 2.0 * std::sqrt(worst) + std::abs(1.0 - s) * (2.0 * r_max_ + skin_m_) > skin_m_;
   }
 
-  // Into the periodic cell [0, L) along every axis.
-  void wrap(Vec3& x) const {
-    for (int d = 0; d < 3; ++d) {
-      const double L = box_.length_m[d];
-      x[d] -= L * std::floor(x[d] / L);
-      if (x[d] >= L) x[d] = 0.0;  // -tiny rounds up to L
-    }
-  }
-
   void rebuild() {
     list_ = rebuild_neighbour_list(list_, x_, sys_.radius_m, skin_m_, box_);
     x_built_ = x_;
@@ -203,7 +194,7 @@ class Integrator {
 #pragma omp parallel for schedule(static) if (threaded_) num_threads(team_.threads())
       for (long i = 0; i < static_cast<long>(n_); ++i) {
         x_[i] = s * x_[i];
-        wrap(x_[i]);
+        box_.wrap(x_[i]);
       }
     }
   }

@@ -32,6 +32,9 @@ Geometry periodize(const Geometry& cell, const Vec3& L) {
   g.domain.hi = L;
   g.cylinder_radius_m = 0.0;
   const double margin = 0.5 * cell.mean_diameter_m;
+  PeriodicBox box;  // the cell's, for the minimum image
+  box.periodic = {true, true, true};
+  box.length_m = L;
   std::map<std::pair<int, int>, int> copies;  // (sphere of `cell`, shift code) -> index in g.spheres
   std::vector<std::vector<std::pair<Shift, int>>> of_sphere(cell.spheres.size());
   auto code = [](const Shift& s) { return (s[0] + 1) + 3 * (s[1] + 1) + 9 * (s[2] + 1); };
@@ -68,11 +71,7 @@ Geometry periodize(const Geometry& cell, const Vec3& L) {
   for (const SolidNeck& nk : cell.necks) {
     const Vec3& ci = cell.spheres[static_cast<std::size_t>(nk.sphere_i)].centre_m;
     const Vec3& cj = cell.spheres[static_cast<std::size_t>(nk.sphere_j)].centre_m;
-    Vec3 between{};
-    for (int d = 0; d < 3; ++d) {
-      between[d] = cj[d] - ci[d];
-      between[d] -= L[d] * std::nearbyint(between[d] / L[d]);
-    }
+    const Vec3 between = box.displacement(ci, cj);
     const auto i_copies = of_sphere[static_cast<std::size_t>(nk.sphere_i)];  // a copy: add_copy may append
     for (const auto& [shift_i, index_i] : i_copies) {
       Shift shift_j{};

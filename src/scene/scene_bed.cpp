@@ -24,12 +24,7 @@ void apply_periodic_box(Packing& packing, const std::array<double, 3>& length_m,
   packing.box.periodic = {true, true, true};
   packing.box.lo_m = {0.0, 0.0, 0.0};
   for (std::size_t d = 0; d < 3; ++d) packing.box.length_m[d] = length_m[d];
-  for (auto& particle : packing.particles)
-    for (std::size_t d = 0; d < 3; ++d) {
-      double& x = particle.position_m[d];
-      x -= length_m[d] * std::floor(x / length_m[d]);
-      if (x >= length_m[d]) x = 0.0;  // -tiny rounds up to L
-    }
+  for (auto& particle : packing.particles) packing.box.wrap(particle.position_m);
   double r_max = 0.0;
   for (const auto& particle : packing.particles) r_max = std::max(r_max, particle.radius_m);
   for (std::size_t d = 0; d < 3; ++d) {

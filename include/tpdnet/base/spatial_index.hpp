@@ -29,6 +29,16 @@ struct PeriodicBox {
       if (periodic[k]) d[k] -= length_m[k] * std::nearbyint(d[k] / length_m[k]);
     return d;
   }
+  // p moved into [lo, lo + L) along the periodic axes.
+  void wrap(Point3& p) const {
+    for (int k = 0; k < 3; ++k) {
+      if (!periodic[k]) continue;
+      double x = p[k] - lo_m[k];
+      x -= length_m[k] * std::floor(x / length_m[k]);
+      if (x >= length_m[k]) x = 0.0;  // -tiny rounds up to L
+      p[k] = lo_m[k] + x;
+    }
+  }
 };
 
 class CellGrid {
