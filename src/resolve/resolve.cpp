@@ -18,7 +18,6 @@
 #include "solvers/solver_module.hpp"
 #include "tpdnet/base/error.hpp"
 #include "tpdnet/physics/correlations.hpp"
-#include "tpdnet/physics/gas_models.hpp"
 #include "tpdnet/physics/hertz.hpp"
 #include "tpdnet/run/run.hpp"
 
@@ -200,26 +199,6 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     field->sphere_at = std::move(disc.sphere_at);
   }
   return level;
-}
-
-// The scene's gas's temperature-jump distance at one wall: the network's M (the same Kennard form, gas data,
-// pressure, temperature and accommodation) over its two walls. 0 in vacuum.
-double gas_wall_jump_m(const Scene& scene, const MaterialLibrary& materials) {
-  if (!scene.fluid.has_gas()) return 0.0;
-  const Gas& gas = materials.gas(scene.fluid.gas);
-  const double acc = scene.fluid.accommodation.value_or(gas.accommodation);
-  if (!(acc > 0.0))
-    throw Error("[fluid] accommodation",
-                "no accommodation coefficient is on record for " + scene.fluid.gas + "; set one in (0, 1]");
-  const double T = scene.fluid_temperature_K();
-  const double mfp = gas::mean_free_path_m(T, scene.fluid.pressure_Pa, gas.molecular_diameter_m);
-  const double M =
-      gas::temperature_jump_distance_m(scene.models.kennard, acc, acc, gas.heat_capacity_ratio, gas.prandtl, mfp);
-  if (!std::isfinite(M))
-    throw Error("[fluid] pressure_Pa", "the temperature-jump distance overflows (mean free path " +
-                                           detail::format_number(mfp, "%.3g") +
-                                           " m): the gas conducts nothing; use gas = \"vacuum\" for that limit");
-  return 0.5 * M;
 }
 
 // A scene's gas whose jump distance reaches a tenth of the mean diameter is refused: in the pores the gas is
@@ -495,9 +474,9 @@ Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) 
   g.axis = scene.boundary.axis;
   g.fixed_by = FixedBy::planes;
   if (scene.fluid.has_gas()) {  // the gas at the fluid temperature, its jump at every wall; vacuum conducts nothing
-    g.fluid_conductivity_W_per_mK =
-        materials.gas(scene.fluid.gas).conductivity_W_per_mK.at(scene.fluid_temperature_K(), "[fluid] gas");
-    g.wall_jump_m = gas_wall_jump_m(scene, materials);
+    const FluidReport gas = scene_gas(scene, materials);  // the network's k_g and M
+    g.fluid_conductivity_W_per_mK = gas.gas_conductivity_W_per_mK;
+    g.wall_jump_m = 0.5 * gas.jump_distance_m;  // M over its two walls
   }
   g.mean_diameter_m = 2.0 * r;
   const double half = 0.5 * a;

@@ -163,25 +163,27 @@ double merged_bridge_fraction(const Packing& packing, const std::vector<Contact>
   return pairs > 0.0 ? merged / pairs : 0.0;
 }
 
-// Evaluates the scene's gas and liquid for the conductance models. Nothing is computed for vacuum or a
-// dry bed.
-ConductanceOptions resolve_fluid(const Scene& scene, const MaterialLibrary& materials, const Packing& packing,
-                                 const std::vector<Contact>& contacts, FluidReport& report,
-                                 std::vector<std::string>& warnings) {
-  ConductanceOptions options;
-  options.interior = scene.models.interior;
-  options.hertz_radius = scene.models.hertz_radius;
+// An Error from evaluating [fluid] `key`, named by the scene and the key.
+template <class F>
+auto at_fluid_key(const Scene& scene, const std::string& key, F&& compute) -> decltype(compute()) {
+  try {
+    return compute();
+  } catch (const Error& e) {
+    throw Error(scene.source + ": [fluid] " + key, e.what());
+  }
+}
+
+}  // namespace
+
+FluidReport scene_gas(const Scene& scene, const MaterialLibrary& materials) {
+  FluidReport report;
   const FluidOptions& f = scene.fluid;
   const double T = scene.fluid_temperature_K();
   report.gas = f.gas;
   report.pressure_Pa = f.pressure_Pa;
   report.temperature_K = T;
-  auto at_key = [&](const std::string& key, auto&& compute) {
-    try {
-      return compute();
-    } catch (const Error& e) {
-      throw Error(scene.source + ": [fluid] " + key, e.what());
-    }
+  auto at_key = [&](const std::string& key, auto&& compute) -> decltype(auto) {
+    return at_fluid_key(scene, key, compute);
   };
   if (f.gas != "vacuum") {
     const Gas& g = at_key("gas", [&]() -> const Gas& { return materials.gas(f.gas); });
@@ -204,9 +206,28 @@ ConductanceOptions resolve_fluid(const Scene& scene, const MaterialLibrary& mate
                         " gives a temperature-jump distance beyond any floating-point number (mean free path " +
                         fmt("%.3g", report.mean_free_path_m) +
                         " m): the gas conducts nothing there; use gas = \"vacuum\" for that limit");
-      options.gas = GasPath{report.gas_conductivity_W_per_mK, report.jump_distance_m};
     }
   }
+  return report;
+}
+
+namespace {
+
+// Evaluates the scene's gas and liquid for the conductance models. Nothing is computed for vacuum or a
+// dry bed.
+ConductanceOptions resolve_fluid(const Scene& scene, const MaterialLibrary& materials, const Packing& packing,
+                                 const std::vector<Contact>& contacts, FluidReport& report,
+                                 std::vector<std::string>& warnings) {
+  ConductanceOptions options;
+  options.interior = scene.models.interior;
+  options.hertz_radius = scene.models.hertz_radius;
+  const FluidOptions& f = scene.fluid;
+  const double T = scene.fluid_temperature_K();
+  report = scene_gas(scene, materials);
+  if (f.has_gas()) options.gas = GasPath{report.gas_conductivity_W_per_mK, report.jump_distance_m};
+  auto at_key = [&](const std::string& key, auto&& compute) -> decltype(auto) {
+    return at_fluid_key(scene, key, compute);
+  };
   if (f.liquid) {
     const Liquid& l = at_key("liquid", [&]() -> const Liquid& { return materials.liquid(*f.liquid); });
     report.liquid = *f.liquid;

@@ -59,6 +59,11 @@ struct FluidReport {
   double merged_bridge_fraction = 0.0;  // pairs of bridges on one particle that overlap (2 phi > angle)
 };
 
+// The scene's gas as the conductance models take it (`materials` holding the scene's own): k_g at the fluid
+// temperature with the accommodation and, when it has a pressure, the mean free path and Kennard's M; only
+// the name in vacuum. Throws tpdnet::Error naming the [fluid] key.
+FluidReport scene_gas(const Scene& scene, const MaterialLibrary& materials);
+
 struct CorrelationReport {
   bool applicable = false;
   std::string note;  // why not, when not
