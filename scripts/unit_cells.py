@@ -10,15 +10,20 @@ RADIUS_M = 0.5e-3
 
 def scene(kind, c, alpha, model, factors=None):
     """A 3^3 periodic block of `kind` (sc, bcc, fcc) at solid fraction c, spheres of k = alpha k_air, in air at
-    10 MPa (continuum) and 300 K; factors: radical_face's (C0, C1) held by [conduction] face_factor_*."""
+    10 MPa (continuum) and 300 K; factors: radical_face's (C0, C1, C2) held by [conduction] face_factor_*."""
     n = {"sc": 1, "bcc": 2, "fcc": 4}[kind]
     a = RADIUS_M * (n * 4 * math.pi / (3 * c)) ** (1 / 3)
     nn = {"sc": a, "bcc": math.sqrt(3) * a / 2, "fcc": a / math.sqrt(2)}[kind]
-    held = f"face_factor_base = {factors[0]!r}\nface_factor_outside = {factors[1]!r}\n" if factors else ""
+    held = held_factors(factors) if factors else ""
     return (f'[packing]\nsource = "lattice"\nlattice = "{kind}"\ncells = [3, 3, 3]\nradius_m = {RADIUS_M!r}\n'
             f'spacing_m = {nn!r}\n[solid]\nmaterial = "glass"\nconductivity_W_per_mK = {alpha * K_AIR!r}\n'
             f'[fluid]\ngas = "air"\npressure_Pa = 1e7\ntemperature_K = 300\n[conduction]\nmodel = "{model}"\n'
             f'{held}[boundary]\nkind = "periodic"\n')
+
+
+def held_factors(factors):
+    """[conduction] lines holding radical_face's (C0, C1, C2)."""
+    return "".join(f"face_factor_{key} = {value!r}\n" for key, value in zip(("base", "outside", "outside_squared"), factors))
 
 
 def tpdnet(exe, args):

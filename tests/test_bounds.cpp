@@ -95,9 +95,10 @@ TEST(HashinShtrikman, EveryCoveredModelStaysWithinTheBounds) {
 
 TEST(HashinShtrikman, RadicalFaceOnTheShippedBedNormalizedByItsOwnUniformValue) {
   // The bed's isothermal sets put a geometric factor into k_eff (1.13 k_f at k_s = k_f here), so the bounds
-  // hold for k(alpha) / k(1) k_f, as for the resolved solve. Inside from k_s/k_f = 3 on; at 1.5 the band is
-  // 0.35% wide and the layers next to the sets, looser than the bed's porosity, lower the ratio: the resolve's
-  // own 1.2584 is 0.55% below the lower bound 1.2653 (docs/resolve.md), radical_face's 0.12%.
+  // hold for k(alpha) / k(1) k_f, as for the resolved solve. At 1.5 the band is 0.35% wide and the layers next
+  // to the sets, looser than the bed's porosity, lower the ratio: the resolve's own 1.2584 is 0.55% below the
+  // lower bound 1.2653 (docs/resolve.md); radical_face, 0.12% under it with the fit on unit cells alone, is 0.10%
+  // over it since the fit on random beds too (issue 36).
   TempDir dir;
   const auto cases = beds(dir.path());
   const BedCase& bed = cases.back();
@@ -116,15 +117,7 @@ TEST(HashinShtrikman, RadicalFaceOnTheShippedBedNormalizedByItsOwnUniformValue) 
     const double k = r.keff.k_eff_W_per_mK / k1;  // W/(m K), the bed's own k_s = k_f value made k_f
     const double e = r.porosity.porosity, k_s = alpha * air_k_300K;
     const double lower = correlations::hashin_shtrikman_lower_W_per_mK(k_s, air_k_300K, e);
-    if (alpha == 1.5) {
-      // The known miss (measured 0.12% under the lower bound; k(alpha)/k(1) removes the sets' factor to first
-      // order only, and the resolve itself lies 0.55% under): it must still miss, by under 0.2%; when the
-      // bulk k_eff of issue 36 brings it inside, this branch fails and goes.
-      EXPECT_LT(k, lower) << "now inside the lower bound at alpha = 1.5: drop the known miss";
-      EXPECT_GT(k, lower * (1.0 - 2e-3)) << alpha;
-    } else {
-      EXPECT_GE(k, lower) << alpha;
-    }
+    EXPECT_GE(k, lower) << alpha;
     EXPECT_LE(k, correlations::hashin_shtrikman_upper_W_per_mK(k_s, air_k_300K, e)) << alpha;
   }
 }
@@ -145,8 +138,9 @@ TEST(HashinShtrikman, TheSeedsModelWarnsAboveTheUpperBound) {
 
 TEST(HashinShtrikman, BelowTheContinuumBoundARarefiedGasIsNotCalledAMiss) {
   // Issue 35: at 100 Pa the warning called radical_face an under-prediction against bounds built on the
-  // continuum k_g. Spheres apart (sc, spacing 2.5 r) in air: at 1 atm radical_face lies 1.2% under the lower
-  // bound (its calibration's miss, issue 36) and is told so; at 100 Pa (jump distance 0.26 mm, 2M/d = 0.26)
+  // continuum k_g. Spheres apart (sc, spacing 2.5 r, c = 0.27, k_s/k_f 570) in air: at 1 atm radical_face lies
+  // 0.24% under the lower bound (1.2% with the fit on unit cells alone; the fitted cells sc 0.1 and 0.3 sit on the
+  // bound at this contrast) and is told so; at 100 Pa (jump distance 0.26 mm, 2M/d = 0.26)
   // it lies far under a bound that does not hold for a rarefied gas, and the warning says that instead.
   const std::string sc =
       "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\n"

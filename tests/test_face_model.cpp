@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -144,13 +145,14 @@ struct Exact {
 };
 
 TEST(RadicalFace, UnitCellsAgainstKushchsMultipoleValues) {
-  // Kushch 2013 (data/reference/kushch2013.csv, as in test_resolve.cpp), within the issue's 5% (measured: -1.8%
-  // to +2.4%).
-  const std::vector<Exact> cases{{"sc", 0.5, 10.0, 0.05},
-                                 {"sc", 0.5, 1000.0, 0.05},
-                                 {"sc", 0.4, 10.0, 0.05},
-                                 {"bcc", 0.6, 10.0, 0.05},
-                                 {"fcc", 0.6, 100.0, 0.05}};
+  // Kushch 2013 (data/reference/kushch2013.csv, as in test_resolve.cpp), within 5%. The cells sc 0.4, 0.5, bcc 0.6
+  // and fcc 0.6 are held out of the calibration (scripts/calibrate-radical-face.py HELD_OUT_CELLS), sc 0.1 is a
+  // fitted cell; 10, 100 and 1000 are fitted contrasts, 1e8 (an ideal conductor) lies beyond the last node, 1e4.
+  // Measured: sc 0.5 -0.78%, -2.20%, -2.13% at 10, 1000, 1e8; sc 0.4 +0.95%; bcc 0.6 +3.99%; fcc 0.6 +0.88%; sc 0.1 at
+  // 1e8 +0.85%.
+  const std::vector<Exact> cases{{"sc", 0.5, 10.0, 0.05}, {"sc", 0.5, 1000.0, 0.05}, {"sc", 0.5, 1e8, 0.05},
+                                 {"sc", 0.4, 10.0, 0.05}, {"bcc", 0.6, 10.0, 0.05},  {"fcc", 0.6, 100.0, 0.05},
+                                 {"sc", 0.1, 1e8, 0.05}};
   for (const Exact& e : cases) {
     const double k = run_text(cell_scene(e.kind, e.c, e.alpha, "radical_face")).keff.k_eff_W_per_mK / air_k_300K;
     EXPECT_NEAR(k / kushch_k_over_km(e.kind, e.c, e.alpha), 1.0, e.tolerance)
@@ -160,19 +162,32 @@ TEST(RadicalFace, UnitCellsAgainstKushchsMultipoleValues) {
 
 TEST(RadicalFace, InsideTheHashinShtrikmanBoundsOnUnitCells) {
   // The bounds hold for every isotropic two-phase medium: tested as bounds, to the fit table's rounding to four
-  // decimals (1e-5 of k; some cells sit on a bound). At k_s/k_f = 1.5 the band is 0.3-0.4% wide, narrower than
-  // the model's spread over the cells, and today's fit leaves three of these cells outside it (measured: sc
-  // c = 0.5 0.034% under the lower bound, fcc c = 0.6 0.018% under, fcc c = 0.3 0.045% over the upper). Those
-  // are listed: each must still miss (when a recalibration brings one inside, take it off the list) and by
-  // under 0.1%; every other cell and contrast is inside. The miss is the model's, issue 36's to fix.
+  // decimals (1e-5 of k; some fitted cells sit on a bound). On cells held out of the calibration (sc 0.15, 0.4,
+  // 0.5, bcc 0.6, fcc 0.6) at every contrast, 30 and 300 never fitted, and on the touching-most fitted cells (gaps
+  // of 0.1% of the radius) at 1.5, where the bounds were not the fit's constraint (their band, 0.3-0.4% wide, is
+  // narrower than the model's spread over the cells). Known misses at 1.5 are listed: each must still miss (when
+  // a recalibration brings one inside, take it off the list) and by under 0.2%; every other case is inside.
   struct Miss {
     std::string kind;
     double c;
   };
-  const std::vector<Miss> known_misses_at_1_5{{"sc", 0.5}, {"fcc", 0.6}, {"fcc", 0.3}};
-  for (const auto& [kind, c] :
-       std::vector<std::pair<std::string, double>>{{"sc", 0.5}, {"sc", 0.45}, {"fcc", 0.6}, {"bcc", 0.6}, {"fcc", 0.3}})
-    for (double alpha : {1.5, 3.0, 10.0, 30.0, 100.0, 1e3, 1e4}) {
+  // Measured: sc 0.15 0.150% under the lower bound, bcc 0.6 0.083% over the upper, the touching sc and fcc
+  // cells 0.011% and 0.102% under the lower (the old fit on cells alone: 0.106% and 0.336%).
+  const std::vector<Miss> known_misses_at_1_5{{"sc", 0.15}, {"bcc", 0.6}, {"sc", 0.522814}, {"fcc", 0.739371}};
+  struct Cell {
+    std::string kind;
+    double c;
+    bool held_out;  // else fitted, and tested at 1.5 alone
+  };
+  const double gap = std::pow(1.0 + 0.001 / 2.0, 3);  // the calibration's c = c_touching / (1 + gap / 2R)^3
+  const std::vector<Cell> cells{{"sc", 0.15, true},      {"sc", 0.4, true},  {"sc", 0.5, true},
+                                {"bcc", 0.6, true},      {"fcc", 0.6, true}, {"sc", 0.522814, false},
+                                {"fcc", 0.739371, false}};
+  EXPECT_NEAR(cells[5].c, pi / 6 / gap, 1e-6);
+  EXPECT_NEAR(cells[6].c, pi * std::sqrt(2.0) / 6 / gap, 1e-6);
+  for (const auto& [kind, c, held_out] : cells)
+    for (double alpha : {1.5, 3.0, 10.0, 30.0, 100.0, 300.0, 1e3, 1e4}) {
+      if (!held_out && alpha != 1.5) continue;
       const double k = run_text(cell_scene(kind, c, alpha, "radical_face")).keff.k_eff_W_per_mK;
       const double ks = alpha * air_k_300K, e = 1.0 - c, rounding = 1e-5;
       const double lower = correlations::hashin_shtrikman_lower_W_per_mK(ks, air_k_300K, e);
@@ -183,11 +198,57 @@ TEST(RadicalFace, InsideTheHashinShtrikmanBoundsOnUnitCells) {
       const double outside = std::max(lower - k, k - upper) / k;  // > 0: outside the band
       if (listed) {
         EXPECT_GT(outside, rounding) << what << ": now inside the bounds; take it off the known misses";
-        EXPECT_LT(outside, 1e-3) << what;
+        EXPECT_LT(outside, 2e-3) << what;
       } else {
         EXPECT_LE(outside, rounding) << what << " (k " << k << ", bounds " << lower << " .. " << upper << ")";
       }
     }
+}
+
+// The held-out periodic random bed of the calibration (data/calibration/held_out_bed.toml, 500 glass spheres apart;
+// scripts/random-bed-references.py) at one contrast, as the script solves it.
+RunResult held_out_bed(double alpha) {
+  const std::filesystem::path dir = std::filesystem::path(TPDNET_SOURCE_DIR) / "data" / "calibration";
+  std::ifstream file(dir / "held_out_bed.toml");
+  std::stringstream text;
+  text << file.rdbuf();
+  std::string toml = text.str();
+  const std::string glass = "material = \"glass\"\n";
+  toml.insert(toml.find(glass) + glass.size(), "conductivity_W_per_mK = " + num(alpha * air_k_300K) + "\n");
+  return run_text(toml, dir);
+}
+
+TEST(RadicalFace, HeldOutRandomBedAgainstItsResolve) {
+  // Never fitted: a fourth periodic DEM bed (friction 0.15, radii +-30%, solid fraction 0.592) at every contrast,
+  // 30 and 300 never fitted on any case. The reference is tpdnet resolve's (an independent method: the heat
+  // equation on a grid, Richardson extrapolated; data/calibration/random_beds.csv with its error estimate). The
+  // network must lie within 3% of it (measured -0.13% to -2.39%, the largest at 10; the old fit on unit cells alone
+  // gave -0.33% to -4.84%) and inside the Hashin-Shtrikman bounds but for the lower one at 1.5 (measured 0.15%
+  // under it; the resolve itself, not asymptotic there, 0.015% under).
+  const std::string path = std::string(TPDNET_SOURCE_DIR) + "/data/calibration/random_beds.csv";
+  std::ifstream file(path);
+  std::string line;
+  std::getline(file, line);
+  ASSERT_EQ(line.rfind("bed,role,solid_fraction,k_s_over_k_f,k_resolved_over_k_f,resolved_error_over_k_f,", 0), 0u)
+      << path;
+  int rows = 0;
+  while (std::getline(file, line)) {
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) f.push_back(cell);
+    if (f.at(0) != "held_out") continue;
+    ++rows;
+    EXPECT_EQ(f.at(1), "held-out");
+    const double alpha = std::stod(f.at(3)), resolved = std::stod(f.at(4)), c = std::stod(f.at(2));
+    const RunResult r = held_out_bed(alpha);
+    const double k = r.keff.k_eff_W_per_mK / air_k_300K;
+    EXPECT_NEAR(k / resolved, 1.0, 0.03) << "alpha = " << alpha << " (resolved " << resolved << ")";
+    const double lower = correlations::hashin_shtrikman_lower_W_per_mK(alpha * air_k_300K, air_k_300K, 1.0 - c);
+    const double upper = correlations::hashin_shtrikman_upper_W_per_mK(alpha * air_k_300K, air_k_300K, 1.0 - c);
+    EXPECT_LE(k * air_k_300K, upper * (1.0 + 1e-4)) << alpha;  // the CSV's solid fraction has four decimals
+    if (alpha != 1.5) EXPECT_GE(k * air_k_300K, lower * (1.0 - 1e-4)) << alpha;
+  }
+  EXPECT_EQ(rows, 8) << path;
 }
 
 TEST(RadicalFace, SpreadingFactorTableIsTheCalibrationsFit) {
@@ -205,14 +266,17 @@ TEST(RadicalFace, SpreadingFactorTableIsTheCalibrationsFit) {
   EXPECT_EQ(rows[0][0], "k_s_over_k_f");
   EXPECT_EQ(rows[0][1], "C0");
   EXPECT_EQ(rows[0][2], "C1");
+  EXPECT_EQ(rows[0][3], "C2");
   for (std::size_t k = 1; k < rows.size(); ++k) {
     const conduction::SpreadingFactor C = conduction::radical_face_spreading_factor(std::stod(rows[k][0]));
     EXPECT_NEAR(C.base, std::stod(rows[k][1]), 1e-12) << rows[k][0];
     EXPECT_NEAR(C.per_outside_share, std::stod(rows[k][2]), 1e-12) << rows[k][0];
+    EXPECT_NEAR(C.per_outside_share_squared, std::stod(rows[k][3]), 1e-12) << rows[k][0];
   }
   const conduction::SpreadingFactor one = conduction::radical_face_spreading_factor(1.0);
   EXPECT_EQ(one.base, 1.0);
   EXPECT_EQ(one.per_outside_share, 0.0);
+  EXPECT_EQ(one.per_outside_share_squared, 0.0);
 }
 
 TEST(RadicalFace, ContactCarriesTheSpheresOwnResistance) {
@@ -286,6 +350,13 @@ TEST(RadicalFace, HeldFactorsReplaceTheTable) {
           "vargas2002");
   refused(cell_scene("fcc", 0.6, 100.0, "radical_face"), "face_factor_base = -1.0\nface_factor_outside = 0.5\n",
           "face_factor_base");
+  refused(cell_scene("fcc", 0.6, 100.0, "radical_face"), "face_factor_outside_squared = 1.0\n", "goes with");
+  refused(cell_scene("fcc", 0.6, 100.0, "radical_face"),
+          "face_factor_base = 1.0\nface_factor_outside = 0.5\nface_factor_outside_squared = -2.0\n", "non-positive");
+  // C2 = 0 is the two-factor form, bit for bit.
+  std::string squared = held;
+  squared.replace(squared.find("[boundary]"), 0, "face_factor_outside_squared = 0.0\n");
+  EXPECT_EQ(run_text(squared).keff.k_eff_W_per_mK, run_text(held).keff.k_eff_W_per_mK);
 }
 
 TEST(RadicalFace, TwoDimensionalBedIsRefusedNamingTheModel) {

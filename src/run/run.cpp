@@ -26,7 +26,8 @@ namespace {
 // The scene's conduction model, with radical_face's factor held where the scene holds it.
 std::unique_ptr<const ConductionModel> scene_conduction_model(const ModelChoice& m, int dimension) {
   if (m.face_factor_base && m.face_factor_outside)
-    return make_radical_face_model(*m.face_factor_base, *m.face_factor_outside);
+    return make_radical_face_model(*m.face_factor_base, *m.face_factor_outside,
+                                   m.face_factor_outside_squared.value_or(0.0));
   return make_conduction_model(conduction_model_for(m.conduction, dimension));
 }
 

@@ -95,6 +95,12 @@ std::vector<SceneKey> conduction_keys() {
        [](T t, N k, Scene& s) { s.models.face_factor_outside = t.non_negative_number(k); },
        [](const Scene& s) { return optional_number(s.models.face_factor_outside); },
        [](Scene& s) { s.models.face_factor_outside.reset(); }},
+      {{"conduction", "face_factor_outside_squared", K::number, "", "the calibrated table (0 with held factors)", "",
+        "radical_face: its C2 (per squared share of the face outside the shadows), with face_factor_base and "
+        "face_factor_outside"},
+       [](T t, N k, Scene& s) { s.models.face_factor_outside_squared = t.number(k); },
+       [](const Scene& s) { return optional_number(s.models.face_factor_outside_squared); },
+       [](Scene& s) { s.models.face_factor_outside_squared.reset(); }},
   };
 }
 

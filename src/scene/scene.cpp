@@ -251,8 +251,24 @@ void validate_scene(const Scene& s) {
                   "\"" + info.name + "\" has no gas path (" + info.validity +
                       "): run it in vacuum, or choose a model with a gas path (tpdnet models lists them)");
     if (s.models.face_factor_base.has_value() != s.models.face_factor_outside.has_value())
-      throw Error(s.models.face_factor_base ? "[conduction] face_factor_base" : "[conduction] face_factor_outside",
-                  "face_factor_base and face_factor_outside go together (C = base + outside * share)");
+      throw Error(
+          s.models.face_factor_base ? "[conduction] face_factor_base" : "[conduction] face_factor_outside",
+          "face_factor_base and face_factor_outside go together (C = base + outside * s + outside_squared * s^2, s "
+          "the face's share outside the shadows)");
+    if (s.models.face_factor_outside_squared && !s.models.face_factor_base)
+      throw Error(
+          "[conduction] face_factor_outside_squared",
+          "goes with face_factor_base and face_factor_outside (C = base + outside * s + outside_squared * s^2)");
+    if (s.models.face_factor_base && s.models.face_factor_outside) {
+      // C(s) > 0 on [0, 1]: at both ends and at the parabola's vertex when it lies between.
+      const double c0 = *s.models.face_factor_base, c1 = *s.models.face_factor_outside,
+                   c2 = s.models.face_factor_outside_squared.value_or(0.0);
+      const double vertex = c2 > 0.0 ? std::clamp(-c1 / (2.0 * c2), 0.0, 1.0) : 1.0;
+      if (!(c0 + c1 + c2 > 0.0) || !(c0 + (c1 + c2 * vertex) * vertex > 0.0))
+        throw Error("[conduction] face_factor_outside_squared",
+                    "makes the spreading factor C = base + outside * s + outside_squared * s^2 non-positive for a "
+                    "share s in [0, 1]");
+    }
     if (s.models.face_factor_base && (automatic || info.name != "radical_face"))
       throw Error("[conduction] face_factor_base", "holds radical_face's spreading factor; the model is \"" +
                                                        s.models.conduction +

@@ -96,13 +96,15 @@ inline constexpr double radical_face_spreading_length_per_radius = 1.57079632679
 
 // The flux tubes still hold the heat to straight paths with insulated sides; the true field also spreads
 // sideways in the fluid (beyond the shadows towards the spheres, along shorter curved paths), by more where
-// more of the face lies outside the shadows. The excess's factor C = C0(k_s/k_f) + C1(k_s/k_f) *
-// (outside_shadows / A), fitted by least squares within the Hashin-Shtrikman bounds on eighteen tpdnet
-// resolve unit cells (scripts/calibrate-radical-face.py -> data/calibration/radical_face_fit.csv, the rows in
-// data/calibration/radical_face.csv); C0 = 1 and C1 = 0 at k_s/k_f <= 1.
+// more of the face lies outside the shadows. The excess's factor C = C0 + C1 s + C2 s^2 (each a function of
+// k_s/k_f; s = outside_shadows / A), fitted by least squares within the Hashin-Shtrikman bounds on eighteen
+// tpdnet resolve unit cells and three periodic random beds (scripts/calibrate-radical-face.py ->
+// data/calibration/radical_face_fit.csv, the rows in data/calibration/radical_face.csv and random_beds.csv);
+// C = 1 at k_s/k_f <= 1.
 struct SpreadingFactor {
-  double base = 1.0;               // C0
-  double per_outside_share = 0.0;  // C1
+  double base = 1.0;                       // C0
+  double per_outside_share = 0.0;          // C1
+  double per_outside_share_squared = 0.0;  // C2
 };
 SpreadingFactor radical_face_spreading_factor(double solid_to_fluid_ratio);
 

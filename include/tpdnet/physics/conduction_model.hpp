@@ -114,9 +114,10 @@ std::string conduction_model_for(std::string_view name, int dimension);
 std::vector<std::string> conduction_model_names();
 // Throws tpdnet::Error listing the known names.
 std::unique_ptr<const ConductionModel> make_conduction_model(std::string_view name);
-// radical_face with its spreading factor held at base + per_outside_share * (outside share) at every
-// contrast instead of the calibrated table ([conduction] face_factor_base and face_factor_outside: for
-// calibration and sensitivity studies).
-std::unique_ptr<const ConductionModel> make_radical_face_model(double factor_base, double factor_per_outside_share);
+// radical_face with its spreading factor held at C = base + per_outside_share * s + per_outside_share_squared
+// * s^2 (s: the face's share outside the shadows) at every contrast instead of the calibrated table ([conduction]
+// face_factor_base, face_factor_outside and face_factor_outside_squared: for calibration and sensitivity studies).
+std::unique_ptr<const ConductionModel> make_radical_face_model(double factor_base, double factor_per_outside_share,
+                                                               double factor_per_outside_share_squared = 0.0);
 
 }  // namespace tpdnet

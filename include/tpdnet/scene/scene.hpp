@@ -85,8 +85,9 @@ struct ModelChoice {
                                                  // (conduction_model_for: radical_face in 3-D, vargas2002 in 2-D)
   InteriorModel interior = InteriorModel::none;  // [conduction] interior; default: the model's own
   // [conduction] face_factor_base and face_factor_outside (both or neither; radical_face only): its
-  // spreading factor held at base + outside * (the face's share outside the shadows) at every contrast.
-  std::optional<double> face_factor_base, face_factor_outside;
+  // spreading factor held at C = base + outside * s + outside_squared * s^2 at every contrast (s: the face's
+  // share outside the shadows; face_factor_outside_squared goes with them, 0 unless given).
+  std::optional<double> face_factor_base, face_factor_outside, face_factor_outside_squared;
   HertzRadius hertz_radius = HertzRadius::textbook;  // [solid] hertz_radius
   KennardForm kennard = KennardForm::kennard;        // [fluid] kennard
 };

@@ -174,29 +174,37 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
 
 namespace tpdnet::conduction {
 
-// Least squares (relative k_eff error) at each contrast over the twelve unit cells of
-// scripts/calibrate-radical-face.py (sc c = 0.3, 0.45, 0.5, 0.52; bcc 0.3, 0.5, 0.6, 0.66; fcc 0.3, 0.5,
-// 0.6, 0.7) against tpdnet resolve: data/calibration/radical_face_fit.csv (test_face_model checks that this
-// table is that file). Linear in ln alpha between the nodes, (1, 0) at alpha <= 1, the last node beyond 1e4.
+// Least squares (relative k_eff error) at each contrast over the eighteen unit cells of
+// scripts/calibrate-radical-face.py (sc c = 0.15, 0.3, 0.45, 0.52; bcc 0.1, 0.3, 0.5, 0.66; fcc 0.1, 0.3, 0.5,
+// 0.7; each lattice also at gaps of 1% and 0.1% of the radius) and its three periodic random beds (loose, dense,
+// polydisperse; weighted as much as the cells together) against tpdnet resolve, inside the Hashin-Shtrikman
+// bounds from k_s/k_f = 3: data/calibration/radical_face_fit.csv (test_face_model checks that this table is that
+// file). Between the nodes linear in the Clausius-Mossotti factor beta = (alpha - 1)/(alpha + 2), the variable in
+// which a dilute array's k_eff is linear (Maxwell), so the factor saturates with k_eff at high contrast (linear in
+// ln alpha instead left dilute sc cells up to 0.53% under the Hashin-Shtrikman lower bound at the never-fitted
+// k_s/k_f = 30); (1, 0, 0) at alpha <= 1, the last node beyond 1e4.
 SpreadingFactor radical_face_spreading_factor(double alpha) {
   struct Node {
-    double alpha, base, per_outside_share;
+    double alpha, base, per_outside_share, per_outside_share_squared;
   };
-  constexpr std::array<Node, 7> nodes{{{1.0, 1.0, 0.0},
-                                       {1.5, 1.0010, 0.1702},
-                                       {3.0, 1.0042, 0.4547},
-                                       {10.0, 0.9814, 0.7946},
-                                       {100.0, 0.9725, 0.8303},
-                                       {1e3, 0.9830, 0.8302},
-                                       {1e4, 0.9860, 0.8260}}};
-  if (!(alpha > nodes.front().alpha)) return {nodes.front().base, nodes.front().per_outside_share};
+  constexpr std::array<Node, 7> nodes{{{1.0, 1.0, 0.0, 0.0},
+                                       {1.5, 1.0109, 0.1969, -0.2200},
+                                       {3.0, 1.0247, 0.3791, -0.0464},
+                                       {10.0, 1.0293, 0.4639, 0.3939},
+                                       {100.0, 1.0080, 0.2012, 1.2041},
+                                       {1e3, 1.0155, 0.0741, 1.4956},
+                                       {1e4, 1.0174, 0.0661, 1.5093}}};
+  auto factor = [](const Node& n) { return SpreadingFactor{n.base, n.per_outside_share, n.per_outside_share_squared}; };
+  if (!(alpha > nodes.front().alpha)) return factor(nodes.front());
   for (std::size_t k = 1; k < nodes.size(); ++k)
     if (alpha <= nodes[k].alpha) {
-      const double t = std::log(alpha / nodes[k - 1].alpha) / std::log(nodes[k].alpha / nodes[k - 1].alpha);
-      return {nodes[k - 1].base + t * (nodes[k].base - nodes[k - 1].base),
-              nodes[k - 1].per_outside_share + t * (nodes[k].per_outside_share - nodes[k - 1].per_outside_share)};
+      const Node &a = nodes[k - 1], &b = nodes[k];
+      auto beta = [](double x) { return (x - 1.0) / (x + 2.0); };
+      const double t = (beta(alpha) - beta(a.alpha)) / (beta(b.alpha) - beta(a.alpha));
+      return {a.base + t * (b.base - a.base), a.per_outside_share + t * (b.per_outside_share - a.per_outside_share),
+              a.per_outside_share_squared + t * (b.per_outside_share_squared - a.per_outside_share_squared)};
     }
-  return {nodes.back().base, nodes.back().per_outside_share};
+  return factor(nodes.back());
 }
 
 double contact_with_spheres_W_per_K(double spot_W_per_K, double Ri, double Rj, double ki, double kj) {

@@ -47,15 +47,15 @@ class RadicalFace final : public ConductionModel {
         "at most what the spot adds); H_spot = 2 k_s a, R_spheres = "
         "1/(2 k_i R_i) + 1/(2 k_j R_j), E = integral over the face of (g(rho) - k_f/(d+M)) dA with g = 1/(r_i + "
         "(L_f + M)/k_f + r_j) per flux tube along the centre line (solid length min(L, pi rho/2) where the solid "
-        "spreads), S its spreading part, C = C0(k_s/k_f) + C1(k_s/k_f) * (face share outside the shadows)",
-        "tpdnet (issue 28): two-point fluxes on the radical tessellation (voro++); C0, C1 fitted on 18 tpdnet "
-        "resolve unit cells within the Hashin-Shtrikman bounds (scripts/calibrate-radical-face.py, "
-        "data/calibration/radical_face_fit.csv)",
+        "spreads), S its spreading part, C = C0 + C1 s + C2 s^2 (functions of k_s/k_f; s the face's share outside the "
+        "shadows)",
+        "tpdnet (issues 28, 36): two-point fluxes on the radical tessellation (voro++); C0, C1, C2 fitted on 18 "
+        "tpdnet resolve unit cells and 3 periodic random beds within the Hashin-Shtrikman bounds "
+        "(scripts/calibrate-radical-face.py, data/calibration/radical_face_fit.csv)",
         "any k_s/k_f, 3-D beds (box or periodic cells; a coaxial bed's region is its box); k_s = k_f gives k_f "
-        "exactly; measured against tpdnet resolve: sc, bcc and fcc unit cells from c = 0.3 to gaps of 0.1% of R "
-        "-2.8% to +8.1% (bcc and fcc -2.8% to +2.3% from c = 0.5), Kushch's values within 2.4%, touching "
-        "sc and fcc cells with their necks -2.5% to +3.4% (fcc +11% at k_s/k_f = 1000), the shipped DEM bed "
-        "(air 10 MPa, normalized by k_s = k_f) within 3% up to k_s/k_f = 30; each tube takes the gas's "
+        "exactly; measured against tpdnet resolve: periodic random beds apart -2.7% to +0.02% (a held-out bed "
+        "-2.4% to -0.1%), sc, bcc and fcc unit cells from c = 0.1 to gaps of 0.1% of R -3.5% to +9.6% (the "
+        "dilute bcc and fcc cells the most), Kushch's values within 4%; each tube takes the gas's "
         "rarefaction by its own gap");
     static const ConductionModelInfo tubes = face_model_info(
         "face_tubes",
@@ -95,7 +95,8 @@ class RadicalFace final : public ConductionModel {
         const conduction::SpreadingFactor C = held_ ? *held_
                                                     : conduction::radical_face_spreading_factor(
                                                           s.pair_conductivity_W_per_mK() / gas->conductivity_W_per_mK);
-        factor = C.base + C.per_outside_share * t.outside_shadows_m2 / p.face->area_m2;
+        const double share = t.outside_shadows_m2 / p.face->area_m2;
+        factor = C.base + (C.per_outside_share + C.per_outside_share_squared * share) * share;
       }
       // The spreading tubes and the contact spot draw their heat through the spheres: together in series with
       // the spheres' own resistance; the gas's share is what it adds to the spot's conductance.
@@ -134,8 +135,10 @@ class RadicalFace final : public ConductionModel {
 
 std::unique_ptr<const ConductionModel> make_radical_face_model() { return std::make_unique<RadicalFace>(true); }
 std::unique_ptr<const ConductionModel> make_face_tubes_model() { return std::make_unique<RadicalFace>(false); }
-std::unique_ptr<const ConductionModel> make_radical_face_model(double factor_base, double factor_per_outside_share) {
-  return std::make_unique<RadicalFace>(true, conduction::SpreadingFactor{factor_base, factor_per_outside_share});
+std::unique_ptr<const ConductionModel> make_radical_face_model(double factor_base, double factor_per_outside_share,
+                                                               double factor_per_outside_share_squared) {
+  return std::make_unique<RadicalFace>(
+      true, conduction::SpreadingFactor{factor_base, factor_per_outside_share, factor_per_outside_share_squared});
 }
 
 }  // namespace tpdnet
