@@ -94,6 +94,22 @@ TEST(KeffTensor, SymmetricOnARandomBed) {
   EXPECT_LE(t.eigenvalues_W_per_mK[1], t.eigenvalues_W_per_mK[2]);
 }
 
+TEST(KeffTensor, EachColumnIsTheRunAlongItsAxis) {
+  // The tensor solves the other two axes on the first run's network with one factorization; each diagonal term
+  // must be what a whole run along that axis gives (its own tessellation, conductances and solve).
+  TempDir dir;
+  dir.write("bed.dump", grid_dump(5, 2.4e-3, 2.4e-3, 1.5e-4, 0.95e-3, 11));
+  const std::string toml = dump_scene("conductivity_W_per_mK = 2.62\n", "1e7");
+  const KeffTensor t = tensor_of(toml, dir.path());
+  for (const auto& [axis, a] : std::vector<std::pair<std::string, std::size_t>>{{"x", 0}, {"y", 1}, {"z", 2}}) {
+    std::string along = toml;
+    along.replace(along.find("axis = \"z\""), 10, "axis = \"" + axis + "\"");
+    const RunResult r = run_scene(parse_scene(along, "t.toml", dir.path()), MaterialLibrary::builtin());
+    ASSERT_TRUE(r.ok()) << axis;
+    EXPECT_NEAR(t.k_W_per_mK[a][a] / r.keff.k_eff_W_per_mK, 1.0, 1e-9) << axis;
+  }
+}
+
 TEST(KeffTensor, TheCliWritesItAndRefusesItForABoundedBed) {
   TempDir dir;
   dir.write("bed.dump", grid_dump(4, 2.4e-3, 2.4e-3, 1e-4, 0.95e-3, 3));

@@ -1,5 +1,6 @@
-// The k_eff tensor of a periodic cell (see keff_tensor.hpp): three runs, one per gradient axis, and the flows
-// across every face of the period for each.
+// The k_eff tensor of a periodic cell (see keff_tensor.hpp): the scene's own run, and the same network with its
+// period crossings along the other two axes, solved by one more factorization; the flows across every face of
+// the period for each.
 #include "tpdnet/run/keff_tensor.hpp"
 
 #include <Eigen/Dense>
@@ -9,59 +10,86 @@
 #include <vector>
 
 #include "tpdnet/base/error.hpp"
+#include "tpdnet/solvers/steady.hpp"
 
 namespace tpdnet {
 
-std::array<double, 3> periodic_heat_flows_W(const RunResult& run) {
-  const Packing& packing = *run.packing;
-  const Network& network = run.network;
-  const std::vector<double>& rise = run.steady.rise_K;
+namespace {
+
+// How many periods along `axis` the image of j that edge e meets lies from j itself.
+int period_shift(const Packing& packing, const Network& network, const NetworkEdge& e, std::size_t axis) {
+  const Vec3& xi =
+      packing.particles[static_cast<std::size_t>(network.particle[static_cast<std::size_t>(e.i)])].position_m;
+  const Vec3& xj =
+      packing.particles[static_cast<std::size_t>(network.particle[static_cast<std::size_t>(e.j)])].position_m;
+  return static_cast<int>(
+      std::lround((packing.box.displacement(xi, xj)[axis] - (xj[axis] - xi[axis])) / packing.box.length_m[axis]));
+}
+
+std::array<double, 3> heat_flows_W(const Packing& packing, const Network& network, const std::vector<double>& rise) {
   std::array<double, 3> q{0.0, 0.0, 0.0};
   for (const NetworkEdge& e : network.edges) {
-    const Vec3& xi =
-        packing.particles[static_cast<std::size_t>(network.particle[static_cast<std::size_t>(e.i)])].position_m;
-    const Vec3& xj =
-        packing.particles[static_cast<std::size_t>(network.particle[static_cast<std::size_t>(e.j)])].position_m;
-    const Vec3 d = packing.box.displacement(xi, xj);
     // The drop from i to the image of j it meets, with the jump along the run's own axis (edge.crossing).
     const double drop =
         rise[static_cast<std::size_t>(e.i)] - rise[static_cast<std::size_t>(e.j)] + e.crossing * network.period_jump_K;
-    for (std::size_t b = 0; b < 3; ++b) {
-      if (!packing.box.periodic[b]) continue;
-      const auto shift = static_cast<int>(std::lround((d[b] - (xj[b] - xi[b])) / packing.box.length_m[b]));
-      q[b] += shift * e.H.total_W_per_K() * drop;
-    }
+    for (std::size_t b = 0; b < 3; ++b)
+      if (packing.box.periodic[b]) q[b] += period_shift(packing, network, e, b) * e.H.total_W_per_K() * drop;
   }
   return q;
+}
+
+}  // namespace
+
+std::array<double, 3> periodic_heat_flows_W(const RunResult& run) {
+  return heat_flows_W(*run.packing, run.network, run.steady.rise_K);
 }
 
 KeffTensor periodic_keff_tensor(const Scene& scene, const MaterialLibrary& materials, const RunResult& along_axis) {
   if (scene.boundary.kind != BoundaryKind::periodic)
     throw Error("--tensor", "the k_eff tensor is a periodic cell's ([boundary] kind = \"periodic\")");
+  auto failed = [](const std::string& what, int a, const std::string& why) {
+    return SolverFailure("--tensor", "the " + what + " with the gradient along " + "xyz"[a] + " failed: " + why);
+  };
+  if (!along_axis.ok()) throw failed("run", scene.boundary.axis, along_axis.failure());
   KeffTensor out;
-  const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
-  // A DEM cell is settled once: the other two runs take the first one's packing and contact forces (a file or
-  // a lattice is read or built again, at little cost).
-  std::optional<std::vector<ContactForce>> forces;
-  if (scene.packing.source == PackingSource::dem && along_axis.packing && along_axis.contacts) {
-    forces.emplace();
-    for (const Contact& c : *along_axis.contacts) forces->push_back({c.i, c.j, c.force_N});
-  }
-  for (int a = 0; a < 3; ++a) {
-    Scene s = scene;
-    s.boundary.axis = a;
-    RunResult r;
-    if (a != scene.boundary.axis)
-      r = forces ? SceneRunner(s, materials, *along_axis.packing, forces).run(s) : run_scene(s, materials);
-    const RunResult& run = a == scene.boundary.axis ? along_axis : r;
-    if (!run.ok())
-      throw SolverFailure("--tensor",
-                          std::string("the run with the gradient along ") + "xyz"[a] + " failed: " + run.failure());
-    const std::array<double, 3> q = periodic_heat_flows_W(run);
-    const auto& L = run.packing->box.length_m;
+  const Packing& packing = *along_axis.packing;
+  auto store = [&](int a, const std::array<double, 3>& q) {
+    const auto& L = packing.box.length_m;
+    const double dT = scene.boundary.hot_K - scene.boundary.cold_K;
     for (std::size_t b = 0; b < 3; ++b) {
       const double area = L[(b + 1) % 3] * L[(b + 2) % 3];
       out.k_W_per_mK[b][static_cast<std::size_t>(a)] = q[b] * L[static_cast<std::size_t>(a)] / (area * dT);
+    }
+  };
+  store(scene.boundary.axis, periodic_heat_flows_W(along_axis));
+  if (!along_axis.network.is_part()) {
+    // The conductances and so the matrix do not depend on the axis; only the period crossings, and with them
+    // the right-hand side, do. One problem (one more factorization) solves the other two axes.
+    std::optional<SteadyProblem> problem;
+    for (int a = 0; a < 3; ++a) {
+      if (a == scene.boundary.axis) continue;
+      Network network = along_axis.network;
+      for (NetworkEdge& e : network.edges) e.crossing = period_shift(packing, network, e, static_cast<std::size_t>(a));
+      if (!problem) problem.emplace(network, along_axis.steady.solver, FactorReuse{true, 1e-14, 30});
+      const SteadySolution solution = problem->solve(network);
+      if (!solution.ok()) throw failed("solve", a, solution.message);
+      store(a, heat_flows_W(packing, network, solution.rise_K));
+    }
+  } else {
+    // A rank's part of the network (mpirun): each axis is its own run. A DEM cell is settled once: the other two
+    // runs take the first one's packing and contact forces.
+    std::optional<std::vector<ContactForce>> forces;
+    if (scene.packing.source == PackingSource::dem && along_axis.contacts) {
+      forces.emplace();
+      for (const Contact& c : *along_axis.contacts) forces->push_back({c.i, c.j, c.force_N});
+    }
+    for (int a = 0; a < 3; ++a) {
+      if (a == scene.boundary.axis) continue;
+      Scene s = scene;
+      s.boundary.axis = a;
+      const RunResult run = forces ? SceneRunner(s, materials, packing, forces).run(s) : run_scene(s, materials);
+      if (!run.ok()) throw failed("run", a, run.failure());
+      store(a, periodic_heat_flows_W(run));
     }
   }
   Eigen::Matrix3d k;
