@@ -1,11 +1,18 @@
 // The radical tessellation through voro++'s container_poly (see laguerre.hpp): every cell computed with
-// its neighbours, face areas, normals and vertices; each particle pair's face kept once (from the lower
-// index), wall faces per particle.
+// its neighbours, face areas, normals and vertices, in parallel over cells; each particle pair's face kept once
+// (from the lower index), wall faces per particle.
 #include "tpdnet/tessellation/laguerre.hpp"
+
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <memory>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 #include <voro++/voro++.hh>
 
 #include "tpdnet/base/error.hpp"
@@ -28,45 +35,74 @@ LaguerreTessellation laguerre_tessellation(const Packing& packing, const Region&
   const double per_block = std::cbrt(volume * 5.0 / static_cast<double>(std::max<std::size_t>(n, 1)));
   std::array<int, 3> blocks{};
   for (int d = 0; d < 3; ++d) blocks[d] = std::max(1, static_cast<int>(std::lround((b.hi[d] - b.lo[d]) / per_block)));
-  voro::container_poly con(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2], blocks[0], blocks[1], blocks[2],
-                           region.periodic[0], region.periodic[1], region.periodic[2], 8);
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 x = packing.particles[i].position_m;
-    for (int d = 0; d < 3; ++d)  // periodic axes: into the cell
-      if (region.periodic[static_cast<std::size_t>(d)]) {
-        const double L = b.hi[d] - b.lo[d];
-        x[d] = b.lo[d] + std::fmod(std::fmod(x[d] - b.lo[d], L) + L, L);
-      }
-    con.put(static_cast<int>(i), x[0], x[1], x[2], packing.particles[i].radius_m);
-  }
   std::optional<voro::wall_cylinder> cylinder;
   if (region.cylinder_radius_m > 0.0) {
     double axis_dir[3] = {0.0, 0.0, 0.0};
     axis_dir[region.axis] = 1.0;
     cylinder.emplace(region.axis_point_m[0], region.axis_point_m[1], region.axis_point_m[2], axis_dir[0], axis_dir[1],
                      axis_dir[2], region.cylinder_radius_m, -7);
-    con.add_wall(*cylinder);
   }
+  // voro++'s container computes its cells through one scratch object, so each thread fills a container of its
+  // own (a few milliseconds) and computes its share of the cells; they are gathered in the serial loop's order,
+  // so that the faces come out as from one thread, bit for bit.
+  auto make_container = [&] {
+    auto con = std::make_unique<voro::container_poly>(b.lo[0], b.hi[0], b.lo[1], b.hi[1], b.lo[2], b.hi[2], blocks[0],
+                                                      blocks[1], blocks[2], region.periodic[0], region.periodic[1],
+                                                      region.periodic[2], 8);
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec3 x = packing.particles[i].position_m;
+      for (int d = 0; d < 3; ++d)  // periodic axes: into the cell
+        if (region.periodic[static_cast<std::size_t>(d)]) {
+          const double L = b.hi[d] - b.lo[d];
+          x[d] = b.lo[d] + std::fmod(std::fmod(x[d] - b.lo[d], L) + L, L);
+        }
+      con->put(static_cast<int>(i), x[0], x[1], x[2], packing.particles[i].radius_m);
+    }
+    if (cylinder) con->add_wall(*cylinder);
+    return con;
+  };
+  const int threads = std::max(1, std::min(omp_get_max_threads(), static_cast<int>(n / 512) + 1));
+  std::vector<std::unique_ptr<voro::container_poly>> containers(static_cast<std::size_t>(threads));
+  containers[0] = make_container();
+  std::vector<std::pair<int, int>> order;  // (block, index in the block) in the serial loop's order
+  order.reserve(n);
+  voro::c_loop_all loop(*containers[0]);
+  if (loop.start()) do
+      order.emplace_back(loop.ijk, loop.q);
+    while (loop.inc());
 
-  LaguerreTessellation out;
-  out.volume_m3.assign(n, 0.0);
-  voro::c_loop_all loop(con);
-  voro::voronoicell_neighbor cell;
-  std::vector<int> neighbours, face_vertices;
-  std::vector<double> areas, normals, vertices;
   PeriodicBox box;
   for (int d = 0; d < 3; ++d) {
     box.periodic[static_cast<std::size_t>(d)] = region.periodic[static_cast<std::size_t>(d)];
     box.lo_m[static_cast<std::size_t>(d)] = b.lo[d];
     box.length_m[static_cast<std::size_t>(d)] = b.hi[d] - b.lo[d];
   }
-  if (loop.start()) do {
-      if (!con.compute_cell(cell, loop)) continue;
-      const int i = loop.pid();
-      double x, y, z;
-      loop.pos(x, y, z);
-      out.volume_m3[static_cast<std::size_t>(i)] = cell.volume();
-      ++out.cells;
+  struct Cell {
+    bool computed = false;
+    double volume_m3 = 0.0;
+    std::vector<LaguerreFace> faces;
+    int own_image = -1;  // a particle that neighbours its own periodic image
+  };
+  std::vector<Cell> cells(order.size());
+  const auto cell_count = static_cast<std::ptrdiff_t>(order.size());
+#pragma omp parallel num_threads(threads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    if (t > 0) containers[t] = make_container();
+    voro::container_poly& con = *containers[t];
+    voro::voronoicell_neighbor cell;
+    std::vector<int> neighbours, face_vertices;
+    std::vector<double> areas, normals, vertices;
+#pragma omp for schedule(dynamic, 64)
+    for (std::ptrdiff_t m = 0; m < cell_count; ++m) {
+      const auto [ijk, q] = order[static_cast<std::size_t>(m)];
+      Cell& out_cell = cells[static_cast<std::size_t>(m)];
+      if (!con.compute_cell(cell, ijk, q)) continue;
+      out_cell.computed = true;
+      const int i = con.id[ijk][q];
+      const double* centre = con.p[ijk] + 4 * q;
+      const double x = centre[0], y = centre[1], z = centre[2];
+      out_cell.volume_m3 = cell.volume();
       cell.neighbors(neighbours);
       cell.face_areas(areas);
       cell.normals(normals);
@@ -88,9 +124,10 @@ LaguerreTessellation laguerre_tessellation(const Packing& packing, const Region&
         }
         fv += static_cast<std::size_t>(count) + 1;
         if (j >= 0) {
-          if (j == i)
-            throw Error("tessellation", "particle " + std::to_string(i) +
-                                            " neighbours its own periodic image: the periodic cell is too small");
+          if (j == i) {
+            out_cell.own_image = i;
+            break;
+          }
           if (j < i) continue;  // kept from the lower index
           const Particle& pj = packing.particles[static_cast<std::size_t>(j)];
           const Vec3 dv = box.displacement(pi.position_m, pj.position_m);
@@ -107,9 +144,27 @@ LaguerreTessellation laguerre_tessellation(const Packing& packing, const Region&
           face.foot_m = {x + face.distance_i_m * face.normal[0], y + face.distance_i_m * face.normal[1],
                          z + face.distance_i_m * face.normal[2]};
         }
-        out.faces.push_back(std::move(face));
+        out_cell.faces.push_back(std::move(face));
       }
-    } while (loop.inc());
+    }
+  }
+
+  LaguerreTessellation out;
+  out.volume_m3.assign(n, 0.0);
+  std::size_t face_count = 0;
+  for (const Cell& c : cells) face_count += c.faces.size();
+  out.faces.reserve(face_count);
+  for (std::size_t m = 0; m < cells.size(); ++m) {
+    Cell& c = cells[m];
+    if (c.own_image >= 0)
+      throw Error("tessellation", "particle " + std::to_string(c.own_image) +
+                                      " neighbours its own periodic image: the periodic cell is too small");
+    if (!c.computed) continue;
+    const auto [ijk, q] = order[m];
+    out.volume_m3[static_cast<std::size_t>(containers[0]->id[ijk][q])] = c.volume_m3;
+    ++out.cells;
+    std::move(c.faces.begin(), c.faces.end(), std::back_inserter(out.faces));
+  }
   return out;
 }
 
