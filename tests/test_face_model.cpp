@@ -148,8 +148,8 @@ TEST(RadicalFace, UnitCellsAgainstKushchsMultipoleValues) {
   // Kushch 2013 (data/reference/kushch2013.csv, as in test_resolve.cpp), within 5%. The cells sc 0.4, 0.5, bcc 0.6
   // and fcc 0.6 are held out of the calibration (scripts/calibrate-radical-face.py HELD_OUT_CELLS), sc 0.1 is a
   // fitted cell; 10, 100 and 1000 are fitted contrasts, 1e8 (an ideal conductor) lies beyond the last node, 1e4.
-  // Measured: sc 0.5 -0.78%, -2.20%, -2.13% at 10, 1000, 1e8; sc 0.4 +0.95%; bcc 0.6 +3.99%; fcc 0.6 +0.88%; sc 0.1 at
-  // 1e8 +0.85%.
+  // Measured: sc 0.5 -1.01%, -2.15%, -2.08% at 10, 1000, 1e8; sc 0.4 +0.85%; bcc 0.6 +4.05%; fcc 0.6 +0.88%; sc 0.1 at
+  // 1e8 +0.81%.
   const std::vector<Exact> cases{{"sc", 0.5, 10.0, 0.05}, {"sc", 0.5, 1000.0, 0.05}, {"sc", 0.5, 1e8, 0.05},
                                  {"sc", 0.4, 10.0, 0.05}, {"bcc", 0.6, 10.0, 0.05},  {"fcc", 0.6, 100.0, 0.05},
                                  {"sc", 0.1, 1e8, 0.05}};
@@ -246,7 +246,9 @@ TEST(RadicalFace, HeldOutRandomBedAgainstItsResolve) {
     const double lower = correlations::hashin_shtrikman_lower_W_per_mK(alpha * air_k_300K, air_k_300K, 1.0 - c);
     const double upper = correlations::hashin_shtrikman_upper_W_per_mK(alpha * air_k_300K, air_k_300K, 1.0 - c);
     EXPECT_LE(k * air_k_300K, upper * (1.0 + 1e-4)) << alpha;  // the CSV's solid fraction has four decimals
-    if (alpha != 1.5) EXPECT_GE(k * air_k_300K, lower * (1.0 - 1e-4)) << alpha;
+    if (alpha != 1.5) {
+      EXPECT_GE(k * air_k_300K, lower * (1.0 - 1e-4)) << alpha;
+    }
   }
   EXPECT_EQ(rows, 8) << path;
 }

@@ -55,7 +55,7 @@ class RadicalFace final : public ConductionModel {
         "any k_s/k_f, 3-D beds (box or periodic cells; a coaxial bed's region is its box); k_s = k_f gives k_f "
         "exactly; measured against tpdnet resolve: periodic random beds apart -2.7% to +0.02% (a held-out bed "
         "-2.4% to -0.1%), sc, bcc and fcc unit cells from c = 0.1 to gaps of 0.1% of R -3.5% to +9.6% (the "
-        "dilute bcc and fcc cells the most), Kushch's values within 4%; each tube takes the gas's "
+        "dilute bcc and fcc cells the most), Kushch's values within 4.1%; each tube takes the gas's "
         "rarefaction by its own gap");
     static const ConductionModelInfo tubes = face_model_info(
         "face_tubes",
