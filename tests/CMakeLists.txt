@@ -74,6 +74,7 @@ endforeach()
 add_dependencies(test_cli tpdnet)
 target_link_libraries(test_dem PRIVATE OpenMP::OpenMP_CXX)
 target_link_libraries(test_dem_periodic PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(test_tessellation PRIVATE OpenMP::OpenMP_CXX)
 add_dependencies(test_robustness tpdnet)
 add_dependencies(test_vtk_output tpdnet)
 # test_liggghts runs a real LIGGGHTS pour (TPDNET_LIGGGHTS_EXECUTABLE: the top-level CMakeLists finds it).

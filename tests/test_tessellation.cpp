@@ -2,6 +2,7 @@
 // cubes; a random polydisperse bed's cells fill the box, and every face lies on its pair's radical
 // plane, perpendicular to the centre line (what makes k A / d exact for a uniform medium).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,16 +39,22 @@ TEST(Laguerre, PeriodicSimpleCubicCellsAreItsCubes) {
   }
 }
 
-TEST(Laguerre, PolydisperseCellsFillTheBoxOnRadicalPlanes) {
-  std::mt19937 rng(7);
+// `count` spheres of radii 0.3-0.7 mm at uniformly random centres in the box [0, size_m], and that box.
+std::pair<Packing, Region> random_polydisperse(int count, const Vec3& size_m, unsigned seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   Packing p;
   p.material_names = {"glass"};
-  for (int k = 0; k < 300; ++k)
-    p.particles.push_back({{0.01 * u(rng), 0.01 * u(rng), 0.02 * u(rng)}, 3e-4 + 4e-4 * u(rng), 0});
+  for (int k = 0; k < count; ++k)
+    p.particles.push_back({{size_m[0] * u(rng), size_m[1] * u(rng), size_m[2] * u(rng)}, 3e-4 + 4e-4 * u(rng), 0});
   Region region;
   region.box.lo = {0.0, 0.0, 0.0};
-  region.box.hi = {0.01, 0.01, 0.02};
+  region.box.hi = {size_m[0], size_m[1], size_m[2]};
+  return {p, region};
+}
+
+TEST(Laguerre, PolydisperseCellsFillTheBoxOnRadicalPlanes) {
+  const auto [p, region] = random_polydisperse(300, {0.01, 0.01, 0.02}, 7);
   const LaguerreTessellation t = laguerre_tessellation(p, region);
   double total = 0.0;
   for (const double v : t.volume_m3) total += v;
@@ -76,6 +83,33 @@ TEST(Laguerre, PolydisperseCellsFillTheBoxOnRadicalPlanes) {
   }
   EXPECT_GT(pairs, 600);
   EXPECT_GT(walls, 100);
+}
+
+TEST(Laguerre, TwoThreadsGiveTheOneThreadsFacesBitForBit) {
+  // The cells are computed in parallel (a voro++ container per thread) and gathered in the serial loop's order:
+  // the faces, their order and every number in them must not depend on the thread count (the suite otherwise
+  // runs on one thread). 1500 polydisperse spheres, periodic along x and y.
+  auto [p, region] = random_polydisperse(1500, {0.02, 0.02, 0.02}, 11);
+  region.periodic = {true, true, false};
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const LaguerreTessellation one = laguerre_tessellation(p, region);
+  omp_set_num_threads(2);
+  const LaguerreTessellation two = laguerre_tessellation(p, region);
+  omp_set_num_threads(before);
+  ASSERT_GT(one.cells, 1400u);  // a small sphere among large ones may have no power cell at all
+  EXPECT_EQ(one.cells, two.cells);
+  EXPECT_EQ(one.volume_m3, two.volume_m3);
+  ASSERT_EQ(one.faces.size(), two.faces.size());
+  for (std::size_t k = 0; k < one.faces.size(); ++k) {
+    const LaguerreFace &a = one.faces[k], &b = two.faces[k];
+    ASSERT_EQ(a.i, b.i) << k;
+    ASSERT_EQ(a.j, b.j) << k;
+    EXPECT_EQ(a.area_m2, b.area_m2) << k;
+    EXPECT_EQ(a.normal, b.normal) << k;
+    EXPECT_EQ(a.foot_m, b.foot_m) << k;
+    EXPECT_EQ(a.polygon_m, b.polygon_m) << k;
+  }
 }
 
 TEST(Laguerre, CylinderWallBoundsTheCells) {
