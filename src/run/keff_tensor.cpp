@@ -6,11 +6,11 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "tpdnet/base/error.hpp"
-#include "tpdnet/solvers/steady.hpp"
 
 namespace tpdnet {
 
@@ -65,12 +65,12 @@ KeffTensor periodic_keff_tensor(const Scene& scene, const MaterialLibrary& mater
   if (!along_axis.network.is_part()) {
     // The conductances and so the matrix do not depend on the axis; only the period crossings, and with them
     // the right-hand side, do. One problem (one more factorization) solves the other two axes.
-    std::optional<SteadyProblem> problem;
+    std::unique_ptr<SteadyProblem> problem;
     for (int a = 0; a < 3; ++a) {
       if (a == scene.boundary.axis) continue;
       Network network = along_axis.network;
       for (NetworkEdge& e : network.edges) e.crossing = period_shift(packing, network, e, static_cast<std::size_t>(a));
-      if (!problem) problem.emplace(network, along_axis.steady.solver, FactorReuse{true, 1e-14, 30});
+      if (!problem) problem = make_steady_problem(scene, network, along_axis.steady.solver, along_axis.keff.dimension);
       const SteadySolution solution = problem->solve(network);
       if (!solution.ok()) throw failed("solve", a, solution.message);
       store(a, heat_flows_W(packing, network, solution.rise_K));

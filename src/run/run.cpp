@@ -176,6 +176,16 @@ auto at_fluid_key(const Scene& scene, const std::string& key, F&& compute) -> de
 
 }  // namespace
 
+std::unique_ptr<SteadyProblem> make_steady_problem(const Scene& scene, const Network& network,
+                                                   const std::string& solver, int dimension) {
+  IterativeOptions iterative;
+  iterative.tolerance = scene.solve.amg_tolerance;
+  iterative.max_iterations = scene.solve.amg_max_iterations;
+  iterative.strong_threshold = dimension == 2 ? 0.25 : 0.5;
+  return std::make_unique<SteadyProblem>(network, solver, FactorReuse{true, 1e-14, 30}, iterative,
+                                         scene.solve.ordering);
+}
+
 FluidReport scene_gas(const Scene& scene, const MaterialLibrary& materials) {
   FluidReport report;
   const FluidOptions& f = scene.fluid;
@@ -544,12 +554,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   out.times.network_s = clock.lap();
 
   auto make_problem = [&](const std::string& solver) {
-    IterativeOptions iterative;
-    iterative.tolerance = scene.solve.amg_tolerance;
-    iterative.max_iterations = scene.solve.amg_max_iterations;
-    iterative.strong_threshold = bed_.dimension == 2 ? 0.25 : 0.5;
-    return std::make_unique<SteadyProblem>(out.network, solver, FactorReuse{true, 1e-14, 30}, iterative,
-                                           scene.solve.ordering);
+    return make_steady_problem(scene, out.network, solver, bed_.dimension);
   };
   if (!problem_ || !same_topology(out.network, problem_edges_)) {
     choice_ = in_scene(scene, [&] {

@@ -221,6 +221,12 @@ class SceneRunner {
   bool distribute_network_ = false;
 };
 
+// The steady problem a run of `scene` solves `network` with on back end `solver` (its AMG tolerance,
+// iteration limit and ordering; the strength threshold for a bed of `dimension`), re-using its factorization
+// for later matrices and right-hand sides.
+std::unique_ptr<SteadyProblem> make_steady_problem(const Scene& scene, const Network& network,
+                                                   const std::string& solver, int dimension);
+
 // Throws tpdnet::Error for bad input (unknown material, unreadable or invalid packing, disconnected bed);
 // a numerical failure comes back as steady.status with a message.
 // `distribute_network`: see SceneRunner::distribute_network.

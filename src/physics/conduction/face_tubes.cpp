@@ -175,7 +175,7 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
 namespace tpdnet::conduction {
 
 // Least squares (relative k_eff error) at each contrast over the eighteen unit cells of
-// scripts/calibrate-radical-face.py (sc c = 0.15, 0.3, 0.45, 0.52; bcc 0.1, 0.3, 0.5, 0.66; fcc 0.1, 0.3, 0.5,
+// scripts/calibrate-radical-face.py (sc c = 0.1, 0.3, 0.45, 0.52; bcc 0.1, 0.3, 0.5, 0.66; fcc 0.1, 0.3, 0.5,
 // 0.7; each lattice also at gaps of 1% and 0.1% of the radius) and its three periodic random beds (loose, dense,
 // polydisperse; weighted as much as the cells together) against tpdnet resolve, inside the Hashin-Shtrikman
 // bounds from k_s/k_f = 3: data/calibration/radical_face_fit.csv (test_face_model checks that this table is that
