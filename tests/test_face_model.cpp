@@ -9,12 +9,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "cli_support.hpp"
+#include "csv_support.hpp"
 #include "test_support.hpp"
 #include "tpdnet/physics/conduction_formulas.hpp"
 #include "tpdnet/physics/correlations.hpp"
@@ -209,10 +209,7 @@ TEST(RadicalFace, InsideTheHashinShtrikmanBoundsOnUnitCells) {
 // scripts/random-bed-references.py) at one contrast, as the script solves it.
 RunResult held_out_bed(double alpha) {
   const std::filesystem::path dir = std::filesystem::path(TPDNET_SOURCE_DIR) / "data" / "calibration";
-  std::ifstream file(dir / "held_out_bed.toml");
-  std::stringstream text;
-  text << file.rdbuf();
-  std::string toml = text.str();
+  std::string toml = slurp(dir / "held_out_bed.toml");
   const std::string glass = "material = \"glass\"\n";
   toml.insert(toml.find(glass) + glass.size(), "conductivity_W_per_mK = " + num(alpha * air_k_300K) + "\n");
   return run_text(toml, dir);
@@ -225,21 +222,14 @@ TEST(RadicalFace, HeldOutRandomBedAgainstItsResolve) {
   // network must lie within 3% of it (measured -0.13% to -2.38%, the largest at 10; the old fit on unit cells alone
   // gave -0.33% to -4.84%) and inside the Hashin-Shtrikman bounds but for the lower one at 1.5 (measured 0.15%
   // under it; the resolve itself, not asymptotic there, 0.015% under).
-  const std::string path = std::string(TPDNET_SOURCE_DIR) + "/data/calibration/random_beds.csv";
-  std::ifstream file(path);
-  std::string line;
-  std::getline(file, line);
-  ASSERT_EQ(line.rfind("bed,role,solid_fraction,k_s_over_k_f,k_resolved_over_k_f,resolved_error_over_k_f,", 0), 0u)
-      << path;
+  const CsvTable table = read_csv_table(std::string(TPDNET_SOURCE_DIR) + "/data/calibration/random_beds.csv");
   int rows = 0;
-  while (std::getline(file, line)) {
-    std::vector<std::string> f;
-    std::stringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) f.push_back(cell);
-    if (f.at(0) != "held_out") continue;
+  for (std::size_t row = 0; row < table.rows.size(); ++row) {
+    if (table.rows[row].at(table.column("bed")) != "held_out") continue;
     ++rows;
-    EXPECT_EQ(f.at(1), "held-out");
-    const double alpha = std::stod(f.at(3)), resolved = std::stod(f.at(4)), c = std::stod(f.at(2));
+    EXPECT_EQ(table.rows[row].at(table.column("role")), "held-out");
+    const double alpha = table.number(row, "k_s_over_k_f"), resolved = table.number(row, "k_resolved_over_k_f"),
+                 c = table.number(row, "solid_fraction");
     const RunResult r = held_out_bed(alpha);
     const double k = r.keff.k_eff_W_per_mK / air_k_300K;
     EXPECT_NEAR(k / resolved, 1.0, 0.03) << "alpha = " << alpha << " (resolved " << resolved << ")";
@@ -250,30 +240,20 @@ TEST(RadicalFace, HeldOutRandomBedAgainstItsResolve) {
       EXPECT_GE(k * air_k_300K, lower * (1.0 - 1e-4)) << alpha;
     }
   }
-  EXPECT_EQ(rows, 8) << path;
+  EXPECT_EQ(rows, 8);
 }
 
 TEST(RadicalFace, SpreadingFactorTableIsTheCalibrationsFit) {
   // The compiled nodes are data/calibration/radical_face_fit.csv (scripts/calibrate-radical-face.py).
-  const std::string path = std::string(TPDNET_SOURCE_DIR) + "/data/calibration/radical_face_fit.csv";
-  std::ifstream file(path);
-  std::vector<std::vector<std::string>> rows;
-  for (std::string line; std::getline(file, line);) {
-    std::vector<std::string> cells;
-    std::stringstream fields(line);
-    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
-    rows.push_back(cells);
-  }
-  ASSERT_EQ(rows.size(), 7u) << path;  // header and six contrasts
-  EXPECT_EQ(rows[0][0], "k_s_over_k_f");
-  EXPECT_EQ(rows[0][1], "C0");
-  EXPECT_EQ(rows[0][2], "C1");
-  EXPECT_EQ(rows[0][3], "C2");
-  for (std::size_t k = 1; k < rows.size(); ++k) {
-    const conduction::SpreadingFactor C = conduction::radical_face_spreading_factor(std::stod(rows[k][0]));
-    EXPECT_NEAR(C.base, std::stod(rows[k][1]), 1e-12) << rows[k][0];
-    EXPECT_NEAR(C.per_outside_share, std::stod(rows[k][2]), 1e-12) << rows[k][0];
-    EXPECT_NEAR(C.per_outside_share_squared, std::stod(rows[k][3]), 1e-12) << rows[k][0];
+  const CsvTable fit = read_csv_table(std::string(TPDNET_SOURCE_DIR) + "/data/calibration/radical_face_fit.csv");
+  ASSERT_EQ(fit.rows.size(), 6u);  // six contrasts
+  for (const char* name : {"k_s_over_k_f", "C0", "C1", "C2"}) EXPECT_TRUE(fit.has(name)) << name;
+  for (std::size_t k = 0; k < fit.rows.size(); ++k) {
+    const double alpha = fit.number(k, "k_s_over_k_f");
+    const conduction::SpreadingFactor C = conduction::radical_face_spreading_factor(alpha);
+    EXPECT_NEAR(C.base, fit.number(k, "C0"), 1e-12) << alpha;
+    EXPECT_NEAR(C.per_outside_share, fit.number(k, "C1"), 1e-12) << alpha;
+    EXPECT_NEAR(C.per_outside_share_squared, fit.number(k, "C2"), 1e-12) << alpha;
   }
   const conduction::SpreadingFactor one = conduction::radical_face_spreading_factor(1.0);
   EXPECT_EQ(one.base, 1.0);
