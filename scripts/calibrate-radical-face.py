@@ -64,7 +64,7 @@ HELD_OUT_ALPHAS = [30.0, 300.0]
 
 def compiled_factors():
     with open(FIT) as f:
-        return {float(r["k_s_over_k_f"]): (float(r["C0"]), float(r["C1"]), float(r.get("C2", 1.0)))
+        return {float(r["k_s_over_k_f"]): (float(r["C0"]), float(r["C1"]), float(r.get("C2", 0.0)))
                 for r in csv.DictReader(f)}
 
 

@@ -13,15 +13,14 @@ as compiled. Writes data/calibration/random_beds.csv. About 25 minutes on 2 core
     python3 scripts/random-bed-references.py [build/tpdnet] [cells per diameter] [--reuse-resolved]
 """
 import csv
-import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from random_beds import AIR_K, BEDS, HELD_OUT_CSV, pack, scene  # noqa: E402
+from unit_cells import tpdnet  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ARGS = [a for a in sys.argv[1:] if not a.startswith("--")]
@@ -35,10 +34,7 @@ RESOLVED = ["solid_fraction", "k_resolved_over_k_f", "resolved_error_over_k_f", 
 
 
 def run_json(args):
-    out = subprocess.run([EXE] + args + ["--json", "-", "-q"], capture_output=True, text=True)
-    if out.returncode != 0:
-        raise RuntimeError(" ".join(args) + ": " + out.stderr.strip())
-    return json.loads(out.stdout)
+    return tpdnet(EXE, args + ["-q"])
 
 
 def write_held_out(apart, box):
