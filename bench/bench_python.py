@@ -1,6 +1,7 @@
 """Model.k_eff after a pressure change against one fresh `tpdnet run` process, as ratios in one run, on
 two 3-D beds of 1e4 spheres: the 22 x 22 x 21 simple cubic steel lattice (r = 2.5 mm, 3.7 N per contact,
-air) and the shipped DEM bed data/scenes/coaxial3d_ss304_10kg_air.toml. On the lattice every contact is
+air) and the shipped DEM bed data/scenes/coaxial3d_ss304_10kg_air.toml (vargas2002, as the scene names, and
+the 3-D default radical_face, whose Model keeps each face's quadrature points between queries). On the lattice every contact is
 alike, so a pressure change scales all conductances and leaves the temperatures as they were (CG on the
 kept factor needs no iteration); the DEM bed is the honest case.
 
@@ -59,8 +60,14 @@ def measure(name, path):
           f"ratio {p / m:.1f}x")
 
 
+shipped = repo / "data" / "scenes" / "coaxial3d_ss304_10kg_air.toml"
 with tempfile.TemporaryDirectory() as d:
     path = pathlib.Path(d) / "sc22.toml"
     path.write_text(toml)
     measure("1e4 sc lattice", path)
-measure("1e4 DEM bed (coaxial3d_ss304_10kg_air)", repo / "data" / "scenes" / "coaxial3d_ss304_10kg_air.toml")
+    measure("1e4 DEM bed (coaxial3d_ss304_10kg_air)", shipped)
+    # The same scene with the default model, its packing's paths made absolute for the copy.
+    default = pathlib.Path(d) / "coaxial3d_auto.toml"
+    text = shipped.read_text().replace('model = "vargas2002"', 'model = "auto"')
+    default.write_text(text.replace('"../packings/', '"' + str(repo / "data" / "packings") + "/"))
+    measure("1e4 DEM bed, default model radical_face", default)

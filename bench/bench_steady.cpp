@@ -4,6 +4,8 @@
 //   ./build/bench/bench_steady [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+
 #include "tpdnet/network/bed_network.hpp"
 #include "tpdnet/run/run.hpp"
 #include "tpdnet/run/sweep.hpp"
@@ -125,7 +127,31 @@ void SweepAir25(benchmark::State& state) {
   state.counters["analyses"] = analyses;
 }
 
+// The same on the shipped DEM bed (1e4 spheres, steel, air) with the 3-D default model, radical_face: a
+// sweep keeps each face's quadrature points (conduction::face_tube_nodes), a single run does not (issue
+// 38's target: SweepShippedBed25 <= 3x SingleRunShippedBed).
+Scene shipped_bed_scene() {
+  Scene s = load_scene(std::filesystem::path(TPDNET_SOURCE_DIR) / "data/scenes/coaxial3d_ss304_10kg_air.toml");
+  s.models.conduction = "auto";
+  return s;
+}
+
+void SingleRunShippedBed(benchmark::State& state) {
+  const Scene scene = shipped_bed_scene();
+  const MaterialLibrary materials = MaterialLibrary::builtin();
+  for (auto _ : state) benchmark::DoNotOptimize(run_scene(scene, materials).keff.k_eff_W_per_mK);
+}
+
+void SweepShippedBed25(benchmark::State& state) {
+  const Scene scene = shipped_bed_scene();
+  const MaterialLibrary materials = MaterialLibrary::builtin();
+  const SweepSpec spec{"fluid.pressure_Pa", SweepSpacing::log, parse_sweep_range("1:101325:25", SweepSpacing::log)};
+  for (auto _ : state) benchmark::DoNotOptimize(run_sweep(scene, materials, spec).rows.size());
+}
+
 BENCHMARK(SingleRunAir)->Arg(22)->Unit(benchmark::kMillisecond);
+BENCHMARK(SingleRunShippedBed)->Unit(benchmark::kMillisecond);
+BENCHMARK(SweepShippedBed25)->Unit(benchmark::kMillisecond);
 BENCHMARK(SweepAir25)->Arg(22)->Unit(benchmark::kMillisecond);
 BENCHMARK(Contacts)->Arg(22)->Arg(46)->Unit(benchmark::kMillisecond);
 BENCHMARK(Assemble)->Arg(22)->Arg(46)->Unit(benchmark::kMillisecond);

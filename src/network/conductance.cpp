@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "base/format.hpp"
@@ -28,6 +30,7 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
   const bool faces_per_pair = options.faces && options.faces->size() == pairs.size();
   if (gas && model.info().uses_faces && !faces_per_pair)
     throw InternalError("conductances", "the " + model.info().name + " model needs one face per pair");
+  const bool nodes_per_pair = faces_per_pair && options.face_nodes && options.face_nodes->size() == pairs.size();
   const bool known_radii = options.contact_radius_m && options.contact_radius_m->size() == pairs.size();
   // The last Hertz radius and what it came from: a lattice or a monodisperse bed under one force repeats
   // them contact after contact, and the cube root was the loop's largest cost there (same value, bit for bit).
@@ -88,8 +91,12 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     const Contact& c = pairs[k];
     const bool touching = k < options.touching_pairs;
     const auto [pi, pj, si, sj] = pair_of(c);
-    const PairGeometry geometry{pi.radius_m, pj.radius_m, c.distance_m, out.contact_radius_m[k],
-                                faces_per_pair ? &(*options.faces)[k] : nullptr};
+    const PairGeometry geometry{pi.radius_m,
+                                pj.radius_m,
+                                c.distance_m,
+                                out.contact_radius_m[k],
+                                faces_per_pair ? &(*options.faces)[k] : nullptr,
+                                nodes_per_pair ? &(*options.face_nodes)[k] : nullptr};
     const PairSolids pair_solids{si.conductivity_W_per_mK, sj.conductivity_W_per_mK};
     PairSolids tube_solids = pair_solids;
     if (hold_sets) {
@@ -147,6 +154,32 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
     if (biot_num * max_biot_den > max_biot_num * biot_den) max_biot_num = biot_num, max_biot_den = biot_den;
   }
   out.max_biot = max_biot_num / max_biot_den;
+  return out;
+}
+
+std::shared_ptr<const std::vector<conduction::FaceTubeNodes>> face_quadrature(
+    const ConductionModel& model, const Packing& packing, const std::vector<Contact>& contacts,
+    const std::vector<Contact>& near, const std::vector<FaceShape>& faces, std::size_t budget_bytes) {
+  if (faces.size() != contacts.size() + near.size()) throw InternalError("face_quadrature", "one face per pair");
+  auto out = std::make_shared<std::vector<conduction::FaceTubeNodes>>(faces.size());
+  const auto count = static_cast<std::ptrdiff_t>(faces.size());
+  std::size_t bytes = 0;
+  bool kept = false, over = false;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : bytes) reduction(|| : kept, over)
+  for (std::ptrdiff_t n = 0; n < count; ++n) {
+    if (over) continue;  // this thread's share is over the budget already: the whole is dropped below
+    const auto k = static_cast<std::size_t>(n);
+    const Contact& c = k < contacts.size() ? contacts[k] : near[k - contacts.size()];
+    const PairGeometry pair{packing.particles[static_cast<std::size_t>(c.i)].radius_m,
+                            packing.particles[static_cast<std::size_t>(c.j)].radius_m, c.distance_m, 0.0, &faces[k]};
+    if (std::optional<conduction::FaceTubeNodes> nodes = model.pair_quadrature(pair)) {
+      bytes += nodes->bytes();
+      (*out)[k] = std::move(*nodes);
+      kept = true;
+      over = bytes > budget_bytes;
+    }
+  }
+  if (!kept || over || bytes > budget_bytes) return nullptr;
   return out;
 }
 

@@ -419,6 +419,10 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
     for (std::size_t i = 0; i < bed_.held.size(); ++i) bed_.held[i] = bed_.boundary.role[i] != NodeRole::free;
   }
   bed_.near = std::make_shared<const std::vector<Contact>>(std::move(near));
+  // The faces' geometry work once for all the solves a sweep or a Python Model expects (a single run does
+  // without: it would only cost the memory).
+  if (bed_.faces && expected_solves_ > 1)
+    bed_.face_nodes = face_quadrature(*model_, *bed_.packing, *bed_.contacts, *bed_.near, *bed_.faces);
   bed_.times.near_pairs_s = clock.lap();
   if (base.boundary.normalize) {  // a property of the bed and its sets: once for every point of a sweep
     const KnownFaces known = bed_.faces ? KnownFaces{bed_.near.get(), bed_.faces.get()} : KnownFaces{};
@@ -521,6 +525,7 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   }
   options.touching_pairs = contacts->size();
   if (options.gas) options.faces = bed_.faces.get();
+  if (options.gas) options.face_nodes = bed_.face_nodes.get();
   if (!bed_.held.empty()) options.held = &bed_.held;
   if (options.gas && bed_.packing->material_names.size() == 1) {
     const std::string note =

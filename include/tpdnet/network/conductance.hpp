@@ -3,6 +3,7 @@
 // bed no liquid term.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -36,6 +37,9 @@ struct ConductanceOptions {
   // Per pair its radical face (tessellation/face_pairs.hpp), for the models that use faces; required for
   // them when a gas is on.
   const std::vector<FaceShape>* faces = nullptr;
+  // Per pair the model's pair_quadrature of its face, from an earlier call with the same pairs and faces
+  // (the same conductances, less the faces' geometry work). Ignored unless it has one entry per pair.
+  const std::vector<conduction::FaceTubeNodes>* face_nodes = nullptr;
   // Per particle whether it is held at a set temperature (hot or cold): for the models on faces, whose tubes
   // run through the solid, such a particle is isothermal throughout (its solid conducts 1e6 times better in
   // them), as tpdnet resolve holds it. Null: none.
@@ -55,5 +59,14 @@ struct ContactConductances {
 // liquid bridge falls outside the model's validity or a contact radius reaches the particle's.
 ContactConductances compute_conductances(const Packing& packing, const std::vector<const Solid*>& solids,
                                          const std::vector<Contact>& pairs, const ConductanceOptions& options);
+
+// The model's pair_quadrature for every pair (`pairs`: the contacts then the near pairs, one face each), in
+// parallel: for ConductanceOptions::face_nodes. Null when the model keeps none or when together they would
+// exceed `budget_bytes` (then each query integrates its faces, as a single run does).
+inline constexpr std::size_t face_quadrature_budget_bytes = std::size_t{1} << 30;
+std::shared_ptr<const std::vector<conduction::FaceTubeNodes>> face_quadrature(
+    const ConductionModel& model, const Packing& packing, const std::vector<Contact>& contacts,
+    const std::vector<Contact>& near, const std::vector<FaceShape>& faces,
+    std::size_t budget_bytes = face_quadrature_budget_bytes);
 
 }  // namespace tpdnet

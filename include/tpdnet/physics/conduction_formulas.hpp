@@ -3,6 +3,7 @@
 #pragma once
 
 #include "tpdnet/physics/face_shape.hpp"
+#include "tpdnet/physics/face_tube_nodes.hpp"
 
 namespace tpdnet::conduction {
 
@@ -70,7 +71,8 @@ double batchelor_obrien_W_per_K(double effective_radius_m, double gap_m, double 
 //   uniform = g_inf (A - A(r_lo)),  excess = integral_{r_lo} (g - g_inf) dA,
 // so that the tubes conduct uniform + excess; with k_i = k_j = k_f and M = 0 the excess vanishes and the
 // face conducts k_f A / d, the two-point flux that is exact for a uniform medium. Beside them, the face's
-// area outside both spheres' shadows (rho > max(R_i, R_j)), where the tubes are pure fluid.
+// area outside both spheres' shadows (rho > max(R_i, R_j)), where the tubes are pure fluid. `nodes`
+// (face_tube_nodes of the same face, spheres and spreading) saves the face's geometry work: the same result.
 struct FaceTubes {
   double uniform_W_per_K = 0.0;
   double excess_W_per_K = 0.0;
@@ -85,7 +87,8 @@ struct FaceTubes {
 };
 FaceTubes face_tubes_W_per_K(const FaceShape& face, double radius_i_m, double radius_j_m, double distance_m,
                              double r_lo_m, double solid_i_W_per_mK, double solid_j_W_per_mK, double fluid_W_per_mK,
-                             double jump_distance_m, double spreading = 0.0, double spot_m = 0.0);
+                             double jump_distance_m, double spreading = 0.0, double spot_m = 0.0,
+                             const FaceTubeNodes* nodes = nullptr);
 
 // The solid of sphere i in the tubes over a face, integral of L_i dA (the same L_i as above; a wall's face
 // is a face with R_j = 0 at distance_m = the wall's distance from i's centre).

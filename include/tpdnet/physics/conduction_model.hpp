@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tpdnet/physics/face_shape.hpp"
+#include "tpdnet/physics/face_tube_nodes.hpp"
 
 namespace tpdnet {
 
@@ -21,6 +22,8 @@ struct PairGeometry {
   double distance_m = 0.0;          // centre distance d
   double contact_radius_m = 0.0;    // Hertz contact radius a from the normal force (0 when apart)
   const FaceShape* face = nullptr;  // the pair's radical face, for the models that use faces (else null)
+  // The face's quadrature points from this model's pair_quadrature, kept for many queries (else null).
+  const conduction::FaceTubeNodes* face_nodes = nullptr;
   double gap_m() const { return distance_m - radius_i_m - radius_j_m; }  // h (negative: overlap)
 };
 
@@ -91,6 +94,9 @@ class ConductionModel {
   virtual double near_cutoff_gap_m(double radius_i_m, double radius_j_m) const;
   // A note for the run's warnings when the scene lies outside the model's validity (empty: none).
   virtual std::string validity_warning(double solid_to_fluid_ratio) const;
+  // The geometry-only work on a pair's face that its fluid_W_per_K can be given back (PairGeometry::face_nodes)
+  // at every later query of the same bed (a sweep, the Python Model): none for the models without faces.
+  virtual std::optional<conduction::FaceTubeNodes> pair_quadrature(const PairGeometry&) const { return std::nullopt; }
 };
 
 // The particle's own resistance in series (MODELS.md section 1; Peeketi et al., Fusion Eng. Des. 130

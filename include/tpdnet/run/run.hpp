@@ -186,6 +186,9 @@ class SceneRunner {
     std::shared_ptr<const std::vector<Contact>> near;  // near pairs of the model (empty without gas)
     // A face model's faces: per pair of *contacts then *near (null for the other models or without gas).
     std::shared_ptr<const std::vector<FaceShape>> faces;
+    // Their quadrature points for the model's later queries (pair_quadrature), when more than one solve is
+    // expected and they fit face_quadrature_budget_bytes (else null: each query integrates the faces).
+    std::shared_ptr<const std::vector<conduction::FaceTubeNodes>> face_nodes;
     std::vector<unsigned char> held;  // per particle: in the hot or cold set (face models only; else empty)
     BedPorosity porosity;
     int dimension = 3;

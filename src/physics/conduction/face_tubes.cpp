@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -30,14 +31,70 @@ void add_face_kinks(const FaceShape& face, std::vector<double>& points) {
   }
 }
 
-// The pieces of [lo, hi] between the kinks, sorted.
-std::vector<double> pieces(double lo, double hi, std::vector<double> kinks) {
+// The pieces of [lo, hi] between the kinks (sorted), kinks closer than 1e-12 relative merged.
+std::vector<double> pieces_of_sorted(double lo, double hi, const std::vector<double>& sorted_kinks) {
   std::vector<double> out{lo};
-  std::sort(kinks.begin(), kinks.end());
-  for (double k : kinks)
+  for (double k : sorted_kinks)
     if (k > out.back() * (1.0 + 1e-12) && k < hi * (1.0 - 1e-12)) out.push_back(k);
   out.push_back(hi);
   return out;
+}
+
+std::vector<double> pieces(double lo, double hi, std::vector<double> kinks) {
+  std::sort(kinks.begin(), kinks.end());
+  return pieces_of_sorted(lo, hi, kinks);
+}
+
+// The kinks of the tubes' integrand over a face: the spheres' rims and intersection circle, the shadows' rim
+// `top`, where the spreading length meets each column, the face's own (sorted).
+std::vector<double> tube_kinks(const FaceShape& face, double Ri, double Rj, double d, double top, double spreading) {
+  std::vector<double> kinks{Ri, Rj, overlap_circle_radius_m(Ri, Rj, d), top};
+  if (spreading > 0.0)  // where the spreading length meets each column (equal spheres: R / sqrt(1 + c^2))
+    for (double R : {Ri, Rj}) kinks.push_back(R / std::sqrt(1.0 + spreading * spreading));
+  add_face_kinks(face, kinks);
+  std::sort(kinks.begin(), kinks.end());
+  return kinks;
+}
+
+// The tubes' points on one piece [from, to]: Gauss-Legendre in ln(rho) on e-folds, ln rho = s0 + h (m +
+// phi(t)), phi = 3t^2 - 2t^3 flat at both ends, so the square-root ends of the integrand (a sphere's rim, an
+// edge's distance) become smooth in t. visit(rho, weight) in order; weight holds rho^2 and the face's angle.
+template <class Visit>
+void piece_points(const FaceShape& face, double from, double to, Visit&& visit) {
+  const double s0 = std::log(from), s1 = std::log(to);
+  const int n = std::max(1, static_cast<int>(std::ceil(s1 - s0)));
+  const double h = (s1 - s0) / n;
+  for (int m = 0; m < n; ++m) {
+    for (std::size_t q = 0; q < gl_x.size(); ++q) {
+      const double t = 0.5 * (1.0 + gl_x[q]);
+      const double rho = std::exp(s0 + h * (m + t * t * (3.0 - 2.0 * t)));
+      visit(rho, gl_w[q] * 0.5 * h * 6.0 * t * (1.0 - t) * rho * rho * face_angle_inside_rad(face, rho));
+    }
+  }
+}
+
+// The spheres' half-chords normal to the face at rho from the foot (0 outside a sphere's shadow).
+std::pair<double, double> half_chords_m(double Ri, double Rj, double rho) {
+  return {rho < Ri ? std::sqrt(Ri * Ri - rho * rho) : 0.0, rho < Rj ? std::sqrt(Rj * Rj - rho * rho) : 0.0};
+}
+
+std::size_t piece_point_count(double from, double to) {
+  return gl_x.size() *
+         static_cast<std::size_t>(std::max(1, static_cast<int>(std::ceil(std::log(to) - std::log(from)))));
+}
+
+// The first piece of `b` (from the query's own lower end) is integrated afresh; the index in nodes.ends_m of
+// b[1] when every later end of b is the nodes' (so that their points are the ones b's pieces would have),
+// else none.
+std::optional<std::size_t> cached_pieces_from(const FaceTubeNodes& nodes, const std::vector<double>& b) {
+  if (b.size() < 3) return std::nullopt;  // a single piece: nothing to read
+  const auto at = std::lower_bound(nodes.ends_m.begin(), nodes.ends_m.end(), b[1]);
+  if (at == nodes.ends_m.end() || *at != b[1]) return std::nullopt;
+  const auto i0 = static_cast<std::size_t>(at - nodes.ends_m.begin());
+  if (i0 + b.size() - 2 >= nodes.ends_m.size()) return std::nullopt;
+  for (std::size_t p = 2; p < b.size(); ++p)
+    if (nodes.ends_m[i0 + p - 1] != b[p]) return std::nullopt;
+  return i0;
 }
 
 // How far the solid's spreading length replaces its column: w = (1 - k_f/k)^2, 0 at k = k_f (no spreading in
@@ -91,8 +148,43 @@ double face_prism_solid_m3(const FaceShape& face, double Ri, double Rj, double d
   return volume;
 }
 
+FaceTubeNodes face_tube_nodes(const FaceShape& face, double Ri, double Rj, double d, double spreading) {
+  FaceTubeNodes out;
+  out.radius_i_m = Ri;
+  out.radius_j_m = Rj;
+  out.distance_m = d;
+  out.spreading = spreading;
+  if (!(face.far_m > 0.0)) return out;
+  const double top = std::min(std::max(Ri, Rj), face.far_m);
+  out.kinks_m = tube_kinks(face, Ri, Rj, d, top, spreading);
+  // From below every kink (0: the first positive kink is the first end) to the face's far end.
+  out.ends_m = pieces_of_sorted(0.0, face.far_m, out.kinks_m);
+  out.ends_m.erase(out.ends_m.begin());
+  std::size_t points = 0;
+  for (std::size_t p = 0; p + 1 < out.ends_m.size(); ++p) points += piece_point_count(out.ends_m[p], out.ends_m[p + 1]);
+  out.rho_m.reserve(points);
+  out.weight_m2.reserve(points);
+
+  out.first_point.reserve(out.ends_m.size());
+  for (std::size_t p = 0; p + 1 < out.ends_m.size(); ++p) {
+    out.first_point.push_back(static_cast<std::uint32_t>(out.rho_m.size()));
+    piece_points(face, out.ends_m[p], out.ends_m[p + 1], [&](double rho, double weight) {
+      out.rho_m.push_back(rho);
+      out.weight_m2.push_back(weight);
+    });
+  }
+  out.first_point.push_back(static_cast<std::uint32_t>(out.rho_m.size()));
+  return out;
+}
+
+std::size_t FaceTubeNodes::bytes() const {
+  return sizeof(*this) +
+         sizeof(double) * (kinks_m.capacity() + ends_m.capacity() + rho_m.capacity() + weight_m2.capacity()) +
+         sizeof(std::uint32_t) * first_point.capacity();
+}
+
 FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double d, double r_lo, double ki, double kj,
-                             double kf, double M, double spreading, double spot_m) {
+                             double kf, double M, double spreading, double spot_m, const FaceTubeNodes* nodes) {
   FaceTubes out;
   const double g_inf = kf / (d + M);
   out.uniform_W_per_K = g_inf * std::max(0.0, face.area_m2 - area_within_m2(face, r_lo));
@@ -112,53 +204,52 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
     out.outside_shadows_m2 = std::max(0.0, face.area_m2 - area_within_m2(face, std::max(Ri, Rj)));
     return out;
   }
-  auto excess = [&](double rho) {
-    const double si = rho < Ri ? std::sqrt(Ri * Ri - rho * rho) : 0.0;
-    const double sj = rho < Rj ? std::sqrt(Rj * Rj - rho * rho) : 0.0;
+  // Per point one division (the tube's conductance): the conductivities' reciprocals once per face.
+  const double wi = spreading_weight(kf / ki_share), wj = spreading_weight(kf / kj_share);
+  const double per_ki = 1.0 / ki_share, per_kj = 1.0 / kj_share, per_kf = 1.0 / kf;
+  // si, sj: the spheres' half-chords at rho (half_chords_m).
+  auto excess = [&](double si, double sj, double rho) {
     double Li = si, Lj = sj, Lf = d - si - sj;
     if (Lf < 0.0) Li = d - sj, Lj = d - si, Lf = -Lf;  // the lens of overlapping spheres is fluid
     // Each side's solid: its spreading length e = min(L, spreading rho) at the solid's conductivity, the rest
     // of the column at the fluid's (so that k = k_f still gives the column).
     const double ei = spreading > 0.0 ? std::min(Li, spreading * rho) : Li;
     const double ej = spreading > 0.0 ? std::min(Lj, spreading * rho) : Lj;
-    const double wi = spreading_weight(kf / ki_share), wj = spreading_weight(kf / kj_share);
-    const double ri = (Li - wi * (Li - ei)) / ki_share, rj = (Lj - wj * (Lj - ej)) / kj_share;
-    return std::pair{1.0 / (ri + rj + (Lf + M) / kf) - g_inf, ei < Li || ej < Lj};
+    const double ri = (Li - wi * (Li - ei)) * per_ki, rj = (Lj - wj * (Lj - ej)) * per_kj;
+    return std::pair{1.0 / (ri + rj + (Lf + M) * per_kf) - g_inf, ei < Li || ej < Lj};
   };
   // The spot's share of the surface temperature at rho (an isothermal disc on a half-space: (2/pi) asin(a/rho)).
   auto spot_field = [&](double rho) { return rho > spot_m ? std::asin(spot_m / rho) / (0.5 * std::numbers::pi) : 1.0; };
-  std::vector<double> kinks{Ri, Rj, overlap_circle_radius_m(Ri, Rj, d), top};
-  if (spreading > 0.0)  // where the spreading length meets each column (equal spheres: R / sqrt(1 + c^2))
-    for (double R : {Ri, Rj}) kinks.push_back(R / std::sqrt(1.0 + spreading * spreading));
-  add_face_kinks(face, kinks);
-  const std::vector<double> b = pieces(lo, end, kinks);
   double sum = 0.0, near = 0.0, within = 0.0;  // the excess, its spreading part; the area between lo and top
   double shadow_uniform = 0.0, shadow_excess = 0.0;
+  auto visit = [&](double rho, double weight) {
+    if (rho > top) {  // beyond the shadows: uniform fluid, only the spot's field to count
+      shadow_uniform += weight * g_inf * spot_field(rho);
+      return;
+    }
+    const auto [si, sj] = half_chords_m(Ri, Rj, rho);
+    const auto [g, spread] = excess(si, sj, rho);
+    sum += weight * g;
+    if (spread) near += weight * g;
+    within += weight;
+    if (spot_m > 0.0) {
+      const double f = spot_field(rho);
+      shadow_uniform += weight * g_inf * f;
+      shadow_excess += weight * g * f;
+    }
+  };
+  const bool own_nodes = nodes && !nodes->empty() && nodes->radius_i_m == Ri && nodes->radius_j_m == Rj &&
+                         nodes->distance_m == d && nodes->spreading == spreading;
+  const std::vector<double> b =
+      pieces_of_sorted(lo, end, own_nodes ? nodes->kinks_m : tube_kinks(face, Ri, Rj, d, top, spreading));
+  const std::optional<std::size_t> cached = own_nodes ? cached_pieces_from(*nodes, b) : std::nullopt;
   for (std::size_t p = 0; p + 1 < b.size(); ++p) {
-    const double s0 = std::log(b[p]), s1 = std::log(b[p + 1]);
-    const int n = std::max(1, static_cast<int>(std::ceil(s1 - s0)));
-    const double h = (s1 - s0) / n;
-    for (int m = 0; m < n; ++m) {
-      for (std::size_t q = 0; q < gl_x.size(); ++q) {
-        // ln rho = s0 + h (m + phi(t)), phi = 3t^2 - 2t^3 flat at both ends: the square-root ends of the
-        // integrand (a sphere's rim, an edge's distance) become smooth in t.
-        const double t = 0.5 * (1.0 + gl_x[q]);
-        const double rho = std::exp(s0 + h * (m + t * t * (3.0 - 2.0 * t)));
-        const double weight = gl_w[q] * 0.5 * h * 6.0 * t * (1.0 - t) * rho * rho * face_angle_inside_rad(face, rho);
-        if (rho > top) {  // beyond the shadows: uniform fluid, only the spot's field to count
-          shadow_uniform += weight * g_inf * spot_field(rho);
-          continue;
-        }
-        const auto [g, spread] = excess(rho);
-        sum += weight * g;
-        if (spread) near += weight * g;
-        within += weight;
-        if (spot_m > 0.0) {
-          const double f = spot_field(rho);
-          shadow_uniform += weight * g_inf * f;
-          shadow_excess += weight * g * f;
-        }
-      }
+    if (cached && p >= 1) {
+      const std::size_t piece = *cached + p - 1;
+      for (std::uint32_t k = nodes->first_point[piece]; k < nodes->first_point[piece + 1]; ++k)
+        visit(nodes->rho_m[k], nodes->weight_m2[k]);
+    } else {
+      piece_points(face, b[p], b[p + 1], visit);
     }
   }
   out.excess_W_per_K = sum;

@@ -70,6 +70,11 @@ class RadicalFace final : public ConductionModel {
     return conduction::contact_with_spheres_W_per_K(ConductionModel::solid_W_per_K(p, s), p.radius_i_m, p.radius_j_m,
                                                     s.conductivity_i_W_per_mK, s.conductivity_j_W_per_mK);
   }
+  std::optional<conduction::FaceTubeNodes> pair_quadrature(const PairGeometry& p) const override {
+    if (!p.face) return std::nullopt;
+    return conduction::face_tube_nodes(*p.face, p.radius_i_m, p.radius_j_m, p.distance_m,
+                                       conduction::radical_face_spreading_length_per_radius);
+  }
   FluidConductance fluid_W_per_K(const PairGeometry& p, const PairSolids& s, const GasPath* gas,
                                  const LiquidPath* liquid, const BedContext&) const override {
     if (gas && !p.face)
@@ -87,9 +92,9 @@ class RadicalFace final : public ConductionModel {
       const double spreading = conduction::radical_face_spreading_length_per_radius;
       // A dry contact's spot shadows the gas around it (a bridge's cap replaces the spot).
       const double shadowing_spot_m = liquid ? 0.0 : p.contact_radius_m;
-      const conduction::FaceTubes t =
-          conduction::face_tubes_W_per_K(*p.face, p.radius_i_m, p.radius_j_m, p.distance_m, r_lo, ki, kj,
-                                         gas->conductivity_W_per_mK, gas->jump_distance_m, spreading, shadowing_spot_m);
+      const conduction::FaceTubes t = conduction::face_tubes_W_per_K(
+          *p.face, p.radius_i_m, p.radius_j_m, p.distance_m, r_lo, ki, kj, gas->conductivity_W_per_mK,
+          gas->jump_distance_m, spreading, shadowing_spot_m, p.face_nodes);
       double factor = 1.0;
       if (spread_) {
         const conduction::SpreadingFactor C = held_ ? *held_
@@ -116,9 +121,9 @@ class RadicalFace final : public ConductionModel {
         // of the pair's difference across the constriction (1/(2 k_s a) of 1/H_c). Yet a solid neck cannot
         // lower a bed's conductance (Rayleigh): the pair conducts at least what it would without the spot.
         gas_W_per_K -= H_c / spot * (t.spot_shadow_uniform_W_per_K + factor * t.spot_shadow_excess_W_per_K);
-        const conduction::FaceTubes bare =
-            conduction::face_tubes_W_per_K(*p.face, p.radius_i_m, p.radius_j_m, p.distance_m, 0.0, ki, kj,
-                                           gas->conductivity_W_per_mK, gas->jump_distance_m, spreading);
+        const conduction::FaceTubes bare = conduction::face_tubes_W_per_K(
+            *p.face, p.radius_i_m, p.radius_j_m, p.distance_m, 0.0, ki, kj, gas->conductivity_W_per_mK,
+            gas->jump_distance_m, spreading, 0.0, p.face_nodes);
         gas_W_per_K = std::max(gas_W_per_K, gas_of(bare, 0.0, 0.0) - H_c);
       }
       out.gas_W_per_K = std::max(0.0, gas_W_per_K);
