@@ -2,6 +2,7 @@
 #include "tpdnet/network/conductance.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <memory>
@@ -163,23 +164,22 @@ std::shared_ptr<const std::vector<conduction::FaceTubeNodes>> face_quadrature(
   if (faces.size() != contacts.size() + near.size()) throw InternalError("face_quadrature", "one face per pair");
   auto out = std::make_shared<std::vector<conduction::FaceTubeNodes>>(faces.size());
   const auto count = static_cast<std::ptrdiff_t>(faces.size());
-  std::size_t bytes = 0;
-  bool kept = false, over = false;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : bytes) reduction(|| : kept, over)
+  std::atomic<std::size_t> bytes{0};  // all threads' together: the first to pass the budget stops them all
+  std::atomic<bool> kept{false};
+#pragma omp parallel for schedule(dynamic, 256)
   for (std::ptrdiff_t n = 0; n < count; ++n) {
-    if (over) continue;  // this thread's share is over the budget already: the whole is dropped below
+    if (bytes.load(std::memory_order_relaxed) > budget_bytes) continue;  // the whole is dropped below
     const auto k = static_cast<std::size_t>(n);
     const Contact& c = k < contacts.size() ? contacts[k] : near[k - contacts.size()];
     const PairGeometry pair{packing.particles[static_cast<std::size_t>(c.i)].radius_m,
                             packing.particles[static_cast<std::size_t>(c.j)].radius_m, c.distance_m, 0.0, &faces[k]};
     if (std::optional<conduction::FaceTubeNodes> nodes = model.pair_quadrature(pair)) {
-      bytes += nodes->bytes();
+      bytes.fetch_add(nodes->bytes(), std::memory_order_relaxed);
       (*out)[k] = std::move(*nodes);
-      kept = true;
-      over = bytes > budget_bytes;
+      kept.store(true, std::memory_order_relaxed);
     }
   }
-  if (!kept || over || bytes > budget_bytes) return nullptr;
+  if (!kept.load() || bytes.load() > budget_bytes) return nullptr;
   return out;
 }
 
