@@ -115,7 +115,9 @@ TEST(FaceTubes, IsothermalSphereOnACubeFaceIntegratesInClosedForm) {
   const double R = 1e-3;
   const conduction::FaceTubes t = conduction::face_tubes_W_per_K(square(R), R, R, 2.0 * R, 0.0, 1e12, 1.0, 1.0, 0.0);
   const double exact = 2.0 * pi * R * (2.0 * std::log(2.0) - 1.0) + (4.0 - pi) * R / 2.0;
-  EXPECT_NEAR((t.uniform_W_per_K + t.excess_W_per_K) / exact, 1.0, 1e-6);  // the axis below 1e-3 R is left out
+  // The axis below the tubes' lower end is left out: 1e-6 R here (touching spheres: no gap to set it), -5.2e-8
+  // of the whole; the lower end 1e-3 rho_c with the solids' resistance in rho_c (before issue 38) was 1.4e-3 R.
+  EXPECT_NEAR((t.uniform_W_per_K + t.excess_W_per_K) / exact, 1.0, 2e-7);
 }
 
 // A periodic 3^3 block of `kind` at solid fraction c with spheres of k = alpha k_air in air at 10 MPa.

@@ -1,7 +1,8 @@
-// The faces' kept quadrature (conduction::face_tube_nodes: what sweeps and the Python Model keep of each
-// face between queries) against integrating the face afresh: the same tubes bit for bit at every lower end,
-// gas, solid and spot; the kept points are the ones read; points made for other spheres are ignored; and a
-// runner that keeps them gives the same conductances as a single run, which does not.
+// The faces' kept quadrature (conduction::face_tube_nodes and FaceTubeColumns: what sweeps and the Python
+// Model keep of each face between queries) against integrating the face afresh: the same tubes bit for bit at
+// every lower end, gas, solid and spot; the kept points and columns are the ones read, the columns remade when
+// the solids or the spot change; points made for other spheres are ignored; and a runner that keeps them
+// gives the same conductances as a single run, which does not.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -50,6 +51,7 @@ TEST(FaceQuadrature, KeptPointsGiveTheSameTubesBitForBit) {
     for (const Spheres& s : pairs) {
       const conduction::FaceTubeNodes nodes = conduction::face_tube_nodes(faces[f], s.Ri, s.Rj, s.d, spreading);
       ASSERT_FALSE(nodes.empty());
+      conduction::FaceTubeColumns columns;  // carried from case to case: re-used, or remade when they change
       for (double r_lo : {0.0, 1e-4, 0.03, 0.45, 0.75, 1.05})
         for (double M : {0.0, 1e-3, 0.3})
           for (double ki : {1.0, 40.0, 1e4})
@@ -62,24 +64,52 @@ TEST(FaceQuadrature, KeptPointsGiveTheSameTubesBitForBit) {
               const auto kept = conduction::face_tubes_W_per_K(faces[f], s.Ri, s.Rj, s.d, r_lo, ki, 0.5 * ki, 1.0, M,
                                                                spreading, spot_m, &nodes);
               expect_same(fresh, kept, where);
+              const auto with_columns = conduction::face_tubes_W_per_K(faces[f], s.Ri, s.Rj, s.d, r_lo, ki, 0.5 * ki,
+                                                                       1.0, M, spreading, spot_m, &nodes, &columns);
+              expect_same(fresh, with_columns, where + " with columns");
               ++cases;
             }
     }
   EXPECT_EQ(cases, 3 * 4 * 6 * 3 * 3 * 2);
 }
 
-// The kept points are what a query reads: with their weights doubled the excess grows by the kept pieces'
-// share (here a fifth; the piece from the axis to the first kink is integrated afresh), which a fall-back
-// integrating the whole face afresh would not show.
+// The kept points are what a query reads. A pair apart reads them all: with their weights doubled its excess
+// doubles exactly. A contact's spot starts its tubes at the spot, whose piece up to the first kink is
+// integrated afresh: its excess grows, by less than double.
 TEST(FaceQuadrature, KeptPointsAreTheOnesRead) {
   const FaceShape face = face_shape({{-0.9, -0.9}, {0.9, -0.9}, {0.9, 0.9}, {-0.9, 0.9}});
   conduction::FaceTubeNodes nodes = conduction::face_tube_nodes(face, 1.0, 1.0, 2.02, spreading);
-  const auto kept =
-      conduction::face_tubes_W_per_K(face, 1.0, 1.0, 2.02, 0.0, 100.0, 100.0, 1.0, 1e-3, spreading, 0.0, &nodes);
+  auto excess = [&](double spot_m) {
+    return conduction::face_tubes_W_per_K(face, 1.0, 1.0, 2.02, spot_m, 100.0, 100.0, 1.0, 1e-3, spreading, spot_m,
+                                          &nodes)
+        .excess_W_per_K;
+  };
+  const double apart = excess(0.0), spot = excess(0.03);
   for (double& w : nodes.weight_m2) w *= 2.0;
-  const auto doubled =
-      conduction::face_tubes_W_per_K(face, 1.0, 1.0, 2.02, 0.0, 100.0, 100.0, 1.0, 1e-3, spreading, 0.0, &nodes);
-  EXPECT_GT(doubled.excess_W_per_K, 1.1 * kept.excess_W_per_K);
+  EXPECT_EQ(excess(0.0), 2.0 * apart);
+  EXPECT_GT(excess(0.03), 1.1 * spot);
+  EXPECT_LT(excess(0.03), 1.99 * spot);
+}
+
+// A query at the solids and spot of the last re-uses its columns (with their resistances doubled, a new gas
+// pressure sees them), one at other solids or another spot remakes them (the fresh integral again).
+TEST(FaceQuadrature, ColumnsAreReusedForTheSameSolidsAndRemadeForOthers) {
+  const FaceShape face = face_shape({{-0.5, -0.7}, {1.1, -0.6}, {1.3, 0.4}, {0.2, 1.0}, {-0.8, 0.5}});
+  const conduction::FaceTubeNodes nodes = conduction::face_tube_nodes(face, 1.0, 1.0, 1.999, spreading);
+  conduction::FaceTubeColumns columns;
+  auto tubes = [&](double ki, double M, double spot_m, conduction::FaceTubeColumns* c) {
+    return conduction::face_tubes_W_per_K(face, 1.0, 1.0, 1.999, spot_m, ki, ki, 1.0, M, spreading, spot_m, &nodes, c);
+  };
+  tubes(100.0, 1e-3, 0.03, &columns);
+  ASSERT_EQ(columns.resistance_m2K_per_W.size(), nodes.rho_m.size());
+  ASSERT_EQ(columns.spot_share.size(), nodes.rho_m.size());
+  for (double& r : columns.resistance_m2K_per_W) r *= 2.0;
+  for (double& f : columns.spot_share) f = 0.0;
+  const auto reused = tubes(100.0, 0.3, 0.03, &columns), fresh = tubes(100.0, 0.3, 0.03, nullptr);
+  EXPECT_NE(reused.excess_W_per_K, fresh.excess_W_per_K);
+  EXPECT_NE(reused.spot_shadow_excess_W_per_K, fresh.spot_shadow_excess_W_per_K);
+  expect_same(tubes(30.0, 0.3, 0.02, nullptr), tubes(30.0, 0.3, 0.02, &columns), "other solids and spot");
+  expect_same(tubes(30.0, 0.3, 0.02, nullptr), tubes(30.0, 0.3, 0.02, &columns), "the same again");
 }
 
 // Points made for other spheres or another spreading length are not used: the fresh integral, unchanged.

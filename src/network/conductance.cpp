@@ -32,6 +32,7 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
   if (gas && model.info().uses_faces && !faces_per_pair)
     throw InternalError("conductances", "the " + model.info().name + " model needs one face per pair");
   const bool nodes_per_pair = faces_per_pair && options.face_nodes && options.face_nodes->size() == pairs.size();
+  const bool columns_per_pair = nodes_per_pair && options.face_columns && options.face_columns->size() == pairs.size();
   const bool known_radii = options.contact_radius_m && options.contact_radius_m->size() == pairs.size();
   // The last Hertz radius and what it came from: a lattice or a monodisperse bed under one force repeats
   // them contact after contact, and the cube root was the loop's largest cost there (same value, bit for bit).
@@ -97,7 +98,8 @@ ContactConductances compute_conductances(const Packing& packing, const std::vect
                                 c.distance_m,
                                 out.contact_radius_m[k],
                                 faces_per_pair ? &(*options.faces)[k] : nullptr,
-                                nodes_per_pair ? &(*options.face_nodes)[k] : nullptr};
+                                nodes_per_pair ? &(*options.face_nodes)[k] : nullptr,
+                                columns_per_pair ? &(*options.face_columns)[k] : nullptr};
     const PairSolids pair_solids{si.conductivity_W_per_mK, sj.conductivity_W_per_mK};
     PairSolids tube_solids = pair_solids;
     if (hold_sets) {

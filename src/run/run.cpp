@@ -525,7 +525,11 @@ RunResult SceneRunner::solve(const Scene& scene, const std::shared_ptr<const std
   }
   options.touching_pairs = contacts->size();
   if (options.gas) options.faces = bed_.faces.get();
-  if (options.gas) options.face_nodes = bed_.face_nodes.get();
+  if (options.gas && bed_.face_nodes) {
+    options.face_nodes = bed_.face_nodes.get();
+    face_columns_.resize(bed_.face_nodes->size());  // this runner's own: a sibling on another thread has its own
+    options.face_columns = &face_columns_;
+  }
   if (!bed_.held.empty()) options.held = &bed_.held;
   if (options.gas && bed_.packing->material_names.size() == 1) {
     const std::string note =

@@ -132,10 +132,13 @@ SweepResult run_sweep(const Scene& base, const MaterialLibrary& materials, const
   // neighbouring points to 1e-12 failed now and then.
   const std::size_t rest = scenes.size() - 1;
   const unsigned cores = spec.threads ? spec.threads : std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads =
-      points[0].solver == "pcg-ic" && !parallel::launched_by_mpi() && cores >= 2 && rest >= 2 * min_points_per_thread
-          ? 2u
-          : 1u;
+  // A face model's points cost their conductances more than their solve once the faces keep their quadrature:
+  // those are parallel over pairs already and bound by memory, and a second runner would keep its own columns
+  // (on the shipped DEM bed with radical_face, 25 points: 1.9 s on one thread, 2.1 s and 40% more memory on two).
+  const unsigned threads = points[0].solver == "pcg-ic" && !runner.keeps_face_quadrature() &&
+                                   !parallel::launched_by_mpi() && cores >= 2 && rest >= 2 * min_points_per_thread
+                               ? 2u
+                               : 1u;
   std::size_t front = 1, back = scenes.size() - 1;  // the next points of each end; claimed under the mutex
   const std::size_t meet = threads > 1 ? 1 + rest / 2 : scenes.size();  // forwards: [1, meet); backwards the rest
   bool stopped = false;

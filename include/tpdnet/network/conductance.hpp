@@ -40,6 +40,8 @@ struct ConductanceOptions {
   // Per pair the model's pair_quadrature of its face, from an earlier call with the same pairs and faces
   // (the same conductances, less the faces' geometry work). Ignored unless it has one entry per pair.
   const std::vector<conduction::FaceTubeNodes>* face_nodes = nullptr;
+  // With them, per pair the columns the last call left (FaceTubeColumns), re-used and rewritten by this one.
+  std::vector<conduction::FaceTubeColumns>* face_columns = nullptr;
   // Per particle whether it is held at a set temperature (hot or cold): for the models on faces, whose tubes
   // run through the solid, such a particle is isothermal throughout (its solid conducts 1e6 times better in
   // them), as tpdnet resolve holds it. Null: none.

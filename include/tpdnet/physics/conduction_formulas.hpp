@@ -72,7 +72,8 @@ double batchelor_obrien_W_per_K(double effective_radius_m, double gap_m, double 
 // so that the tubes conduct uniform + excess; with k_i = k_j = k_f and M = 0 the excess vanishes and the
 // face conducts k_f A / d, the two-point flux that is exact for a uniform medium. Beside them, the face's
 // area outside both spheres' shadows (rho > max(R_i, R_j)), where the tubes are pure fluid. `nodes`
-// (face_tube_nodes of the same face, spheres and spreading) saves the face's geometry work: the same result.
+// (face_tube_nodes of the same face, spheres and spreading) saves the face's geometry work, and `columns` (with
+// them, the same pair's) the solids' and the spot's at the next call with the same ones: the same result.
 struct FaceTubes {
   double uniform_W_per_K = 0.0;
   double excess_W_per_K = 0.0;
@@ -88,7 +89,7 @@ struct FaceTubes {
 FaceTubes face_tubes_W_per_K(const FaceShape& face, double radius_i_m, double radius_j_m, double distance_m,
                              double r_lo_m, double solid_i_W_per_mK, double solid_j_W_per_mK, double fluid_W_per_mK,
                              double jump_distance_m, double spreading = 0.0, double spot_m = 0.0,
-                             const FaceTubeNodes* nodes = nullptr);
+                             const FaceTubeNodes* nodes = nullptr, FaceTubeColumns* columns = nullptr);
 
 // The solid of sphere i in the tubes over a face, integral of L_i dA (the same L_i as above; a wall's face
 // is a face with R_j = 0 at distance_m = the wall's distance from i's centre).

@@ -24,6 +24,8 @@ struct PairGeometry {
   const FaceShape* face = nullptr;  // the pair's radical face, for the models that use faces (else null)
   // The face's quadrature points from this model's pair_quadrature, kept for many queries (else null).
   const conduction::FaceTubeNodes* face_nodes = nullptr;
+  // With them, this pair's columns from the last query, which the model may re-use and rewrite (else null).
+  conduction::FaceTubeColumns* face_columns = nullptr;
   double gap_m() const { return distance_m - radius_i_m - radius_j_m; }  // h (negative: overlap)
 };
 

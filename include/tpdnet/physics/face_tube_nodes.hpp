@@ -1,6 +1,7 @@
 // The geometry-only part of a face's flux-tube quadrature (conduction::face_tubes_W_per_K): the pieces
 // between the integrand's kinks and their points and weights, kept per pair so that a query at a new gas,
-// pressure, temperature, solid or load evaluates the integrand at them instead of integrating the face again.
+// pressure, temperature, solid or load evaluates the integrand at them instead of integrating the face again;
+// and the per-point columns a query at the same solids and spot re-uses.
 #pragma once
 
 #include <cstdint>
@@ -10,11 +11,12 @@
 
 namespace tpdnet::conduction {
 
-// The points of every piece from the smallest kink to the face's far end. Which pieces a query uses depends
-// on its lower end (the contact spot, the bridge's cap, the cut-off near the axis, which depend on the
-// physics): the piece from that end to the next kink is integrated afresh, the rest read from here. The
-// same numbers as without them, bit for bit (the same points, weights and order of summation); a query whose
-// pieces are not these (different spheres or spreading, kinks that merge at its end) integrates the face.
+// The points of every piece from the tubes' lower end without a spot or a cap (set by the geometry alone) to
+// the face's far end. A pair apart, or a contact's tubes without their spot, reads them all; a spot or a
+// bridge's cap starts the tubes further out, and that piece up to the next kink is the query's own (integrated
+// afresh, or kept in FaceTubeColumns). The same numbers as without them, bit for bit (the same points, weights
+// and order of summation); a query whose pieces are not these (different spheres or spreading, kinks that
+// merge at its end) integrates the face.
 struct FaceTubeNodes {
   // What the points were made for.
   double radius_i_m = 0.0;
@@ -28,6 +30,35 @@ struct FaceTubeNodes {
   std::vector<double> weight_m2;           // their weights, the face's angle inside each circle included
   bool empty() const { return ends_m.size() < 2; }
   std::size_t bytes() const;
+};
+
+// What a query adds to the kept points for its solids and its contact spot, kept for the next query with the
+// same ones (a pressure sweep changes neither, so each point then costs a division): per point up to the
+// shadows' rim the tube's resistance per unit area without the gas's jump, r_i + r_j + L_f/k_f (K m^2/W),
+// and what kind of tube it is; per point the spot's share of the surface temperature. One per pair,
+// owned and written by the caller's queries (not shared between threads).
+struct FaceTubeColumns {
+  // The conductivities (each side's share in the tubes, the fluid's) `resistance` was made for, and the spot
+  // radius of spot_share; negative: none yet.
+  double solid_i_W_per_mK = -1.0;
+  double solid_j_W_per_mK = -1.0;
+  double fluid_W_per_mK = -1.0;
+  double spot_m = -1.0;
+  std::vector<double> resistance_m2K_per_W;
+  // Per point: a column, one where the solid spreads, or a point beyond the shadows' rim (uniform fluid).
+  enum Kind : unsigned char { column, spreading, beyond_shadows };
+  std::vector<unsigned char> kind;
+  std::vector<double> spot_share;
+  // The query's own first piece, from a spot's or a bridge cap's lower end to the first kept end (the points
+  // are not the pair's kept ones): its ends, points, weights and columns as above.
+  double first_from_m = -1.0;
+  double first_to_m = -1.0;
+  double first_spot_m = -1.0;
+  std::vector<double> first_rho_m;
+  std::vector<double> first_weight_m2;
+  std::vector<double> first_resistance_m2K_per_W;
+  std::vector<unsigned char> first_kind;
+  std::vector<double> first_spot_share;
 };
 
 // The points for the pair of spheres R_i, R_j at centre distance d with the face `face` and the solid's

@@ -151,6 +151,8 @@ class SceneRunner {
   // A numerical failure comes back as steady.status with a message.
   // `progress` sees a transient or explicit run's time (TimeSpan::progress; it may throw to stop it).
   RunResult run(const Scene& scene, const TimeProgressFn& progress = {});
+  // Whether the bed's faces keep their quadrature points between solves (a face model, several expected).
+  bool keeps_face_quadrature() const { return bed_.face_nodes != nullptr; }
   // Symbolic analyses done so far (one while the network's topology stays the same).
   int analyses() const { return analyses_; }
   // Under mpirun with several ranks, a steady solve that the solver rule gives AMG keeps only this rank's
@@ -216,6 +218,8 @@ class SceneRunner {
   std::shared_ptr<const std::vector<Contact>> radii_pairs_;
   HertzRadius radii_law_ = HertzRadius::textbook;
   std::vector<double> radii_m_;
+  // per pair of the face model, what the last solve's solids and spots added to the kept quadrature points
+  std::vector<conduction::FaceTubeColumns> face_columns_;
   std::unique_ptr<SteadyProblem> problem_;
   std::vector<std::pair<int, int>> problem_edges_;
   int analyses_ = 0;

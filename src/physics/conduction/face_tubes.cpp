@@ -83,18 +83,40 @@ std::size_t piece_point_count(double from, double to) {
          static_cast<std::size_t>(std::max(1, static_cast<int>(std::ceil(std::log(to) - std::log(from)))));
 }
 
-// The first piece of `b` (from the query's own lower end) is integrated afresh; the index in nodes.ends_m of
-// b[1] when every later end of b is the nodes' (so that their points are the ones b's pieces would have),
-// else none.
-std::optional<std::size_t> cached_pieces_from(const FaceTubeNodes& nodes, const std::vector<double>& b) {
-  if (b.size() < 3) return std::nullopt;  // a single piece: nothing to read
-  const auto at = std::lower_bound(nodes.ends_m.begin(), nodes.ends_m.end(), b[1]);
-  if (at == nodes.ends_m.end() || *at != b[1]) return std::nullopt;
-  const auto i0 = static_cast<std::size_t>(at - nodes.ends_m.begin());
-  if (i0 + b.size() - 2 >= nodes.ends_m.size()) return std::nullopt;
-  for (std::size_t p = 2; p < b.size(); ++p)
-    if (nodes.ends_m[i0 + p - 1] != b[p]) return std::nullopt;
-  return i0;
+// Where b's pieces are the nodes': from b's piece `from` on they are the nodes' pieces `node_piece`,
+// node_piece + 1, ... (the same ends, so the same points). All of them when b starts at an end of the nodes'
+// (a pair apart, or a contact's tubes without their spot: the lower end of the geometry alone); else from the
+// second (a spot's or a bridge's lower end; the first piece is integrated afresh); none when b's later ends
+// are not the nodes' (kinks merged differently at the query's own ends).
+struct KeptRun {
+  std::size_t from = 0;
+  std::size_t node_piece = 0;
+};
+std::optional<KeptRun> kept_pieces(const FaceTubeNodes& nodes, const std::vector<double>& b) {
+  const std::vector<double>& e = nodes.ends_m;
+  for (std::size_t from : {std::size_t{0}, std::size_t{1}}) {
+    if (b.size() < from + 2) return std::nullopt;  // nothing left to read
+    const auto at = std::lower_bound(e.begin(), e.end(), b[from]);
+    if (at == e.end() || *at != b[from]) continue;
+    const auto i = static_cast<std::size_t>(at - e.begin());
+    if (i + (b.size() - 1 - from) >= e.size()) continue;
+    bool same = true;
+    for (std::size_t p = from + 1; p < b.size() && same; ++p) same = e[i + p - from] == b[p];
+    if (same) return KeptRun{from, i};
+  }
+  return std::nullopt;
+}
+
+// The tubes' lower end: below it the excess's share is under 1e-6. Near the axis a tube's resistance is at
+// least its gap w0 (in fluid lengths; the solids and the gas's jump only add to it) and the gap opens as
+// rho^2/(2 R_h), so the excess times rho^2 rises from 0 over rho_c >= sqrt(2 R_h w0): the end 1e-3 of that
+// (and 1e-6 of the top) is below 1e-3 of the true rho_c for any gas and solid, and depends on the geometry
+// (and r_lo) alone, so the kept points serve every query.
+double tube_lower_end_m(double Ri, double Rj, double d, double r_lo, double top) {
+  const double si0 = std::sqrt(std::max(0.0, Ri * Ri - r_lo * r_lo)),
+               sj0 = std::sqrt(std::max(0.0, Rj * Rj - r_lo * r_lo));
+  const double rho_c = std::sqrt(2.0 * std::abs(d - si0 - sj0) / (1.0 / Ri + 1.0 / Rj));
+  return std::max({r_lo, 1e-3 * rho_c, 1e-6 * top});
 }
 
 // How far the solid's spreading length replaces its column: w = (1 - k_f/k)^2, 0 at k = k_f (no spreading in
@@ -157,9 +179,10 @@ FaceTubeNodes face_tube_nodes(const FaceShape& face, double Ri, double Rj, doubl
   if (!(face.far_m > 0.0)) return out;
   const double top = std::min(std::max(Ri, Rj), face.far_m);
   out.kinks_m = tube_kinks(face, Ri, Rj, d, top, spreading);
-  // From below every kink (0: the first positive kink is the first end) to the face's far end.
-  out.ends_m = pieces_of_sorted(0.0, face.far_m, out.kinks_m);
-  out.ends_m.erase(out.ends_m.begin());
+  // From the lower end of the tubes without a spot or a cap to the face's far end.
+  const double lo = tube_lower_end_m(Ri, Rj, d, 0.0, top);
+  if (!(face.far_m > lo)) return out;
+  out.ends_m = pieces_of_sorted(lo, face.far_m, out.kinks_m);
   std::size_t points = 0;
   for (std::size_t p = 0; p + 1 < out.ends_m.size(); ++p) points += piece_point_count(out.ends_m[p], out.ends_m[p + 1]);
   out.rho_m.reserve(points);
@@ -184,7 +207,8 @@ std::size_t FaceTubeNodes::bytes() const {
 }
 
 FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double d, double r_lo, double ki, double kj,
-                             double kf, double M, double spreading, double spot_m, const FaceTubeNodes* nodes) {
+                             double kf, double M, double spreading, double spot_m, const FaceTubeNodes* nodes,
+                             FaceTubeColumns* columns) {
   FaceTubes out;
   const double g_inf = kf / (d + M);
   out.uniform_W_per_K = g_inf * std::max(0.0, face.area_m2 - area_within_m2(face, r_lo));
@@ -192,14 +216,7 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
   // With a contact spot the shadow of its field reaches the face's edge (the excess itself ends at top).
   const double end = spot_m > 0.0 ? face.far_m : top;
   const double ki_share = kf + face.solid_share_i * (ki - kf), kj_share = kf + face.solid_share_j * (kj - kf);
-  // Near the axis a tube's resistance is w0/k_f (in fluid lengths) and the gap opens as rho^2/(2 R_h): the
-  // excess times rho^2 rises from 0 over rho_c = sqrt(2 R_h w0); below 1e-3 rho_c (and 1e-6 of the top) its
-  // share is below 1e-6: left out.
-  const double si0 = std::sqrt(std::max(0.0, Ri * Ri - r_lo * r_lo)),
-               sj0 = std::sqrt(std::max(0.0, Rj * Rj - r_lo * r_lo));
-  const double w0 = kf * (si0 / ki_share + sj0 / kj_share) + std::abs(d - si0 - sj0) + M;
-  const double rho_c = std::sqrt(2.0 * w0 / (1.0 / Ri + 1.0 / Rj));
-  const double lo = std::max({r_lo, 1e-3 * rho_c, 1e-6 * top});
+  const double lo = tube_lower_end_m(Ri, Rj, d, r_lo, top);
   if (!(end > lo)) {
     out.outside_shadows_m2 = std::max(0.0, face.area_m2 - area_within_m2(face, std::max(Ri, Rj)));
     return out;
@@ -207,8 +224,9 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
   // Per point one division (the tube's conductance): the conductivities' reciprocals once per face.
   const double wi = spreading_weight(kf / ki_share), wj = spreading_weight(kf / kj_share);
   const double per_ki = 1.0 / ki_share, per_kj = 1.0 / kj_share, per_kf = 1.0 / kf;
-  // si, sj: the spheres' half-chords at rho (half_chords_m).
-  auto excess = [&](double si, double sj, double rho) {
+  // A tube's resistance per unit area without the gas's jump, and whether the solid spreads in it.
+  auto column = [&](double rho) {
+    const auto [si, sj] = half_chords_m(Ri, Rj, rho);
     double Li = si, Lj = sj, Lf = d - si - sj;
     if (Lf < 0.0) Li = d - sj, Lj = d - si, Lf = -Lf;  // the lens of overlapping spheres is fluid
     // Each side's solid: its spreading length e = min(L, spreading rho) at the solid's conductivity, the rest
@@ -216,38 +234,109 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
     const double ei = spreading > 0.0 ? std::min(Li, spreading * rho) : Li;
     const double ej = spreading > 0.0 ? std::min(Lj, spreading * rho) : Lj;
     const double ri = (Li - wi * (Li - ei)) * per_ki, rj = (Lj - wj * (Lj - ej)) * per_kj;
-    return std::pair{1.0 / (ri + rj + (Lf + M) * per_kf) - g_inf, ei < Li || ej < Lj};
+    return std::pair{ri + rj + Lf * per_kf, ei < Li || ej < Lj};
   };
   // The spot's share of the surface temperature at rho (an isothermal disc on a half-space: (2/pi) asin(a/rho)).
   auto spot_field = [&](double rho) { return rho > spot_m ? std::asin(spot_m / rho) / (0.5 * std::numbers::pi) : 1.0; };
   double sum = 0.0, near = 0.0, within = 0.0;  // the excess, its spreading part; the area between lo and top
   double shadow_uniform = 0.0, shadow_excess = 0.0;
+  // One tube inside the shadows: its conductance with the jump less the uniform fluid's; f is the spot's share.
+  auto add_tube = [&](double weight, double resistance, bool spreads, double f) {
+    const double g = 1.0 / (resistance + M * per_kf) - g_inf;
+    sum += weight * g;
+    if (spreads) near += weight * g;
+    within += weight;
+    if (spot_m > 0.0) {
+      shadow_uniform += weight * g_inf * f;
+      shadow_excess += weight * g * f;
+    }
+  };
   auto visit = [&](double rho, double weight) {
     if (rho > top) {  // beyond the shadows: uniform fluid, only the spot's field to count
       shadow_uniform += weight * g_inf * spot_field(rho);
       return;
     }
-    const auto [si, sj] = half_chords_m(Ri, Rj, rho);
-    const auto [g, spread] = excess(si, sj, rho);
-    sum += weight * g;
-    if (spread) near += weight * g;
-    within += weight;
-    if (spot_m > 0.0) {
-      const double f = spot_field(rho);
-      shadow_uniform += weight * g_inf * f;
-      shadow_excess += weight * g * f;
-    }
+    const auto [resistance, spreads] = column(rho);
+    add_tube(weight, resistance, spreads, spot_m > 0.0 ? spot_field(rho) : 0.0);
   };
   const bool own_nodes = nodes && !nodes->empty() && nodes->radius_i_m == Ri && nodes->radius_j_m == Rj &&
                          nodes->distance_m == d && nodes->spreading == spreading;
   const std::vector<double> b =
       pieces_of_sorted(lo, end, own_nodes ? nodes->kinks_m : tube_kinks(face, Ri, Rj, d, top, spreading));
-  const std::optional<std::size_t> cached = own_nodes ? cached_pieces_from(*nodes, b) : std::nullopt;
+  const std::optional<KeptRun> cached = own_nodes ? kept_pieces(*nodes, b) : std::nullopt;
+  // The kept points' columns for these solids and this spot, made now unless the last query's were for them;
+  // and, when the query's first piece is its own (from a spot or a bridge's cap), that piece's points with
+  // their columns, made now unless the last query's piece had the same ends.
+  FaceTubeColumns* const kept = cached ? columns : nullptr;
+  const bool own_first = cached && cached->from == 1;
+  auto fill_columns = [&](const std::vector<double>& rho, std::vector<double>& resistance,
+                          std::vector<unsigned char>& kind) {
+    resistance.assign(rho.size(), 0.0);
+    kind.assign(rho.size(), FaceTubeColumns::beyond_shadows);
+    for (std::size_t k = 0; k < rho.size(); ++k)
+      if (!(rho[k] > top)) {
+        const auto [r, spreads] = column(rho[k]);
+        resistance[k] = r;
+        kind[k] = spreads ? FaceTubeColumns::spreading : FaceTubeColumns::column;
+      }
+  };
+  if (kept) {
+    const std::size_t n = nodes->rho_m.size();
+    if (kept->solid_i_W_per_mK != ki_share || kept->solid_j_W_per_mK != kj_share || kept->fluid_W_per_mK != kf ||
+        kept->resistance_m2K_per_W.size() != n) {
+      fill_columns(nodes->rho_m, kept->resistance_m2K_per_W, kept->kind);
+      kept->solid_i_W_per_mK = ki_share;
+      kept->solid_j_W_per_mK = kj_share;
+      kept->fluid_W_per_mK = kf;
+      kept->first_from_m = -1.0;  // its columns were for the old solids
+    }
+    if (spot_m > 0.0 && (kept->spot_m != spot_m || kept->spot_share.size() != n)) {
+      kept->spot_share.resize(n);
+      for (std::size_t k = 0; k < n; ++k) kept->spot_share[k] = spot_field(nodes->rho_m[k]);
+      kept->spot_m = spot_m;
+    }
+    if (own_first && (kept->first_from_m != b[0] || kept->first_to_m != b[1])) {
+      kept->first_rho_m.clear();
+      kept->first_weight_m2.clear();
+      piece_points(face, b[0], b[1], [&](double rho, double weight) {
+        kept->first_rho_m.push_back(rho);
+        kept->first_weight_m2.push_back(weight);
+      });
+      fill_columns(kept->first_rho_m, kept->first_resistance_m2K_per_W, kept->first_kind);
+      kept->first_from_m = b[0];
+      kept->first_to_m = b[1];
+      kept->first_spot_m = -1.0;
+    }
+    if (own_first && spot_m > 0.0 && kept->first_spot_m != spot_m) {
+      kept->first_spot_share.resize(kept->first_rho_m.size());
+      for (std::size_t k = 0; k < kept->first_rho_m.size(); ++k)
+        kept->first_spot_share[k] = spot_field(kept->first_rho_m[k]);
+      kept->first_spot_m = spot_m;
+    }
+  }
+  // A kept point: its weight, kind, resistance and spot share (rho itself read only beyond the shadows
+  // without a spot).
+  auto add_kept = [&](double weight, unsigned char kind, double resistance, double f, double rho) {
+    if (kind == FaceTubeColumns::beyond_shadows)
+      shadow_uniform += weight * g_inf * (spot_m > 0.0 ? f : spot_field(rho));
+    else
+      add_tube(weight, resistance, kind == FaceTubeColumns::spreading, f);
+  };
   for (std::size_t p = 0; p + 1 < b.size(); ++p) {
-    if (cached && p >= 1) {
-      const std::size_t piece = *cached + p - 1;
-      for (std::uint32_t k = nodes->first_point[piece]; k < nodes->first_point[piece + 1]; ++k)
-        visit(nodes->rho_m[k], nodes->weight_m2[k]);
+    if (kept && own_first && p == 0) {
+      for (std::size_t k = 0; k < kept->first_rho_m.size(); ++k)
+        add_kept(kept->first_weight_m2[k], kept->first_kind[k], kept->first_resistance_m2K_per_W[k],
+                 spot_m > 0.0 ? kept->first_spot_share[k] : 0.0, kept->first_rho_m[k]);
+    } else if (cached && p >= cached->from) {
+      const std::size_t piece = cached->node_piece + p - cached->from;
+      const std::uint32_t first = nodes->first_point[piece], last = nodes->first_point[piece + 1];
+      if (!kept) {
+        for (std::uint32_t k = first; k < last; ++k) visit(nodes->rho_m[k], nodes->weight_m2[k]);
+        continue;
+      }
+      for (std::uint32_t k = first; k < last; ++k)
+        add_kept(nodes->weight_m2[k], kept->kind[k], kept->resistance_m2K_per_W[k],
+                 spot_m > 0.0 ? kept->spot_share[k] : 0.0, nodes->rho_m[k]);
     } else {
       piece_points(face, b[p], b[p + 1], visit);
     }

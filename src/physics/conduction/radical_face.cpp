@@ -94,7 +94,7 @@ class RadicalFace final : public ConductionModel {
       const double shadowing_spot_m = liquid ? 0.0 : p.contact_radius_m;
       const conduction::FaceTubes t = conduction::face_tubes_W_per_K(
           *p.face, p.radius_i_m, p.radius_j_m, p.distance_m, r_lo, ki, kj, gas->conductivity_W_per_mK,
-          gas->jump_distance_m, spreading, shadowing_spot_m, p.face_nodes);
+          gas->jump_distance_m, spreading, shadowing_spot_m, p.face_nodes, p.face_columns);
       double factor = 1.0;
       if (spread_) {
         const conduction::SpreadingFactor C = held_ ? *held_
