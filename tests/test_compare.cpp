@@ -4,11 +4,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "apps/compare.hpp"
 #include "base/csv.hpp"
 #include "cli_support.hpp"
+#include "csv_support.hpp"
 
 namespace tpdnet::test {
 namespace {
@@ -88,6 +90,47 @@ TEST(Compare, ARefusedCompareLeavesNoFolder) {
   EXPECT_EQ(kept.exit_code, 1);
   EXPECT_EQ(slurp(dir.path() / "mine" / "keep.txt"), "x");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path() / "mine"), {}), 1);
+}
+
+TEST(Compare, OverPressureEachModelIsItsOwnRunAndARefusedPressureIsARow) {
+  // At 10 Pa the gas is past the resolve's slip range on 1 mm spheres (refused: the row says why) and the
+  // model still runs; at 1 atm the resolve gives the reference. Each model's k_eff is `tpdnet run`'s at that
+  // pressure, its error the ratio to the resolved row's value.
+  TempDir dir;
+  const auto scene = dir.write("sc.toml", periodic_apart_sc);
+  const auto out = dir.path() / "cmp";
+  const Outcome o = run_cli(
+      "compare " + scene.string() + " -o " + out.string() + " --pressures 10,101325 --models radical_face --repeats 1",
+      dir.path() / "err");
+  ASSERT_EQ(o.exit_code, 0) << slurp(dir.path() / "err");
+  const CsvTable t = read_csv_table(out / "compare_pressure.csv");
+  ASSERT_EQ(t.rows.size(), 4u);  // resolved and radical_face at each pressure
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> at;
+  for (const auto& r : t.rows) at[{r[t.column("pressure_Pa")], r[t.column("model")]}] = r;
+  const auto& refused = at[{"10", "resolved"}];
+  EXPECT_TRUE(refused[t.column("k_eff_W_per_mK")].empty());
+  EXPECT_NE(refused[t.column("note")].find("slip regime"), std::string::npos) << refused[t.column("note")];
+  const double resolved = std::stod(at[{"101325", "resolved"}][t.column("k_eff_W_per_mK")]);
+  for (const char* p : {"10", "101325"}) {
+    std::string own = periodic_apart_sc;
+    own.replace(own.find("pressure_Pa = 101325"), 20, std::string("pressure_Pa = ") + p);
+    own += "[conduction]\nmodel = \"radical_face\"\n";
+    const Outcome r = run_cli("run " + dir.write("own.toml", own).string() + " --json -", dir.path() / "err2");
+    ASSERT_EQ(r.exit_code, 0) << slurp(dir.path() / "err2");
+    const double k = std::stod(at[{p, "radical_face"}][t.column("k_eff_W_per_mK")]);
+    EXPECT_NEAR(k / nlohmann::json::parse(r.out)["k_eff_W_per_mK"].get<double>(), 1.0, 1e-9) << p << " Pa";
+    if (std::string(p) == "101325")
+      EXPECT_NEAR(std::stod(at[{p, "radical_face"}][t.column("relative_error")]), k / resolved - 1.0, 1e-6);
+  }
+  EXPECT_TRUE(std::filesystem::exists(out / "compare_pressure.png"));
+  EXPECT_NE(slurp(out / "report.md").find("refused"), std::string::npos);
+  // Refused at every pressure: the compare fails with the refusal and leaves no folder.
+  const Outcome all = run_cli("compare " + scene.string() + " -o " + (dir.path() / "none").string() +
+                                  " --pressures 10,20 --models radical_face --repeats 1",
+                              dir.path() / "err3");
+  EXPECT_EQ(all.exit_code, 1);
+  EXPECT_NE(slurp(dir.path() / "err3").find("slip regime"), std::string::npos) << slurp(dir.path() / "err3");
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "none"));
 }
 
 }  // namespace

@@ -57,6 +57,15 @@ ModelRow run_model(const Scene& base, const std::string& name, const MaterialLib
   return row;
 }
 
+// The options' models (every model when none), each checked by name.
+std::vector<std::string> models_to_compare(const CompareOptions& options) {
+  const auto known = conduction_model_names();
+  for (const auto& m : options.models)
+    if (std::find(known.begin(), known.end(), m) == known.end())
+      throw Error("--models " + m, "unknown conduction model (tpdnet models lists them)");
+  return options.models.empty() ? known : options.models;
+}
+
 std::string report_text(const Scene& scene, const CompareResult& c) {
   std::ostringstream os;
   const auto& r = c.resolved;
@@ -120,11 +129,7 @@ std::vector<std::string> possibly_closest_models(const std::vector<ModelRow>& ro
 CompareResult compare_models(const Scene& scene, const MaterialLibrary& materials, const CompareOptions& options) {
   namespace fs = std::filesystem;
   if (options.out_dir.empty()) throw Error("compare", "no output folder");
-  std::vector<std::string> models = options.models.empty() ? conduction_model_names() : options.models;
-  const auto known = conduction_model_names();
-  for (const auto& m : models)
-    if (std::find(known.begin(), known.end(), m) == known.end())
-      throw Error("--models " + m, "unknown conduction model (tpdnet models lists them)");
+  const std::vector<std::string> models = models_to_compare(options);
   CreatedFolders out_dir(options.out_dir);
   OutputSet outputs;
   const fs::path csv_tmp = outputs.add(options.out_dir / "compare.csv");
@@ -173,6 +178,140 @@ CompareResult compare_models(const Scene& scene, const MaterialLibrary& material
   outputs.commit();
   out_dir.keep();
   out.files = {options.out_dir / "compare.csv", options.out_dir / "compare.png", options.out_dir / "report.md"};
+  return out;
+}
+
+namespace {
+
+std::string pressure_report(const Scene& scene, const PressureCompareResult& c) {
+  std::ostringstream os;
+  os << "# Conduction models against the resolved solve over gas pressure: " << scene.name << "\n\n";
+  os << "| pressure (Pa) | resolved k_eff (W/(m K)) | its estimate | resolve (s) |\n|---|---|---|---|\n";
+  for (const auto& p : c.points)
+    os << "| " << fmt(p.pressure_Pa, "%.4g") << " | "
+       << (p.resolved_W_per_mK ? fmt(*p.resolved_W_per_mK) : "refused: " + p.resolved_note) << " | "
+       << (p.resolved_W_per_mK ? "+-" + fmt(100.0 * p.resolved_estimate_W_per_mK / *p.resolved_W_per_mK, "%.2g") + "%"
+                               : "")
+       << " | " << fmt(p.resolve_s, "%.1f") << " |\n";
+  os << "\nEach model's error against the resolved value (its k_eff where the resolve refused):\n\n| model |";
+  for (const auto& p : c.points) os << " " << fmt(p.pressure_Pa, "%.4g") << " Pa |";
+  os << "\n|---|";
+  for (std::size_t k = 0; k < c.points.size(); ++k) os << "---|";
+  os << "\n";
+  for (std::size_t m = 0; m < c.points.front().rows.size(); ++m) {
+    os << "| " << c.points.front().rows[m].model << " |";
+    for (const auto& p : c.points) {
+      const ModelRow& r = p.rows[m];
+      if (!r.k_eff_W_per_mK)
+        os << " n/a |";
+      else if (p.resolved_W_per_mK)
+        os << " " << fmt(100.0 * r.relative_error, "%+.1f") << "% |";
+      else
+        os << " (" << fmt(*r.k_eff_W_per_mK, "%.4g") << ") |";
+    }
+    os << "\n";
+  }
+  for (const auto& p : c.points)
+    for (const auto& r : p.rows)
+      if (!r.k_eff_W_per_mK && &p == &c.points.front()) os << "\n- " << r.model << ": " << r.note;
+  os << "\n";
+  return os.str();
+}
+
+}  // namespace
+
+PressureCompareResult compare_models_over_pressure(const Scene& scene, const MaterialLibrary& materials,
+                                                   const CompareOptions& options,
+                                                   const std::vector<double>& pressures_Pa) {
+  namespace fs = std::filesystem;
+  if (options.out_dir.empty()) throw Error("compare", "no output folder");
+  if (pressures_Pa.empty()) throw Error("compare --pressures", "no pressures given");
+  std::vector<Scene> scenes;
+  for (double p : pressures_Pa) {  // every pressure checked before any solve
+    Scene s = scene;
+    try {
+      set_scene_number(s, "fluid.pressure_Pa", p);
+    } catch (const Error& e) {
+      throw Error(scene.source + ": compare --pressures " + fmt(p, "%g"), e.what());
+    }
+    scenes.push_back(std::move(s));
+  }
+  const std::vector<std::string> models = models_to_compare(options);
+  CreatedFolders out_dir(options.out_dir);
+  OutputSet outputs;
+  const fs::path csv_tmp = outputs.add(options.out_dir / "compare_pressure.csv");
+  const fs::path png_tmp = outputs.add(options.out_dir / "compare_pressure.png");
+  const fs::path report_tmp = outputs.add(options.out_dir / "report.md");
+
+  PressureCompareResult out;
+  std::optional<Error> first_refusal;
+  for (const Scene& s : scenes) {
+    PressurePoint point;
+    point.pressure_Pa = s.fluid.pressure_Pa;
+    if (options.progress) options.progress("resolving at " + fmt(point.pressure_Pa, "%g") + " Pa");
+    const auto t0 = Clock::now();
+    try {
+      const resolve::ResolveResult r = resolve::resolve_scene(s, materials, options.resolve);
+      point.resolved_W_per_mK = r.k_eff.value;
+      point.resolved_estimate_W_per_mK = r.k_eff.error_estimate;
+      point.resolved_note = r.k_eff.note;
+    } catch (const Error& e) {  // refused at this pressure (a gas beyond the slip range): the models still run
+      point.resolved_note = e.what();
+      if (!first_refusal) first_refusal = e;
+    }
+    point.resolve_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    for (const auto& m : models) {
+      if (options.progress) options.progress("model " + m + " at " + fmt(point.pressure_Pa, "%g") + " Pa");
+      ModelRow row = run_model(s, m, materials, options.repeats);
+      if (row.k_eff_W_per_mK && point.resolved_W_per_mK)
+        row.relative_error = *row.k_eff_W_per_mK / *point.resolved_W_per_mK - 1.0;
+      point.rows.push_back(row);
+    }
+    out.points.push_back(std::move(point));
+  }
+  if (std::none_of(out.points.begin(), out.points.end(), [](const PressurePoint& p) { return p.resolved_W_per_mK; }))
+    throw *first_refusal;
+
+  auto quoted = [](std::string note) {
+    std::replace(note.begin(), note.end(), '"', '\'');
+    return "\"" + note + "\"";
+  };
+  write_file_atomically(csv_tmp, [&](std::ostream& os) {
+    os << "pressure_Pa,model,k_eff_W_per_mK,error_estimate_W_per_mK,relative_error,run_s,note\n";
+    for (const auto& p : out.points) {
+      os << fmt(p.pressure_Pa, "%.10g") << ",resolved,"
+         << (p.resolved_W_per_mK ? fmt(*p.resolved_W_per_mK, "%.10g") + "," + fmt(p.resolved_estimate_W_per_mK, "%.3g")
+                                 : std::string(","))
+         << (p.resolved_W_per_mK ? ",0," : ",,") << fmt(p.resolve_s, "%.6g") << "," << quoted(p.resolved_note) << "\n";
+      for (const auto& r : p.rows)
+        os << fmt(p.pressure_Pa, "%.10g") << "," << r.model << ","
+           << (r.k_eff_W_per_mK ? fmt(*r.k_eff_W_per_mK, "%.10g") : "") << ",,"
+           << (r.k_eff_W_per_mK && p.resolved_W_per_mK ? fmt(r.relative_error, "%.6g") : "") << ","
+           << (r.k_eff_W_per_mK ? fmt(r.run_s, "%.6g") : "") << "," << quoted(r.note) << "\n";
+    }
+  });
+  LinePlot plot;
+  plot.title = scene.name + ": k_eff against gas pressure, the models and the resolved solve";
+  plot.x_label = "gas pressure (Pa)";
+  plot.y_label = "k_{eff} (W/(m K))";
+  plot.log_x = true;
+  plot.y_from_zero = false;
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    PlotSeries series{models[m], {}, "linespoints lw 2 pt 7"};
+    for (const auto& p : out.points)
+      if (p.rows[m].k_eff_W_per_mK) series.points.emplace_back(p.pressure_Pa, *p.rows[m].k_eff_W_per_mK);
+    if (!series.points.empty()) plot.series.push_back(std::move(series));
+  }
+  PlotSeries resolved{"resolved", {}, "points pt 5 ps 2 lc rgb 'black'"};
+  for (const auto& p : out.points)
+    if (p.resolved_W_per_mK) resolved.points.emplace_back(p.pressure_Pa, *p.resolved_W_per_mK);
+  plot.series.push_back(std::move(resolved));
+  write_line_plot_png(plot, png_tmp);
+  write_text_atomically(report_tmp, pressure_report(scene, out));
+  outputs.commit();
+  out_dir.keep();
+  out.files = {options.out_dir / "compare_pressure.csv", options.out_dir / "compare_pressure.png",
+               options.out_dir / "report.md"};
   return out;
 }
 

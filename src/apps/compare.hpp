@@ -47,4 +47,25 @@ std::vector<std::string> possibly_closest_models(const std::vector<ModelRow>& ro
 // scene (a gas on a model without a gas path) are rows with a note.
 CompareResult compare_models(const Scene& scene, const MaterialLibrary& materials, const CompareOptions& options);
 
+// The same at each gas pressure of a list (issue 37: the models across the seed's range of rarefaction):
+// compare_pressure.csv (a row per pressure and model, the resolved value's first), compare_pressure.png
+// (k_eff against pressure, the resolved values as points) and report.md (each model's error at each
+// pressure). Where the resolve refuses a pressure (a gas beyond its slip range) the models still run and the
+// resolved row carries the refusal; when it refuses every pressure the compare fails with the first refusal.
+struct PressurePoint {
+  double pressure_Pa = 0.0;
+  std::optional<double> resolved_W_per_mK;  // none: the resolve refused (resolved_note says why)
+  double resolved_estimate_W_per_mK = 0.0;
+  double resolve_s = 0.0;
+  std::string resolved_note;
+  std::vector<ModelRow> rows;  // relative_error against the resolved value where there is one
+};
+struct PressureCompareResult {
+  std::vector<PressurePoint> points;
+  std::vector<std::filesystem::path> files;
+};
+PressureCompareResult compare_models_over_pressure(const Scene& scene, const MaterialLibrary& materials,
+                                                   const CompareOptions& options,
+                                                   const std::vector<double>& pressures_Pa);
+
 }  // namespace tpdnet

@@ -220,7 +220,10 @@ int compare_command(const CompareArgs& args) {
   options.out_dir = args.out_dir;
   if (::isatty(STDERR_FILENO) != 0)
     options.progress = [](const std::string& line) { std::fprintf(stderr, "\r\033[Kcompare: %s", line.c_str()); };
-  const CompareResult result = compare_models(scene, MaterialLibrary::builtin(), options);
+  if (!args.pressures_Pa.empty())
+    compare_models_over_pressure(scene, MaterialLibrary::builtin(), options, args.pressures_Pa);
+  else
+    compare_models(scene, MaterialLibrary::builtin(), options);
   end_progress_line();
   std::ifstream report(args.out_dir + "/report.md");
   std::cout << report.rdbuf();

@@ -60,6 +60,7 @@ struct CompareArgs {
   std::string out_dir;
   std::vector<std::string> models;  // empty: all
   int repeats = 3;
+  std::vector<double> pressures_Pa;  // empty: the scene's own pressure only
   resolve::ResolveOptions resolve;
 };
 

@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
   sweep
       ->add_option("--threads", sweep_args.threads,
                    "Threads for a pcg-ic sweep's points: 1, or 2 and more for two solving from both ends (0: two on a "
-                   "machine with two cores)")
+                   "machine with two cores); a face model's sweep runs on one")
       ->check(CLI::Range(0u, 1024u))
       ->capture_default_str();
 
@@ -181,6 +181,11 @@ int main(int argc, char** argv) {
   compare->add_option("--repeats", compare_args.repeats, "Each model's run time is the fastest of N runs")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  compare
+      ->add_option("--pressures", compare_args.pressures_Pa,
+                   "Comma-separated gas pressures in Pa: the compare at each (compare_pressure.csv, .png, report.md)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
   add_resolve_options(compare, compare_args.resolve);
 
   PackArgs pack_args;
