@@ -1,7 +1,8 @@
 // The flux-tube integral over a radical face (conduction_formulas.hpp): Gauss-Legendre in ln(rho) on
 // pieces between the integrand's kinks (the shadows' rims, the spheres' intersection circle, the edges'
 // and vertices' distances from the foot), each piece at most one e-fold long and mapped flat at both ends
-// (where the integrand may end in a square root: a sphere's rim, an edge's distance).
+// (where the integrand may end in a square root: a sphere's rim, an edge's distance); the same points kept
+// per pair for repeated queries (face_tube_nodes.hpp).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -187,7 +188,6 @@ FaceTubeNodes face_tube_nodes(const FaceShape& face, double Ri, double Rj, doubl
   for (std::size_t p = 0; p + 1 < out.ends_m.size(); ++p) points += piece_point_count(out.ends_m[p], out.ends_m[p + 1]);
   out.rho_m.reserve(points);
   out.weight_m2.reserve(points);
-
   out.first_point.reserve(out.ends_m.size());
   for (std::size_t p = 0; p + 1 < out.ends_m.size(); ++p) {
     out.first_point.push_back(static_cast<std::uint32_t>(out.rho_m.size()));
