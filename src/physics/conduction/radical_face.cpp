@@ -123,7 +123,7 @@ class RadicalFace final : public ConductionModel {
         gas_W_per_K -= H_c / spot * (t.spot_shadow_uniform_W_per_K + factor * t.spot_shadow_excess_W_per_K);
         const conduction::FaceTubes bare = conduction::face_tubes_W_per_K(
             *p.face, p.radius_i_m, p.radius_j_m, p.distance_m, 0.0, ki, kj, gas->conductivity_W_per_mK,
-            gas->jump_distance_m, spreading, 0.0, p.face_nodes);
+            gas->jump_distance_m, spreading, 0.0, p.face_nodes, p.face_columns);
         gas_W_per_K = std::max(gas_W_per_K, gas_of(bare, 0.0, 0.0) - H_c);
       }
       out.gas_W_per_K = std::max(0.0, gas_W_per_K);
