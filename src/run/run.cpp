@@ -421,8 +421,14 @@ void SceneRunner::set_up(const Scene& base, SceneBed bed, double bed_s) {
   bed_.near = std::make_shared<const std::vector<Contact>>(std::move(near));
   // The faces' geometry work once for all the solves a sweep or a Python Model expects (a single run does
   // without: it would only cost the memory).
-  if (bed_.faces && expected_solves_ > 1)
+  if (bed_.faces && expected_solves_ > 1) {
     bed_.face_nodes = face_quadrature(*model_, *bed_.packing, *bed_.contacts, *bed_.near, *bed_.faces);
+    if (!bed_.face_nodes)  // the face models all keep points: none means over the budget
+      bed_.warnings.push_back(
+          "the faces' quadrature points would take more than " + std::to_string(face_quadrature_budget_bytes >> 20) +
+          " MiB on this bed, so they are not kept between solves: each point of the sweep (or query of the "
+          "Model) integrates every face again, as a single run does");
+  }
   bed_.times.near_pairs_s = clock.lap();
   if (base.boundary.normalize) {  // a property of the bed and its sets: once for every point of a sweep
     const KnownFaces known = bed_.faces ? KnownFaces{bed_.near.get(), bed_.faces.get()} : KnownFaces{};
