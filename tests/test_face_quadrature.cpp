@@ -110,6 +110,11 @@ TEST(FaceQuadrature, ColumnsAreReusedForTheSameSolidsAndRemadeForOthers) {
   EXPECT_NE(reused.spot_shadow_excess_W_per_K, fresh.spot_shadow_excess_W_per_K);
   expect_same(tubes(30.0, 0.3, 0.02, nullptr), tubes(30.0, 0.3, 0.02, &columns), "other solids and spot");
   expect_same(tubes(30.0, 0.3, 0.02, nullptr), tubes(30.0, 0.3, 0.02, &columns), "the same again");
+  // New solids first seen by a query without the spot (all points kept, no first piece of its own): the spot's
+  // kept first piece, the same ends as before, gets the new solids' columns too.
+  tubes(50.0, 0.3, 0.0, &columns);
+  expect_same(tubes(50.0, 0.3, 0.02, nullptr), tubes(50.0, 0.3, 0.02, &columns), "new solids seen without the spot");
+  expect_same(tubes(70.0, 0.3, 0.02, nullptr), tubes(70.0, 0.3, 0.02, &columns), "new solids, the same first piece");
 }
 
 // Points made for other spheres or another spreading length are not used: the fresh integral, unchanged.

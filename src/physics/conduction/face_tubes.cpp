@@ -60,10 +60,13 @@ std::vector<double> tube_kinks(const FaceShape& face, double Ri, double Rj, doub
 // The tubes' points on one piece [from, to]: Gauss-Legendre in ln(rho) on e-folds, ln rho = s0 + h (m +
 // phi(t)), phi = 3t^2 - 2t^3 flat at both ends, so the square-root ends of the integrand (a sphere's rim, an
 // edge's distance) become smooth in t. visit(rho, weight) in order; weight holds rho^2 and the face's angle.
+// How many Gauss pieces of at most an e-fold [from, to] takes.
+int efold_pieces(double s0, double s1) { return std::max(1, static_cast<int>(std::ceil(s1 - s0))); }
+
 template <class Visit>
 void piece_points(const FaceShape& face, double from, double to, Visit&& visit) {
   const double s0 = std::log(from), s1 = std::log(to);
-  const int n = std::max(1, static_cast<int>(std::ceil(s1 - s0)));
+  const int n = efold_pieces(s0, s1);
   const double h = (s1 - s0) / n;
   for (int m = 0; m < n; ++m) {
     for (std::size_t q = 0; q < gl_x.size(); ++q) {
@@ -80,8 +83,7 @@ std::pair<double, double> half_chords_m(double Ri, double Rj, double rho) {
 }
 
 std::size_t piece_point_count(double from, double to) {
-  return gl_x.size() *
-         static_cast<std::size_t>(std::max(1, static_cast<int>(std::ceil(std::log(to) - std::log(from)))));
+  return gl_x.size() * static_cast<std::size_t>(efold_pieces(std::log(from), std::log(to)));
 }
 
 // Where b's pieces are the nodes': from b's piece `from` on they are the nodes' pieces `node_piece`,
@@ -282,13 +284,14 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
   };
   if (kept) {
     const std::size_t n = nodes->rho_m.size();
-    if (kept->solid_i_W_per_mK != ki_share || kept->solid_j_W_per_mK != kj_share || kept->fluid_W_per_mK != kf ||
-        kept->resistance_m2K_per_W.size() != n) {
+    const bool new_solids = kept->solid_i_W_per_mK != ki_share || kept->solid_j_W_per_mK != kj_share ||
+                            kept->fluid_W_per_mK != kf || kept->resistance_m2K_per_W.size() != n;
+    if (new_solids) {
       fill_columns(nodes->rho_m, kept->resistance_m2K_per_W, kept->kind);
       kept->solid_i_W_per_mK = ki_share;
       kept->solid_j_W_per_mK = kj_share;
       kept->fluid_W_per_mK = kf;
-      kept->first_from_m = -1.0;  // its columns were for the old solids
+      if (!own_first) kept->first_from_m = -1.0;  // a kept first piece's columns are for the old solids
     }
     if (spot_m > 0.0 && (kept->spot_m != spot_m || kept->spot_share.size() != n)) {
       kept->spot_share.resize(n);
@@ -306,6 +309,8 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
       kept->first_from_m = b[0];
       kept->first_to_m = b[1];
       kept->first_spot_m = -1.0;
+    } else if (own_first && new_solids) {  // the same points, the new solids' columns
+      fill_columns(kept->first_rho_m, kept->first_resistance_m2K_per_W, kept->first_kind);
     }
     if (own_first && spot_m > 0.0 && kept->first_spot_m != spot_m) {
       kept->first_spot_share.resize(kept->first_rho_m.size());
