@@ -211,9 +211,8 @@ std::string pressure_report(const Scene& scene, const PressureCompareResult& c) 
     }
     os << "\n";
   }
-  for (const auto& p : c.points)
-    for (const auto& r : p.rows)
-      if (!r.k_eff_W_per_mK && &p == &c.points.front()) os << "\n- " << r.model << ": " << r.note;
+  for (const auto& r : c.points.front().rows)  // why a model does not apply (the first pressure's note)
+    if (!r.k_eff_W_per_mK) os << "\n- " << r.model << ": " << r.note;
   os << "\n";
   return os.str();
 }
