@@ -150,6 +150,7 @@ add_library(tpdnet_lib SHARED
   src/tessellation/face_pairs.cpp
   src/resolve/discretize.cpp
   src/resolve/level.cpp
+  src/resolve/neck_link.cpp
   src/resolve/periodic.cpp
   src/resolve/richardson.cpp
   src/resolve/resolve.cpp

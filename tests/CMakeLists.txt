@@ -44,6 +44,7 @@ set(TPDNET_TESTS
   test_resolve
   test_resolve_jump
   test_resolve_periodic
+  test_resolve_links
   test_csv
   test_tessellation
   test_face_model

@@ -70,17 +70,17 @@ TEST(Compare, AModelWithoutAPathIsARowAndTheRestMatchTheirOwnRuns) {
 }
 
 TEST(Compare, ARefusedCompareLeavesNoFolder) {
-  // Touching spheres whose necks the default grid cannot resolve: the resolve refuses, and neither the output
-  // folder nor the missing folder above it is left behind.
+  // A gas past the slip regime at the particles' scale: the resolve refuses, and neither the output folder
+  // nor the missing folder above it is left behind. (Touching spheres whose necks the grid cannot resolve
+  // were the refusal here; their necks are links now.)
   TempDir dir;
   std::string text = periodic_apart_sc;
-  text.replace(text.find("spacing_m = 2.5e-3\n"), 19, "");
-  text.replace(text.find("kind = \"periodic\""), 17, "kind = \"slab\"");
-  const auto scene = dir.write("touching.toml", text);
+  text.replace(text.find("pressure_Pa = 101325"), 20, "pressure_Pa = 10");
+  const auto scene = dir.write("rarefied.toml", text);
   const Outcome o =
       run_cli("compare " + scene.string() + " -o " + (dir.path() / "new" / "cmp").string(), dir.path() / "err");
   EXPECT_EQ(o.exit_code, 1) << slurp(dir.path() / "err");
-  EXPECT_NE(slurp(dir.path() / "err").find("neck"), std::string::npos) << slurp(dir.path() / "err");
+  EXPECT_NE(slurp(dir.path() / "err").find("pressure_Pa"), std::string::npos) << slurp(dir.path() / "err");
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "new"));
   // A folder that was there before stays, with what it held.
   std::filesystem::create_directory(dir.path() / "mine");

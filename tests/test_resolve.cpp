@@ -206,9 +206,10 @@ TEST(Resolve, RefusesWhatItCannotResolve) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("GB"), std::string::npos) << e.what();
   }
-  // A touching lattice's Hertz necks against a uniform grid that cannot see them.
+  // A touching lattice's Hertz necks (a/R = 0.1) against a uniform grid that can neither resolve them nor
+  // carry them as links (over half a cell).
   const std::string touching =
-      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 0.3\n"
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 281\n"
       "[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"periodic\"\n";
   resolve::ResolveOptions uniform;
   uniform.grading = 1.0;
@@ -234,19 +235,23 @@ TEST(Resolve, RefusesWhatItCannotResolve) {
 
 TEST(Resolve, VacuumNeckMatchesTheSpotWithTheSpheresInSeries) {
   // Touching sc lattice in vacuum, a/R = 0.05: the contact spot in two half-spaces conducts 2 k_s a (the seed's
-  // constriction), and each sphere, fed through its two poles, adds about 1/(2 k_s R) in series (docs/models.md):
-  // per cell k_eff = H / (2R) with 1/H = 1/(2 k_s a) + 1/(k_s R), i.e. the spot's k_s a/R times 1/(1 + 2a/R) =
-  // 0.909. The series form is first order in a/R; the resolve at its defaults gives -1.5% of it here (levels
-  // 0.6606, 0.6620, 0.6717 W/(m K): not monotone, estimate +-1.4%), -0.7% at 128 cells per diameter with six
-  // across the neck. Within 2% of the series form, then, and so well away from the spot alone (+10%).
+  // constriction), and each sphere between its two contacts adds, to first order in a/R, (ln(4R/a) - 1 - L) /
+  // (2 pi k_s R) with L = -0.1137 (tests/test_resolve_links.cpp): k_eff = 0.9473 of the spot's k_s a / R. The
+  // neck is under half a cell at the default 16 cells per diameter, so the lattice is solved as a periodic
+  // block with its contacts as links: measured 0.9539 +- 0.0084 of the spot (levels 0.9733, 0.9664, 0.9606),
+  // +0.7% of the first-order form. (The eighth cell with the neck resolved gave 0.876 +- 0.010 at its
+  // defaults and 0.848 to 0.884 at 128 to 200 cells per diameter, converging at first order in h / a: a
+  // reference whose estimate did not cover its error.)
   const std::string scene =
       "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 35.1\n"
       "[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"periodic\"\n";
   const auto r = resolve_text(scene);
   const double R = 1e-3, a = r.min_neck_radius_m, k_s = r.solid_W_per_mK;
   EXPECT_NEAR(a / R, 0.05, 0.002);
-  const double series = 1.0 / (1.0 / (2.0 * k_s * a) + 1.0 / (k_s * R)) / (2.0 * R);
-  EXPECT_NEAR(r.k_eff.value / series, 1.0, 0.02) << "spot alone " << k_s * a / R << ", series " << series;
+  EXPECT_EQ(r.linked_necks, r.necks);
+  const double spot = k_s * a / R;
+  const double first_order = 1.0 / (1.0 + (a / R) * (std::log(4.0 * R / a) - 1.0 + 0.1137) / std::numbers::pi);
+  EXPECT_NEAR(r.k_eff.value / spot / first_order, 1.0, 0.015) << "spot " << spot;
 }
 
 // A slab bed of 2 x 2 x 4 spheres apart (no contacts) in air: the network's hot and cold layers are held

@@ -66,6 +66,12 @@ void add_resolve_options(CLI::App* app, tpdnet::resolve::ResolveOptions& o) {
                   "Cells across the smallest contact radius at the coarsest level, at least")
       ->check(CLI::Range(0.25, 100.0))
       ->capture_default_str();
+  app->add_option("--link-below-cells", o.link_below_cells,
+                  "Beds and periodic cells: a contact neck narrower than this many of the finest level's cells is a "
+                  "link between its spheres' cells carrying its constriction, not a resolved solid (0: resolve "
+                  "every neck)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app->add_option(
          "--grading", o.grading,
          "Unit cells: coarse over fine spacing about the planes of contacts and gaps (0: automatic, 1: uniform)")

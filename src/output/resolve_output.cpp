@@ -39,6 +39,7 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
   j["hashin_shtrikman_upper_W_per_mK"] = r.hashin_shtrikman_upper_W_per_mK;
   j["spheres"] = r.spheres;
   j["necks"] = r.necks;
+  j["linked_necks"] = r.linked_necks;
   j["min_neck_radius_m"] = r.min_neck_radius_m;
   j["grading"] = r.grading;
   if (r.network_k_eff_W_per_mK) {
@@ -51,6 +52,7 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
                   {"refinement", o.refinement},
                   {"samples", o.samples},
                   {"neck_min_cells", o.neck_min_cells},
+                  {"link_below_cells", o.link_below_cells},
                   {"grading", r.grading},
                   {"omit_necks", o.omit_necks},
                   {"temperature_jump", o.temperature_jump},
@@ -166,6 +168,13 @@ std::string resolve_summary_text(const Scene& scene, const resolve::ResolveResul
   if (r.wall_jump_m > 0.0) {
     std::snprintf(buf, sizeof buf, "gas: temperature jump g = %.3g m at every solid surface (M = 2 g = %.3g m)\n",
                   r.wall_jump_m, 2.0 * r.wall_jump_m);
+    os << buf;
+  }
+  if (r.linked_necks > 0) {
+    std::snprintf(buf, sizeof buf,
+                  "contacts: %zu of %zu necks, narrower than link_below_cells of the finest cells, are links between "
+                  "their spheres' cells (the constriction the grid does not carry)\n",
+                  r.linked_necks, r.necks);
     os << buf;
   }
   if (r.network_k_eff_W_per_mK) {

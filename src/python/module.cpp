@@ -533,6 +533,8 @@ PYBIND11_MODULE(_tpdnet, m) {
             o.samples = value.cast<int>();
           else if (k == "neck_min_cells")
             o.neck_min_cells = value.cast<double>();
+          else if (k == "link_below_cells")
+            o.link_below_cells = value.cast<double>();
           else if (k == "grading")
             o.grading = value.cast<double>();
           else if (k == "omit_necks")
@@ -548,9 +550,11 @@ PYBIND11_MODULE(_tpdnet, m) {
           else if (k == "max_memory_GB")
             o.max_memory_GB = value.cast<double>();
           else
-            throw Error("resolve: " + k,
-                        "unknown option (cells_per_diameter, levels, refinement, samples, neck_min_cells, grading, "
-                        "omit_necks, temperature_jump, overlap_contacts, smg, tolerance, max_memory_GB)");
+            throw Error(
+                "resolve: " + k,
+                "unknown option (cells_per_diameter, levels, refinement, samples, neck_min_cells, link_below_cells, "
+                "grading, "
+                "omit_necks, temperature_jump, overlap_contacts, smg, tolerance, max_memory_GB)");
         }
         resolve::ResolveResult r;
         {

@@ -99,7 +99,7 @@ class Locator {
       d = std::sqrt(d);
       s.length_m = d;
       for (int k = 0; k < 3; ++k) s.unit[k] = (b.centre_m[k] - a.centre_m[k]) / d;
-      s.radius2 = sq(nk.radius_m);
+      s.radius2 = nk.linked ? 0.0 : sq(nk.radius_m);  // a linked neck is no solid: its link carries it
       s.split_m = radical_plane_distance_m(d, a.radius_m, b.radius_m);
       s.k_i = a.conductivity_W_per_mK;
       s.k_j = b.conductivity_W_per_mK;
@@ -452,6 +452,7 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
   const int nx = grid.cells[0], ny = grid.cells[1], nz = grid.cells[2];
   Discretization out;
   std::vector<std::int32_t> label(n, fluid_label);
+  std::vector<std::uint8_t> solid_centre(n, 0);  // the cell's centre lies in a solid (a sphere, a neck, the shell)
   out.sphere_at.assign(n, -1);
   out.active.assign(n, 1);
   out.fixed.assign(n, 0);
@@ -469,6 +470,8 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
         label[c] = cell_label(g, lo, hi, spheres, necks);
         const Phase at = locator.phase_at(grid.centre(i, j, k), spheres, {});
         out.sphere_at[c] = at.sphere;
+        solid_centre[c] =
+            at.solid || (label[c] == mixed_label && locator.phase_at(grid.centre(i, j, k), spheres, necks).solid);
         if (g.fixed_by == FixedBy::spheres) {
           if (at.sphere >= 0)
             out.fixed[c] = static_cast<std::int8_t>(g.spheres[static_cast<std::size_t>(at.sphere)].fixed);
@@ -496,21 +499,59 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
   // the two nodes' temperatures are, as the ghost-fluid treatment of jumps does (Liu, Fedkiw & Kang, J.
   // Comput. Phys. 160 (2000) 151); segments beside it that run through solid short-circuit a node in the
   // fluid at large k_s/k_f.
+  // Two different spheres (not two copies of one in a periodic cell).
+  auto two_bodies = [&](std::int32_t s, std::int32_t t) {
+    if (s < 0 || t < 0 || s == t) return false;
+    const Vec3& a = g.spheres[static_cast<std::size_t>(s)].centre_m;
+    const Vec3& b = g.spheres[static_cast<std::size_t>(t)].centre_m;
+    double off = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      double x = a[d] - b[d];
+      if (g.fixed_by == FixedBy::periodic) {
+        const double L = g.domain.hi[d] - g.domain.lo[d];
+        x -= L * std::nearbyint(x / L);
+      }
+      off = std::max(off, std::abs(x));
+    }
+    return off > 1e-9 * g.mean_diameter_m;
+  };
   auto sampled_k = [&](const Vec3& lo, const Vec3& hi, int axis, std::vector<std::int32_t>& spheres,
-                       std::vector<std::int32_t>& necks, std::vector<Break>& breaks) {
+                       std::vector<std::int32_t>& necks, std::vector<Break>& breaks, int per_axis) {
     locator.near(lo, hi, spheres, necks);
+    // Segments beside the centre line average one body's surface across the face. Where two spheres meet the
+    // face's box they can join one to the other's node: across an inclined contact the staircase puts much of
+    // a cell of sphere j, or of the vacuum between, in sphere i, and such segments conducted between touching
+    // spheres in vacuum where only their neck may (measured: a touching fcc cell without necks or links,
+    // 0.16 W/(m K) at k_s = 1 against the 1e-16 of its vacuum). Such a face takes the centre line alone,
+    // which crosses from one node's phase to the other's through whatever lies between.
+    std::int32_t first = -1;
+    for (const std::int32_t s : spheres) {
+      if (per_axis == 1) break;
+      const auto& sp = g.spheres[static_cast<std::size_t>(s)];
+      double near2 = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const double c = sp.centre_m[d];
+        const double dn = c < lo[d] ? lo[d] - c : c > hi[d] ? c - hi[d] : 0.0;
+        near2 += dn * dn;
+      }
+      if (near2 >= sq(sp.radius_m)) continue;
+      if (first < 0)
+        first = s;
+      else if (two_bodies(first, s))
+        per_axis = 1;
+    }
     const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
     const double length = hi[axis] - lo[axis];
     double sum = 0.0;
     Vec3 p{};
-    for (int u = 0; u < samples; ++u)
-      for (int v = 0; v < samples; ++v) {
-        p[a1] = lo[a1] + (u + 0.5) / samples * (hi[a1] - lo[a1]);
-        p[a2] = lo[a2] + (v + 0.5) / samples * (hi[a2] - lo[a2]);
+    for (int u = 0; u < per_axis; ++u)
+      for (int v = 0; v < per_axis; ++v) {
+        p[a1] = lo[a1] + (u + 0.5) / per_axis * (hi[a1] - lo[a1]);
+        p[a2] = lo[a2] + (v + 0.5) / per_axis * (hi[a2] - lo[a2]);
         const double resistance = locator.line_resistance(p, axis, lo[axis], hi[axis], spheres, necks, breaks);
         if (std::isfinite(resistance)) sum += length / resistance;
       }
-    return sum / (samples * samples);
+    return sum / (per_axis * per_axis);
   };
 
   // 2. Faces between cells.
@@ -551,7 +592,9 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
             Vec3 hi{grid.nodes_m[0][i + 1], grid.nodes_m[1][j + 1], grid.nodes_m[2][k + 1]};
             lo[axis] = below;
             hi[axis] = grid.mid(axis, ijk[axis]);
-            k_face = sampled_k(lo, hi, axis, spheres, necks, cuts);
+            // Segments beside the centre line only between two nodes in solid: from a node in the fluid
+            // they run through the solid beside it and make the node a bridge between bodies (see sampled_k).
+            k_face = sampled_k(lo, hi, axis, spheres, necks, cuts, solid_centre[c] && solid_centre[b] ? samples : 1);
             ++sampled;
           }
           (*faces[axis])[c] = k_face * area_over_length;
@@ -591,7 +634,7 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
               hi[axis] = grid.mid(axis, ijk[axis]);
             else
               lo[axis] = grid.mid(axis, ijk[axis]);
-            k_face = sampled_k(lo, hi, axis, spheres, necks, cuts);
+            k_face = sampled_k(lo, hi, axis, spheres, necks, cuts, samples);
             ++out.sampled_faces;
           }
           const std::size_t slot = static_cast<std::size_t>(u) + static_cast<std::size_t>(grid.cells[a1]) * v;

@@ -12,6 +12,8 @@ LevelCells discretize_level(const Geometry& g, const Grid& grid, const ResolveOp
   const int samples = options.samples > 0 ? options.samples : g.fluid_conductivity_W_per_mK > 0.0 ? 1 : 4;
   LevelCells out;
   out.disc = discretize(g, grid, samples);
+  out.links = neck_links(g, grid);
+  level.linked_necks = static_cast<long long>(out.links.size());
   level.sampled_faces = out.disc.sampled_faces;
   out.cells = grid.cells;
   out.stride = {1, static_cast<std::size_t>(grid.cells[0]),

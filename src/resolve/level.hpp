@@ -3,12 +3,14 @@
 // system with the level's statistics, and the finest level's field.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "resolve/discretize.hpp"
+#include "resolve/neck_link.hpp"
 #include "solvers/struct_grid_system.hpp"
 #include "tpdnet/resolve/resolve.hpp"
 
@@ -22,6 +24,7 @@ struct LevelField {
 // A level's face conductances and its cells' numbering (x fastest).
 struct LevelCells {
   Discretization disc;
+  std::vector<NeckLink> links;  // the linked necks (sub-grid contacts) between two cells each
   std::array<int, 3> cells{0, 0, 0};
   std::array<std::size_t, 3> stride{1, 1, 1};
   std::size_t size() const { return stride[2] * static_cast<std::size_t>(cells[2]); }
@@ -29,6 +32,32 @@ struct LevelCells {
     return {static_cast<int>(c % stride[1]), static_cast<int>((c / stride[1]) % static_cast<std::size_t>(cells[1])),
             static_cast<int>(c / stride[2])};
   }
+};
+
+// A level's linked necks by cell, both ends, for the cells a conducting path reaches.
+class LinkEnds {
+ public:
+  explicit LinkEnds(const std::vector<NeckLink>& links) {
+    for (const NeckLink& l : links) {
+      ends_.push_back({l.cell_i, l.cell_j, l.conductance_W_per_K});
+      ends_.push_back({l.cell_j, l.cell_i, l.conductance_W_per_K});
+    }
+    std::sort(ends_.begin(), ends_.end(), [](const End& a, const End& b) { return a.cell < b.cell; });
+  }
+  // f(other cell, conductance) for each link at cell c.
+  template <class F>
+  void for_links(std::size_t c, F&& f) const {
+    auto it = std::lower_bound(ends_.begin(), ends_.end(), c, [](const End& e, std::size_t x) { return e.cell < x; });
+    for (; it != ends_.end() && it->cell == c; ++it) f(it->other, it->conductance);
+  }
+  bool empty() const { return ends_.empty(); }
+
+ private:
+  struct End {
+    std::size_t cell, other;
+    double conductance;
+  };
+  std::vector<End> ends_;
 };
 
 // Discretizes `g` on `grid` (options.samples segments per face, or 1 in a fluid and 4 in vacuum) and records

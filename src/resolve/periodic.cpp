@@ -90,6 +90,21 @@ Geometry periodize(const Geometry& cell, const Vec3& L) {
   return g;
 }
 
+std::vector<SolidNeck> touching_necks(const std::vector<SolidSphere>& spheres, double length_m, double nearest_m,
+                                      double neck_radius_m) {
+  PeriodicBox box;
+  box.periodic = {true, true, true};
+  box.length_m = {length_m, length_m, length_m};
+  std::vector<SolidNeck> out;
+  for (std::size_t s = 0; s < spheres.size(); ++s)
+    for (std::size_t t = s + 1; t < spheres.size(); ++t) {
+      const Vec3 d = box.displacement(spheres[s].centre_m, spheres[t].centre_m);
+      if (std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) <= nearest_m * (1.0 + 1e-9))
+        out.push_back({static_cast<int>(s), static_cast<int>(t), neck_radius_m});
+    }
+  return out;
+}
+
 LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double delta_T, double k_per_heat_flow,
                                  const ResolveOptions& options, LevelField* field) {
   if (g.fixed_by != FixedBy::periodic) throw InternalError("resolve", "solve_periodic_level needs a periodic cell");
@@ -101,6 +116,7 @@ LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double del
   const auto& stride = cells.stride;
   std::vector<double>* faces[3] = {&disc.west, &disc.south, &disc.down};
   const int axis = g.axis;
+  const LinkEnds link_ends(cells.links);
   auto coords = [&](std::size_t c) { return cells.coords(c); };
   // The cell below c along d (the last one, one period lower, from the first layer).
   auto below = [&](std::size_t c, const std::array<int, 3>& ijk, int d) {
@@ -135,9 +151,11 @@ LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double del
       const std::size_t c = queue.front();
       queue.pop_front();
       if (c != pinned) unknown[c] = 1;
-      for_faces(c, coords(c), [&](std::size_t b, double) {
+      auto visit = [&](std::size_t b, double) {
         if (!seen[b]) seen[b] = 1, queue.push_back(b);
-      });
+      };
+      for_faces(c, coords(c), visit);
+      link_ends.for_links(c, visit);
     }
     for (std::size_t c = 0; c < n; ++c)
       if (!seen[c]) ++level.unconnected_cells;
@@ -160,6 +178,7 @@ LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double del
     const auto ijk = coords(c);
     double diag = 0.0;
     for_faces(c, ijk, [&](std::size_t, double G) { diag += G; });
+    link_ends.for_links(c, [&](std::size_t, double G) { diag += G; });
     sys.diagonal[c] = diag;
     sys.guess[c] = -delta_T * (grid.mid(axis, ijk[axis]) - x_pinned) / L;
   }
@@ -173,6 +192,14 @@ LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double del
     wrap_faces.emplace_back(c, b);
     if (unknown[c]) sys.rhs[c] += G * delta_T;
     if (unknown[b]) sys.rhs[b] -= G * delta_T;
+  }
+  // Each link: T = u - (periods along the axis) delta_T at its ends, so its flow G (T_i - T_j) puts
+  // G (m_i - m_j) delta_T on row i's right-hand side and takes it from row j's.
+  for (const NeckLink& l : cells.links) {
+    const double jump = l.conductance_W_per_K * (l.periods_i - l.periods_j) * delta_T;
+    if (unknown[l.cell_i]) sys.rhs[l.cell_i] += jump;
+    if (unknown[l.cell_j]) sys.rhs[l.cell_j] -= jump;
+    if (unknown[l.cell_i] && unknown[l.cell_j]) sys.links.push_back({l.cell_i, l.cell_j, l.conductance_W_per_K});
   }
   // The faces of the middle plane along the axis, for the balance.
   const int middle = grid.cells[axis] / 2;
@@ -200,6 +227,17 @@ LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double del
     for (const std::size_t c : middle_faces) {
       const std::size_t b = c - stride[axis];
       if (seen[c] && seen[b]) mid += axis_faces[c] * (at(b) - at(c));
+    }
+    // A link's flow along +axis through the planes it crosses (the cell's face at lo, the middle plane).
+    for (const NeckLink& l : cells.links) {
+      if (!seen[l.cell_i] || !seen[l.cell_j]) continue;
+      const double flow =
+          l.conductance_W_per_K * (at(l.cell_i) - l.periods_i * delta_T - at(l.cell_j) + l.periods_j * delta_T);
+      auto crossings = [&](double plane) {
+        return std::floor((l.axis_j_m - plane) / L) - std::floor((l.axis_i_m - plane) / L);
+      };
+      face += flow * crossings(g.domain.lo[axis]);
+      mid += flow * crossings(grid.nodes_m[axis][static_cast<std::size_t>(middle)]);
     }
   };
   sys.accept = [&](const std::vector<double>& u) {

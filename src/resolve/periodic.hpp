@@ -12,6 +12,11 @@ namespace tpdnet::resolve {
 // mean diameter of the cell (images carry particle -1) and each neck between the copies it joins there.
 Geometry periodize(const Geometry& cell, const Vec3& length_m);
 
+// Necks of radius neck_radius_m between every two of `spheres` (centres in a cubic periodic box of side
+// length_m) whose minimum-image distance is at most nearest_m (a lattice's touching neighbours).
+std::vector<SolidNeck> touching_necks(const std::vector<SolidSphere>& spheres, double length_m, double nearest_m,
+                                      double neck_radius_m);
+
 // One level of a FixedBy::periodic geometry: T(x + L e_axis) = T(x) - delta_T, one cell pinned (the field's
 // constant), the heat flow through the cell's face normal to the axis, checked against the flow through
 // its middle plane (energy_balance).

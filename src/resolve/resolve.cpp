@@ -14,6 +14,7 @@
 
 #include "base/format.hpp"
 #include "resolve/discretize.hpp"
+#include "resolve/level.hpp"
 #include "resolve/periodic.hpp"
 #include "solvers/solver_module.hpp"
 #include "tpdnet/base/error.hpp"
@@ -50,6 +51,7 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
   const auto& stride = cells.stride;
   std::vector<double>* faces[3] = {&disc.west, &disc.south, &disc.down};
   const int axis = g.axis, a1 = (axis + 1) % 3;
+  const LinkEnds link_ends(cells.links);
   auto coords = [&](std::size_t c) { return cells.coords(c); };
   auto layer_slot = [&](const std::array<int, 3>& ijk) {
     return static_cast<std::size_t>(ijk[a1]) + static_cast<std::size_t>(grid.cells[a1]) * ijk[(axis + 2) % 3];
@@ -91,12 +93,14 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
       const std::size_t c = queue.front();
       queue.pop_front();
       if (disc.fixed[c] == 0) unknown[c] = 1;
-      for_faces(c, coords(c), [&](std::size_t b, double) {
+      auto visit = [&](std::size_t b, double) {
         if (!seen[b]) {
           seen[b] = 1;
           queue.push_back(b);
         }
-      });
+      };
+      for_faces(c, coords(c), visit);
+      link_ends.for_links(c, visit);
     }
     for (std::size_t c = 0; c < n; ++c)
       if (disc.active[c] && !seen[c]) ++level.unconnected_cells;
@@ -117,17 +121,21 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
   for (std::size_t c = 0; c < n; ++c) {
     const auto ijk = coords(c);
     if (disc.fixed[c] != 0) {
-      for_faces(c, ijk, [&](std::size_t b, double G) {
+      auto keep = [&](std::size_t b, double G) {
         if (disc.fixed[b] != disc.fixed[c]) fixed_faces.push_back({c, b, G});
-      });
+      };
+      for_faces(c, ijk, keep);
+      link_ends.for_links(c, keep);
       continue;
     }
     if (!unknown[c]) continue;
     double diag = 0.0, rhs = 0.0;
-    for_faces(c, ijk, [&](std::size_t b, double G) {
+    auto couple = [&](std::size_t b, double G) {
       diag += G;
       if (disc.fixed[b] != 0) rhs += G * fixed_rise(b);
-    });
+    };
+    for_faces(c, ijk, couple);
+    link_ends.for_links(c, couple);
     double low = 0.0, high = 0.0;
     plane_conductance(ijk, low, high);
     diag += low + high;
@@ -143,6 +151,8 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     for (std::size_t c = 0; c < n; ++c)
       if (f[c] > 0.0 && !(unknown[c] && unknown[c - stride[d]])) f[c] = 0.0;
   }
+  for (const NeckLink& l : cells.links)
+    if (unknown[l.cell_i] && unknown[l.cell_j]) sys.links.push_back({l.cell_i, l.cell_j, l.conductance_W_per_K});
   // The plane conductances of the unknowns, for the heat flows.
   std::vector<std::pair<std::size_t, double>> low_faces, high_faces;
   if (planes)
@@ -260,6 +270,9 @@ Grading grading_for(const Geometry& g, const ResolveOptions& o, double finest_cp
   return out;
 }
 
+// What a periodic cell's vacuum conducts, as a share of its best solid's k (see resolve_geometry).
+constexpr double vacuum_trace_share = 1e-16;
+
 // The default finest resolution.
 double finest_cells_per_diameter(const Geometry& g, const ResolveOptions& o) {
   if (o.cells_per_diameter > 0.0) return o.cells_per_diameter;
@@ -269,22 +282,33 @@ double finest_cells_per_diameter(const Geometry& g, const ResolveOptions& o) {
 }  // namespace
 
 ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double cold_K, double k_per_heat_flow,
-                               const ResolveOptions& options, const ResolveProgressFn& progress) {
+                               const ResolveOptions& given_options, const ResolveProgressFn& progress) {
   const auto t0 = Clock::now();
-  const bool drop_jump = !options.temperature_jump && given.wall_jump_m > 0.0;
-  Geometry continuum;  // the geometry without its temperature jump (options.temperature_jump off)
-  if (drop_jump) {
-    continuum = given;
-    continuum.wall_jump_m = 0.0;
+  const bool drop_jump = !given_options.temperature_jump && given.wall_jump_m > 0.0;
+  // A periodic cell in vacuum: hypre's PFMG and SMG return NaN on a periodic grid whose vacuum cells are
+  // decoupled identity rows (measured on touching sc, bcc and fcc cells, linked or resolved necks), so its
+  // vacuum conducts 1e-16 of the best solid's k instead (k_eff moves by about that share), four samples a face.
+  const bool vacuum_trace = given.fixed_by == FixedBy::periodic && !(given.fluid_conductivity_W_per_mK > 0.0);
+  Geometry changed;  // the geometry without its temperature jump (temperature_jump off) or with the trace
+  if (drop_jump || vacuum_trace) {
+    changed = given;
+    if (drop_jump) changed.wall_jump_m = 0.0;
+    if (vacuum_trace) {
+      double k_max = 0.0;
+      for (const SolidSphere& s : given.spheres) k_max = std::max(k_max, s.conductivity_W_per_mK);
+      changed.fluid_conductivity_W_per_mK = vacuum_trace_share * k_max;
+    }
   }
-  const Geometry& g = drop_jump ? continuum : given;
+  ResolveOptions options = given_options;
+  if (vacuum_trace && options.samples == 0) options.samples = 4;
+  const Geometry& g = drop_jump || vacuum_trace ? changed : given;
   if (options.levels < 1 || options.levels > 6) throw Error("resolve: levels", "must lie in [1, 6]");
   if (!(options.refinement > 1.0 && options.refinement <= 4.0))
     throw Error("resolve: refinement", "must lie in (1, 4]");
   if (options.samples < 0 || options.samples > 16) throw Error("resolve: samples", "must lie in [0, 16]");
   if (g.spheres.empty()) throw Error("resolve", "the bed has no particles");
   ResolveResult out;
-  out.fluid_W_per_mK = g.fluid_conductivity_W_per_mK;
+  out.fluid_W_per_mK = given.fluid_conductivity_W_per_mK;
   out.wall_jump_m = g.wall_jump_m;
   if (g.fluid_conductivity_W_per_mK > 0.0 && given.wall_jump_m > 0.0) {
     const std::string M = detail::format_number(2.0 * given.wall_jump_m, "%.3g") + " m";
@@ -323,6 +347,13 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
     cpd.push_back(finest / scale);
     grids.push_back(make_grid(g, cpd.back(), grading, scale));
   }
+  for (std::size_t l = 1; l < grids.size(); ++l)
+    if (grids[l].size() <= grids[l - 1].size())
+      throw Error("resolve: cells_per_diameter",
+                  "levels " + std::to_string(l) + " and " + std::to_string(l + 1) + " round to the same grid (" +
+                      std::to_string(grids[l].cells[0]) + " x " + std::to_string(grids[l].cells[1]) + " x " +
+                      std::to_string(grids[l].cells[2]) +
+                      " cells; a periodic cell's axes take multiples of 8): raise cells_per_diameter or refinement");
   // Refuse before any work: a particle or neck the coarsest grid cannot see, a level too big.
   const Grid& coarse = grids.front();
   const double h_max = coarse.max_width();
@@ -336,9 +367,18 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
             " cells per mean diameter) puts fewer than 4 cells across the smallest particle (radius " +
             detail::format_number(r_min, "%.4g") + " m): raise cells_per_diameter to at least " +
             detail::format_number(std::ceil(finest * min_cells_across_particle * h_max / (2.0 * r_min)), "%.0f"));
-  // Each neck against the cells at its contact point.
-  double worst = std::numeric_limits<double>::infinity(), worst_h = 0.0, worst_a = 0.0;
-  for (const SolidNeck& nk : g.necks) {
+  // Each neck against the cells at its contact point: narrower than link_below_cells of the finest level's
+  // cells (beds and periodic cells), a link between its spheres' cells at every level; else resolved, with
+  // neck_min_cells across its radius at the coarsest level.
+  if (!(options.link_below_cells >= 0.0 && options.link_below_cells <= 1.0))
+    throw Error("resolve: link_below_cells", "must lie in [0, 1] (cells of the finest level)");
+  const bool may_link = g.fixed_by != FixedBy::planes && options.link_below_cells > 0.0;
+  Geometry with_links;  // g with its sub-grid necks marked linked, when it has any
+  std::vector<char> linked(g.necks.size(), 0);
+  const Grid& fine = grids.back();
+  double worst = std::numeric_limits<double>::infinity(), worst_h = 0.0, worst_a = 0.0, worst_fine_h = 0.0;
+  for (std::size_t n = 0; n < g.necks.size(); ++n) {
+    const SolidNeck& nk = g.necks[n];
     if (nk.radius_m <= 0.0) continue;  // a lens cut only
     const SolidSphere& a = g.spheres[static_cast<std::size_t>(nk.sphere_i)];
     const SolidSphere& b = g.spheres[static_cast<std::size_t>(nk.sphere_j)];
@@ -347,21 +387,45 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
     d = std::sqrt(d);
     const double t = radical_plane_distance_m(d, a.radius_m, b.radius_m) / d;
     Vec3 p{};
-    for (int k = 0; k < 3; ++k) p[k] = a.centre_m[k] + t * (b.centre_m[k] - a.centre_m[k]);
-    const double h = local_width(coarse, p);
+    for (int k = 0; k < 3; ++k) {
+      p[k] = a.centre_m[k] + t * (b.centre_m[k] - a.centre_m[k]);
+      if (g.fixed_by == FixedBy::periodic) {  // the contact's place in the cell
+        const double L = g.domain.hi[k] - g.domain.lo[k];
+        p[k] -= L * std::floor((p[k] - g.domain.lo[k]) / L);
+      }
+    }
+    const double h = local_width(coarse, p), h_fine = local_width(fine, p);
     if (h <= 0.0) continue;  // outside the domain
-    if (nk.radius_m / h < worst) worst = nk.radius_m / h, worst_h = h, worst_a = nk.radius_m;
+    if (may_link && nk.radius_m < options.link_below_cells * h_fine) {
+      linked[n] = 1;
+      continue;
+    }
+    if (nk.radius_m / h < worst) worst = nk.radius_m / h, worst_h = h, worst_a = nk.radius_m, worst_fine_h = h_fine;
   }
   if (worst < options.neck_min_cells) {
     const double needed = finest * options.neck_min_cells / worst;
+    const std::string link =
+        may_link ? ", or cells_per_diameter <= " +
+                       detail::format_number(std::floor(finest * options.link_below_cells * worst_fine_h / worst_a),
+                                             "%.0f") +
+                       " to carry it as a link (a neck under link_below_cells = " +
+                       detail::format_number(options.link_below_cells, "%g") + " of the finest cells)"
+                 : std::string();
     throw Error("resolve: cells_per_diameter",
                 "the coarsest level's cells at a contact (" + detail::format_number(worst_h, "%.3g") +
                     " m) do not resolve its neck (radius " + detail::format_number(worst_a, "%.3g") + " m) with " +
                     detail::format_number(options.neck_min_cells, "%g") +
                     " cell(s) across the radius: it needs cells_per_diameter >= " +
-                    detail::format_number(std::ceil(needed), "%.0f") +
-                    " at the finest level (or a finer grading), or --omit-necks to solve without the contacts");
+                    detail::format_number(std::ceil(needed), "%.0f") + " at the finest level (or a finer grading)" +
+                    link + ", or --omit-necks to solve without the contacts");
   }
+  const bool any_linked = std::find(linked.begin(), linked.end(), 1) != linked.end();
+  if (any_linked) {
+    with_links = g;
+    for (std::size_t n = 0; n < linked.size(); ++n) with_links.necks[n].linked = linked[n] != 0;
+    out.linked_necks = static_cast<std::size_t>(std::count(linked.begin(), linked.end(), 1));
+  }
+  const Geometry& solved = any_linked ? with_links : g;
   for (std::size_t l = 0; l < grids.size(); ++l) {
     const double gb = static_cast<double>(grids[l].size()) * bytes_per_cell / 1e9;
     if (gb > options.max_memory_GB)
@@ -385,10 +449,14 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
     LevelField field;
     LevelResult level =
         g.fixed_by == FixedBy::periodic
-            ? solve_periodic_level(g, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr)
-            : solve_level(g, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr);
+            ? solve_periodic_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr)
+            : solve_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr);
     level.cells_per_diameter = cpd[l];
     level.estimated_memory_GB = static_cast<double>(grids[l].size()) * bytes_per_cell / 1e9;
+    if (vacuum_trace && !(level.k_eff_W_per_mK > 1e6 * g.fluid_conductivity_W_per_mK))
+      throw Error("resolve", "at " + std::to_string(grids[l].cells[0]) +
+                                 " cells a side only the vacuum's trace crosses the periodic cell: nothing conducts "
+                                 "across it (spheres apart in vacuum, or necks omitted?)");
     k_levels.push_back(level.k_eff_W_per_mK);
     spacings.push_back(std::cbrt(1.0 / static_cast<double>(grids[l].size())));
     if (!level.solver_note.empty())
@@ -442,6 +510,29 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
   return out;
 }
 
+namespace {
+
+// A cubic lattice's conventional cell: its edge from the nearest-neighbour distance, its sites in edges.
+struct CubicCell {
+  double edge_m = 0.0;
+  std::vector<Vec3> basis;
+};
+CubicCell cubic_cell(LatticeKind kind, double nearest_m) {
+  switch (kind) {
+    case LatticeKind::sc:
+      return {nearest_m, {{0, 0, 0}}};
+    case LatticeKind::bcc:
+      return {2.0 * nearest_m / std::sqrt(3.0), {{0, 0, 0}, {0.5, 0.5, 0.5}}};
+    case LatticeKind::fcc:
+      return {std::sqrt(2.0) * nearest_m, {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}}};
+    case LatticeKind::hex2d:
+      break;
+  }
+  throw InternalError("resolve", "a cubic cell of a 2-D lattice");
+}
+
+}  // namespace
+
 Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) {
   const PackingOptions& p = scene.packing;
   if (p.source != PackingSource::lattice || p.lattice == LatticeKind::hex2d)
@@ -452,24 +543,9 @@ Geometry unit_cell_geometry(const Scene& scene, const MaterialLibrary& library) 
   const Solid& solid = materials.solid(scene.material);
   const double r = p.radius_m;
   const double nn = p.spacing_m.value_or(2.0 * r);  // nearest-neighbour distance
-  double a = 0.0;                                   // cubic cell edge
-  std::vector<Vec3> basis;
-  switch (p.lattice) {
-    case LatticeKind::sc:
-      a = nn;
-      basis = {{0, 0, 0}};
-      break;
-    case LatticeKind::bcc:
-      a = 2.0 * nn / std::sqrt(3.0);
-      basis = {{0, 0, 0}, {0.5, 0.5, 0.5}};
-      break;
-    case LatticeKind::fcc:
-      a = std::sqrt(2.0) * nn;
-      basis = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
-      break;
-    case LatticeKind::hex2d:
-      break;
-  }
+  const CubicCell cubic = cubic_cell(p.lattice, nn);
+  const double a = cubic.edge_m;
+  const std::vector<Vec3>& basis = cubic.basis;
   Geometry g;
   g.axis = scene.boundary.axis;
   g.fixed_by = FixedBy::planes;
@@ -616,6 +692,52 @@ Geometry bed_geometry(const Scene& scene, const MaterialLibrary& library, const 
   return g;
 }
 
+// A lattice's periodic block (3 cubic cells a side for sc, 2 for bcc and fcc, so that the minimum image is
+// unique), its sites shifted off the grid's planes, with the materials, gas and necks of its eighth cell.
+Geometry lattice_block_geometry(const Scene& scene, const Geometry& eighth) {
+  const PackingOptions& p = scene.packing;
+  const double r = p.radius_m, nn = p.spacing_m.value_or(2.0 * r);
+  const CubicCell cubic = cubic_cell(p.lattice, nn);
+  const int blocks = p.lattice == LatticeKind::sc ? 3 : 2;
+  const double L = blocks * cubic.edge_m;
+  Geometry cell = eighth;
+  cell.spheres.clear();
+  cell.necks.clear();
+  cell.gap_points_m.clear();
+  const double k_s = eighth.spheres.front().conductivity_W_per_mK;
+  const Vec3 shift{0.23, 0.31, 0.17};  // of a cubic cell: no site on a cell face of the grid
+  for (int k = 0; k < blocks; ++k)
+    for (int j = 0; j < blocks; ++j)
+      for (int i = 0; i < blocks; ++i)
+        for (const Vec3& b : cubic.basis) {
+          const Vec3 c{(i + b[0] + shift[0]) * cubic.edge_m, (j + b[1] + shift[1]) * cubic.edge_m,
+                       (k + b[2] + shift[2]) * cubic.edge_m};
+          cell.spheres.push_back({c, r, k_s, static_cast<int>(cell.spheres.size()), 0});
+        }
+  cell.necks = touching_necks(cell.spheres, L, nn, eighth.min_neck_radius_m);
+  return periodize(cell, {L, L, L});
+}
+
+// What both lattice resolves report beside k_eff: the Hashin-Shtrikman bounds at the lattice's porosity, the
+// network of the same periodic lattice (none when no chain of contacts crosses the cell), the scene's name.
+void finish_lattice_result(const Scene& scene, const MaterialLibrary& materials, ResolveResult& out) {
+  const double r = scene.packing.radius_m;
+  const CubicCell cubic = cubic_cell(scene.packing.lattice, scene.packing.spacing_m.value_or(2.0 * r));
+  set_bounds(out, 1.0 - static_cast<double>(cubic.basis.size()) * sphere_volume_m3(r) /
+                            (cubic.edge_m * cubic.edge_m * cubic.edge_m));
+  try {
+    SceneRunner runner(scene, materials);
+    const RunResult net = runner.run(scene);
+    if (net.ok()) {
+      out.network_k_eff_W_per_mK = net.keff.k_eff_W_per_mK;
+      out.network_model = net.conduction_model;
+    }
+  } catch (const Error& e) {
+    out.warnings.push_back(std::string("no network value beside it: ") + e.what());
+  }
+  out.scene = scene.name;
+}
+
 // A bed whose box is periodic on all three axes (a file bed, a periodic3d DEM cell): the cell with its images
 // under a mean gradient along the axis, the network's contacts as necks, beside the network's own value.
 ResolveResult resolve_periodic_bed(const Scene& scene, const MaterialLibrary& materials, const ResolveOptions& options,
@@ -658,31 +780,32 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     Geometry g = unit_cell_geometry(scene, materials);
     check_slip_regime(g, scene, options);
     if (options.omit_necks) g.necks.clear();
+    // In vacuum, necks narrower than link_below_cells of the cells a periodic block gets at its default 16
+    // cells per diameter: the block with its contacts as links (the eighth cell's mirror planes would cut the
+    // links). In a gas the eighth cell's grading resolves the films about the contacts, which links do not
+    // carry, so there the necks stay resolved.
+    const bool link = !g.necks.empty() && options.link_below_cells > 0.0 && !(g.fluid_conductivity_W_per_mK > 0.0) &&
+                      g.min_neck_radius_m < options.link_below_cells * g.mean_diameter_m /
+                                                (options.cells_per_diameter > 0.0 ? options.cells_per_diameter : 16.0);
+    if (link) {
+      g = lattice_block_geometry(scene, g);
+      ResolveOptions block = options;
+      if (block.cells_per_diameter <= 0.0) block.cells_per_diameter = 16.0;
+      const double edge = g.domain.hi[0] - g.domain.lo[0];
+      ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, 1.0 / (edge * dT), block, progress);
+      finish_lattice_result(scene, materials, out);
+      const std::string side = scene.packing.lattice == LatticeKind::sc ? "3" : "2";
+      out.domain = "a periodic block of " + side + " x " + side + " x " + side + " cubic cells of the " +
+                   to_string(scene.packing.lattice) +
+                   " lattice under a mean gradient along the axis, its contacts as links";
+      return out;
+    }
     const double L = g.domain.hi[g.axis] - g.domain.lo[g.axis];
     double A = 1.0;
     for (int d = 0; d < 3; ++d)
       if (d != g.axis) A *= g.domain.hi[d] - g.domain.lo[d];
     ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, L / (A * dT), options, progress);
-    const double r = scene.packing.radius_m, nn = scene.packing.spacing_m.value_or(2.0 * r);
-    const double per_cell = scene.packing.lattice == LatticeKind::sc    ? 1.0
-                            : scene.packing.lattice == LatticeKind::bcc ? 2.0
-                                                                        : 4.0;
-    const double edge = scene.packing.lattice == LatticeKind::sc    ? nn
-                        : scene.packing.lattice == LatticeKind::bcc ? 2.0 * nn / std::sqrt(3.0)
-                                                                    : std::sqrt(2.0) * nn;
-    set_bounds(out, 1.0 - per_cell * sphere_volume_m3(r) / (edge * edge * edge));
-    // The network of the same periodic lattice beside it (none when no chain of contacts crosses the cell).
-    try {
-      SceneRunner runner(scene, materials);
-      const RunResult net = runner.run(scene);
-      if (net.ok()) {
-        out.network_k_eff_W_per_mK = net.keff.k_eff_W_per_mK;
-        out.network_model = net.conduction_model;
-      }
-    } catch (const Error& e) {
-      out.warnings.push_back(std::string("no network value beside it: ") + e.what());
-    }
-    out.scene = scene.name;
+    finish_lattice_result(scene, materials, out);
     out.domain = "the eighth of the " + to_string(scene.packing.lattice) +
                  " lattice's cubic cell between mirror planes (equivalent to the periodic cell under a mean "
                  "gradient along the axis)";

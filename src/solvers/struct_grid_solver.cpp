@@ -138,6 +138,203 @@ void run_cg(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, HYPRE_In
   out.solve_s = seconds_since(t1);
 }
 
+// The system with links (off-stencil couplings, which hypre's Struct matrix cannot hold): CG of our own on
+// the stencil's matrix (which carries the links' conductances on its diagonal) minus the links' couplings,
+// preconditioned by one PFMG (or SMG) cycle on the stencil's matrix alone. The links are few (a contact's
+// each), so the preconditioned operator differs from the identity in a low-rank part: a few more iterations.
+// The contract is run_cg's: the relative residual ||b - A x|| / ||b|| to the tolerance, tightened while
+// `accept` wants more; converged only when the recomputed true residual agrees.
+class LinkedOperator {
+ public:
+  LinkedOperator(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, HYPRE_Int* lo, HYPRE_Int* hi, bool smg)
+      : h_(h), links_(s.links), lo_(lo), hi_(hi), smg_(smg) {
+    HYPRE_StructVectorCreate(comm, h.grid, &in_);
+    HYPRE_StructVectorCreate(comm, h.grid, &out_);
+    HYPRE_StructVectorInitialize(in_);
+    HYPRE_StructVectorInitialize(out_);
+    HYPRE_StructVectorAssemble(in_);
+    HYPRE_StructVectorAssemble(out_);
+    if (smg) {
+      HYPRE_StructSMGCreate(comm, &precond_);
+      HYPRE_StructSMGSetMemoryUse(precond_, 0);
+      HYPRE_StructSMGSetMaxIter(precond_, 1);
+      HYPRE_StructSMGSetTol(precond_, 0.0);
+      HYPRE_StructSMGSetZeroGuess(precond_);
+      HYPRE_StructSMGSetNumPreRelax(precond_, 1);
+      HYPRE_StructSMGSetNumPostRelax(precond_, 1);
+      HYPRE_StructSMGSetup(precond_, h.A, h.b, h.x);
+    } else {
+      HYPRE_StructPFMGCreate(comm, &precond_);
+      HYPRE_StructPFMGSetMaxIter(precond_, 1);
+      HYPRE_StructPFMGSetTol(precond_, 0.0);
+      HYPRE_StructPFMGSetZeroGuess(precond_);
+      HYPRE_StructPFMGSetRAPType(precond_, 0);
+      HYPRE_StructPFMGSetRelaxType(precond_, 2);
+      HYPRE_StructPFMGSetNumPreRelax(precond_, 1);
+      HYPRE_StructPFMGSetNumPostRelax(precond_, 1);
+      HYPRE_StructPFMGSetSkipRelax(precond_, 0);
+      HYPRE_StructPFMGSetup(precond_, h.A, h.b, h.x);
+    }
+    HYPRE_ClearAllErrors();
+  }
+  ~LinkedOperator() {
+    if (precond_) smg_ ? HYPRE_StructSMGDestroy(precond_) : HYPRE_StructPFMGDestroy(precond_);
+    HYPRE_StructVectorDestroy(out_);
+    HYPRE_StructVectorDestroy(in_);
+  }
+  LinkedOperator(const LinkedOperator&) = delete;
+  LinkedOperator& operator=(const LinkedOperator&) = delete;
+
+  // y = A x, the links included.
+  void apply(const std::vector<double>& x, std::vector<double>& y) {
+    load(x);
+    HYPRE_StructMatrixMatvec(1.0, h_.A, in_, 0.0, out_);
+    HYPRE_StructVectorGetBoxValues(out_, lo_, hi_, y.data());
+    for (const GridLink& l : links_) {
+      y[l.a] -= l.conductance_W_per_K * x[l.b];
+      y[l.b] -= l.conductance_W_per_K * x[l.a];
+    }
+  }
+  // z = one multigrid cycle on the stencil's matrix applied to r.
+  void precondition(const std::vector<double>& r, std::vector<double>& z) {
+    load(r);
+    HYPRE_StructVectorSetConstantValues(out_, 0.0);
+    if (smg_)
+      HYPRE_StructSMGSolve(precond_, h_.A, in_, out_);
+    else
+      HYPRE_StructPFMGSolve(precond_, h_.A, in_, out_);
+    HYPRE_ClearAllErrors();
+    HYPRE_StructVectorGetBoxValues(out_, lo_, hi_, z.data());
+  }
+
+ private:
+  void load(const std::vector<double>& v) {
+    HYPRE_StructVectorSetBoxValues(in_, lo_, hi_, const_cast<double*>(v.data()));
+    HYPRE_StructVectorAssemble(in_);
+  }
+  StructObjects& h_;
+  const std::vector<GridLink>& links_;
+  HYPRE_Int* lo_;
+  HYPRE_Int* hi_;
+  bool smg_;
+  HYPRE_StructSolver precond_ = nullptr;
+  HYPRE_StructVector in_ = nullptr, out_ = nullptr;
+};
+
+double dot(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += a[i] * b[i];
+  return s;
+}
+
+void run_linked_cg(StructObjects& h, const StructGridSystem& s, const std::vector<double>& rhs, MPI_Comm comm,
+                   HYPRE_Int* lo, HYPRE_Int* hi, bool smg, StructGridSolution& out) {
+  const auto t1 = Clock::now();
+  const std::size_t n = out.x.size();
+  LinkedOperator op(h, s, comm, lo, hi, smg);
+  std::vector<double>& x = out.x;
+  std::vector<double> r(n), z(n), p(n), q(n);
+  const double b_norm = std::sqrt(dot(rhs, rhs));
+  double tolerance = s.relative_tolerance;
+  out.converged = false;
+  out.relative_residual = std::numeric_limits<double>::infinity();
+  if (!(b_norm > 0.0)) {  // b = 0: x = 0 solves it
+    std::fill(x.begin(), x.end(), 0.0);
+    out.converged = true;
+    out.relative_residual = 0.0;
+    out.final_tolerance = tolerance;
+    out.solve_s = seconds_since(t1);
+    return;
+  }
+  auto true_residual = [&]() {
+    op.apply(x, q);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < n; ++i) sum += (rhs[i] - q[i]) * (rhs[i] - q[i]);
+    return std::sqrt(sum) / b_norm;
+  };
+  for (;;) {
+    op.apply(x, q);
+    for (std::size_t i = 0; i < n; ++i) r[i] = rhs[i] - q[i];
+    double residual = std::sqrt(dot(r, r)) / b_norm;
+    bool broke_down = false;
+    if (residual > tolerance) {
+      op.precondition(r, z);
+      p = z;
+      double rz = dot(r, z);
+      while (out.iterations < s.max_iterations) {
+        if (!(rz > 0.0) || !std::isfinite(rz)) {
+          broke_down = true;
+          break;
+        }
+        op.apply(p, q);
+        const double pq = dot(p, q);
+        if (!(pq > 0.0) || !std::isfinite(pq)) {
+          broke_down = true;
+          break;
+        }
+        const double alpha = rz / pq;
+        for (std::size_t i = 0; i < n; ++i) {
+          x[i] += alpha * p[i];
+          r[i] -= alpha * q[i];
+        }
+        ++out.iterations;
+        residual = std::sqrt(dot(r, r)) / b_norm;
+        if (residual <= tolerance) break;
+        op.precondition(r, z);
+        const double rz_next = dot(r, z);
+        const double beta = rz_next / rz;
+        rz = rz_next;
+        for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+      }
+    }
+    const double truth = true_residual();
+    out.relative_residual = std::max(residual, truth);
+    out.converged =
+        !broke_down && std::isfinite(residual) && residual <= tolerance && truth <= std::max(100.0 * tolerance, 1e-12);
+    if (!out.converged || !s.accept || s.accept(x) || tolerance <= s.min_tolerance) break;
+    tolerance = std::max(s.min_tolerance, 1e-2 * tolerance);
+  }
+  out.final_tolerance = tolerance;
+  out.solve_s += seconds_since(t1);
+}
+
+// solve_struct_grid's path for a system with links: our CG with PFMG, and SMG where PFMG's breaks down.
+StructGridSolution solve_linked(StructObjects& h, StructGridSystem& s, MPI_Comm comm, HYPRE_Int* lo, HYPRE_Int* hi,
+                                Clock::time_point t0) {
+  StructGridSolution out;
+  const std::vector<double> rhs = std::move(s.rhs);
+  s.rhs = {};
+  for (const GridLink& l : s.links)
+    if (l.a >= rhs.size() || l.b >= rhs.size() || !std::isfinite(l.conductance_W_per_K) ||
+        !(l.conductance_W_per_K > 0.0)) {
+      out.message =
+          "struct grid system: a link joins cells outside the grid or has a conductance that is not "
+          "positive and finite (please report this)";
+      return out;
+    }
+  out.setup_s = seconds_since(t0);
+  out.x = std::move(s.guess);
+  s.guess = {};
+  const std::vector<double> start = out.x;
+  run_linked_cg(h, s, rhs, comm, lo, hi, s.smg, out);
+  std::string pfmg_stop;
+  if (!out.converged && !s.smg) {
+    pfmg_stop = "PFMG-CG stopped at a relative residual of " + detail::format_number(out.relative_residual, "%.3g") +
+                " after " + std::to_string(out.iterations) + " iterations";
+    out.iterations = 0;
+    out.x = start;
+    run_linked_cg(h, s, rhs, comm, lo, hi, true, out);
+    out.note = pfmg_stop + "; solved again with SMG-CG (" + std::to_string(out.iterations) + " iterations)";
+  }
+  if (!out.converged)
+    out.message = std::string(s.smg || !pfmg_stop.empty() ? "SMG" : "PFMG") + "-CG (with " +
+                  std::to_string(s.links.size()) + " neck links) did not reach the relative residual " +
+                  detail::format_number(out.final_tolerance, "%.3g") + " in " + std::to_string(out.iterations) +
+                  " iterations (reached " + detail::format_number(out.relative_residual, "%.3g") + ")" +
+                  (pfmg_stop.empty() ? "" : " after " + pfmg_stop);
+  return out;
+}
+
 }  // namespace
 
 StructGridSolution solve_struct_grid(StructGridSystem& s) {
@@ -212,6 +409,7 @@ StructGridSolution solve_struct_grid(StructGridSystem& s) {
   HYPRE_StructVectorSetBoxValues(h.x, lo, hi, s.guess.data());
   HYPRE_StructVectorAssemble(h.b);
   HYPRE_StructVectorAssemble(h.x);
+  if (!s.links.empty()) return solve_linked(h, s, comm, lo, hi, t0);
   s.rhs = {};
   s.guess = {};
 

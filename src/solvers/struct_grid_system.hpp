@@ -10,6 +10,13 @@
 
 namespace tpdnet {
 
+// A coupling off the stencil between two cells (a contact neck smaller than the cells, resolve/neck_link):
+// rows a and b read -G x_b and -G x_a, and G is already in both diagonals.
+struct GridLink {
+  std::size_t a = 0, b = 0;
+  double conductance_W_per_K = 0.0;
+};
+
 // Cells are numbered x fastest, then y, then z. Row c reads
 //   diagonal[c] x_c - west[c] x_{c-x} - south[c] x_{c-y} - down[c] x_{c-z} - (the same of the +x, +y, +z
 //   neighbours, whose own west/south/down entries hold them) = rhs[c],
@@ -20,6 +27,7 @@ struct StructGridSystem {
   std::array<bool, 3> periodic{false, false, false};  // axes whose last cell neighbours the first
   std::vector<double> west, south, down;              // couplings to the -x, -y, -z neighbour (>= 0)
   std::vector<double> diagonal;                       // > 0 on every row
+  std::vector<GridLink> links;                        // off-stencil couplings (none: hypre's CG alone)
   std::vector<double> rhs;
   std::vector<double> guess;          // initial iterate (empty: zero)
   double relative_tolerance = 1e-10;  // of ||b - A x||_2 / ||b||_2

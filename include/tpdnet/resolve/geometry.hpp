@@ -26,6 +26,7 @@ struct SolidNeck {
   int sphere_i = 0;  // indices into Geometry::spheres
   int sphere_j = 0;
   double radius_m = 0.0;
+  bool linked = false;  // narrower than the cells: a link between the spheres' cells (resolve/neck_link), no cylinder
 };
 
 // A solid outside a sphere: the outer wall of a concentric-sphere cell, the classical apparatus for a gas's

@@ -25,6 +25,9 @@ struct ResolveOptions {
                                   // (right at any k_s/k_f in a fluid); more average the face's solid fraction (right in
                                   // vacuum, where no fluid node can be short-circuited); 0: 1 in a fluid, 4 in vacuum
   double neck_min_cells = 1.0;    // cells across a contact radius at the coarsest level, at least
+  double link_below_cells = 0.5;  // beds and periodic cells: a neck narrower than this many of the finest level's
+                                  // cells is a link between its spheres' cells (resolve/neck_link), not a solid
+                                  // cylinder (0: every neck resolved)
   double grading = 0.0;           // unit cells: coarse over fine spacing about contact and gap planes
                                   // (0: automatic, 8 or what the necks need; 1: uniform); beds: uniform
   bool omit_necks = false;        // solve without the contact necks (the network's contacts are then not in it)
@@ -52,6 +55,7 @@ struct LevelResult {
   double final_tolerance = 0.0;  // the tolerance CG met (below `tolerance` when the flows needed it)
   long long sampled_faces = 0;
   long long unconnected_cells = 0;  // cells no conducting path joins to a fixed set (left out)
+  long long linked_necks = 0;       // contacts carried by links between two cells (sub-grid necks)
   double estimated_memory_GB = 0.0;
   double discretize_s = 0.0, setup_s = 0.0, solve_s = 0.0;
   std::string solver_note;  // e.g. PFMG-CG broke down and SMG-CG solved the level (empty: nothing to say)
@@ -66,8 +70,9 @@ struct ResolveResult {
   double wall_jump_m = 0.0;     // the gas's temperature-jump distance at one wall (0: none, or switched off)
   double solid_W_per_mK = 0.0;  // of the first free sphere's material (for the contrast)
   std::size_t spheres = 0, necks = 0;
-  double grading = 1.0;   // coarse over fine spacing (1: uniform)
-  double porosity = 0.0;  // of the domain (a bed's: the region the network's porosity uses)
+  std::size_t linked_necks = 0;  // of `necks`, those narrower than the cells, carried as links
+  double grading = 1.0;          // coarse over fine spacing (1: uniform)
+  double porosity = 0.0;         // of the domain (a bed's: the region the network's porosity uses)
   double hashin_shtrikman_lower_W_per_mK = 0.0, hashin_shtrikman_upper_W_per_mK = 0.0;  // at that porosity
   double min_neck_radius_m = 0.0;
   std::optional<double> network_k_eff_W_per_mK;  // `tpdnet run` on the same scene (beds only)

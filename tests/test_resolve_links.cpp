@@ -1,0 +1,108 @@
+// Contacts smaller than the grid (issue 37 item 2): a neck narrower than half a cell is a link between its
+// spheres' cells carrying the constriction the grid cannot resolve (resolve/neck_link). Checked on periodic
+// touching sc and fcc lattices in vacuum, where the contacts carry all the heat: as a/R -> 0 the contact
+// conductance tends to the two half-spaces' 2 k_s a (Holm; the isothermal disc), so k_eff tends to the lattice
+// sums of it, k = H / D (sc) and 2 sqrt(2) H / D (fcc), less the spheres' own resistance, which is O(a/R).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "resolve/neck_link.hpp"
+#include "resolve/periodic.hpp"
+#include "tpdnet/base/error.hpp"
+#include "tpdnet/resolve/resolve.hpp"
+
+namespace tpdnet::test {
+namespace {
+
+using resolve::Geometry;
+
+// A periodic block of `blocks`^3 cubic cells of the sc or fcc lattice, touching spheres of radius r and
+// conductivity k_s in vacuum, every contact a neck of radius a; the mean gradient along z; the sites shifted
+// off the grid's planes.
+Geometry touching_lattice(const std::string& kind, int blocks, double r, double k_s, double a) {
+  const bool sc = kind == "sc";
+  const double edge = sc ? 2.0 * r : 2.0 * std::sqrt(2.0) * r;
+  const std::vector<Vec3> basis =
+      sc ? std::vector<Vec3>{{0, 0, 0}} : std::vector<Vec3>{{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  Geometry cell;
+  const double L = blocks * edge;
+  for (int i = 0; i < blocks; ++i)
+    for (int j = 0; j < blocks; ++j)
+      for (int k = 0; k < blocks; ++k)
+        for (const Vec3& b : basis) {
+          resolve::SolidSphere s;
+          s.centre_m = {(i + b[0] + 0.23) * edge, (j + b[1] + 0.31) * edge, (k + b[2] + 0.17) * edge};
+          s.radius_m = r;
+          s.conductivity_W_per_mK = k_s;
+          s.particle = static_cast<int>(cell.spheres.size());
+          cell.spheres.push_back(s);
+        }
+  cell.necks = resolve::touching_necks(cell.spheres, L, 2.0 * r, a);
+  cell.mean_diameter_m = 2.0 * r;
+  cell.axis = 2;
+  return resolve::periodize(cell, {L, L, L});
+}
+
+resolve::ResolveResult solve(const Geometry& g, double cells_per_diameter) {
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = cells_per_diameter;
+  const double L = g.domain.hi[2] - g.domain.lo[2];
+  const double A = (g.domain.hi[0] - g.domain.lo[0]) * (g.domain.hi[1] - g.domain.lo[1]);
+  return resolve::resolve_geometry(g, 1.0, 300.0, L / A, o);
+}
+
+TEST(NeckLinks, TheLatticesOwnRiseAtASourceIsWatsonsIntegral) {
+  // The sc lattice Green's function at the origin, W / 6 with W = 1.516386059151978 (G. N. Watson, Q. J. Math.
+  // 10 (1939) 266): 0.252731009858663 / (k h) on cubes.
+  EXPECT_NEAR(resolve::lattice_source_rise_K_per_W({1e-4, 1e-4, 1e-4}, 2.0) * 2.0 * 1e-4, 0.252731009858663, 1e-9);
+  // A box of cells h x h x 2h is the cube lattice of side h with every other plane's couplings halved and
+  // doubled: its rise lies between the cubes of h and 2h (a check of the anisotropic integral's order).
+  const double box = resolve::lattice_source_rise_K_per_W({1e-4, 1e-4, 2e-4}, 1.0);
+  EXPECT_LT(box, resolve::lattice_source_rise_K_per_W({1e-4, 1e-4, 1e-4}, 1.0));
+  EXPECT_GT(box, resolve::lattice_source_rise_K_per_W({2e-4, 2e-4, 2e-4}, 1.0));
+}
+
+// The sc chain's sphere between its two contacts, to first order in a/R: an insulated sphere's Neumann
+// function about a surface point holds (1 / (4 pi k R)) ln(1 / rho) beside the half-space's 1 / (2 pi k rho)
+// (Kellogg's Neumann function of the ball), so with a point source and sink at the poles the two poles differ
+// by (Q / (2 pi k)) (2 / rho + (ln(4R / rho) - 1) / R). The contact discs take 1 / (4 k a) each for the 1 / rho
+// parts, and their flux distribution (1 / sqrt(a^2 - rho^2), the isothermal disc) averages ln(rho / a) over two
+// of its points to L = -0.1137 (Monte Carlo, 4e6 pairs, +-0.0004). So k D / (2 k_s a) = 1 / (1 + (a / R) (ln(4R / a)
+// - 1 - L) / pi): 0.98401 at a/R = 0.01, 0.997647 at 0.001.
+double sc_chain_first_order(double a_over_R) {
+  return 1.0 / (1.0 + a_over_R * (std::log(4.0 / a_over_R) - 1.0 + 0.1137) / std::numbers::pi);
+}
+
+TEST(NeckLinks, TouchingLatticesInVacuumMeetTheirSmallContactLimits) {
+  // Measured at 16 cells per diameter (levels at 7.1, 10.7, 16): sc 0.98540 +- 0.0018 at a/R = 0.01, 0.99779 +-
+  // 0.00019 at 0.001, i.e. +0.14% and +0.014% of the first-order form, each within its estimate. Without the
+  // curvature's log in the link the levels drifted with the cells (0.9947 to 0.9869 at 0.01) and sat 0.3%
+  // above it. fcc at a/R = 0.01: its contact sum k = 2 sqrt(2) (2 k_s a) / D less the spheres' share, measured
+  // 0.9789 +- 0.0042 of the sum (sc's share at this a/R is 1.6%).
+  const double r = 0.5e-3, k_s = 1.0;
+  for (const double a_over_R : {0.01, 0.001}) {
+    const double a = a_over_R * r;
+    const auto sc = solve(touching_lattice("sc", 3, r, k_s, a), 16.0);
+    EXPECT_EQ(sc.linked_necks, sc.necks);
+    const double ratio = sc.k_eff.value * 2.0 * r / (2.0 * k_s * a), theory = sc_chain_first_order(a_over_R);
+    const double estimate = sc.k_eff.error_estimate * 2.0 * r / (2.0 * k_s * a);
+    EXPECT_NEAR(ratio / theory, 1.0, 3.0 * a_over_R * a_over_R + 2e-3 * a_over_R / 0.01) << a_over_R;
+    EXPECT_LE(std::abs(ratio - theory), estimate) << a_over_R;
+  }
+  const double a = 0.01 * r;
+  const auto fcc = solve(touching_lattice("fcc", 2, r, k_s, a), 16.0);
+  const double sum = 2.0 * std::sqrt(2.0) * (2.0 * k_s * a) / (2.0 * r);
+  EXPECT_NEAR(fcc.k_eff.value / sum, 0.98, 0.01);
+}
+
+TEST(NeckLinks, WithoutNecksTouchingSpheresInVacuumConductNothing) {
+  // The staircase of an inclined contact put much of a cell of one sphere in the other; segments beside the
+  // centre line joined them (0.16 W/(m K) here before the fix). Without necks no heat may cross: refused.
+  const Geometry g = touching_lattice("fcc", 2, 0.5e-3, 1.0, 0.0);
+  EXPECT_THROW(solve(g, 11.3), Error);
+}
+
+}  // namespace
+}  // namespace tpdnet::test
