@@ -180,7 +180,7 @@ add_library(tpdnet_amg MODULE src/solvers/amg_module.cpp src/solvers/amg_solver.
 target_include_directories(tpdnet_amg PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_compile_options(tpdnet_amg PRIVATE ${TPDNET_WARNINGS})
 target_compile_definitions(tpdnet_amg PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)  # C API of MPI only
-target_link_libraries(tpdnet_amg PRIVATE tpdnet_lib HYPRE::HYPRE OpenMP::OpenMP_CXX)
+target_link_libraries(tpdnet_amg PRIVATE tpdnet_lib HYPRE::HYPRE OpenMP::OpenMP_CXX Eigen3::Eigen)
 set_target_properties(tpdnet_amg PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 add_library(tpdnet_cholmod MODULE src/solvers/cholmod_module.cpp src/solvers/cholmod_solver.cpp)
 target_include_directories(tpdnet_cholmod PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")

@@ -213,6 +213,11 @@ LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double del
     for (std::size_t c = 0; c < n; ++c)
       if (f[c] > 0.0 && !(unknown[c] && unknown[below(c, coords(c), d)])) f[c] = 0.0;
   }
+  if (!sys.links.empty()) {  // the spheres as the coarse correction's bodies (see StructGridSystem::aggregate)
+    sys.aggregate.assign(n, -1);
+    for (std::size_t c = 0; c < n; ++c)
+      if (unknown[c]) sys.aggregate[c] = disc.sphere_at[c];
+  }
   sys.west = std::move(disc.west);
   sys.south = std::move(disc.south);
   sys.down = std::move(disc.down);

@@ -166,6 +166,11 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     }
   disc.low_plane = {};
   disc.high_plane = {};
+  if (!sys.links.empty()) {  // the spheres as the coarse correction's bodies (see StructGridSystem::aggregate)
+    sys.aggregate.assign(n, -1);
+    for (std::size_t c = 0; c < n; ++c)
+      if (unknown[c]) sys.aggregate[c] = disc.sphere_at[c];
+  }
   sys.west = std::move(disc.west);
   sys.south = std::move(disc.south);
   sys.down = std::move(disc.down);

@@ -7,6 +7,7 @@
 #include <HYPRE_struct_mv.h>
 #include <mpi.h>
 
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -138,6 +139,68 @@ void run_cg(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, HYPRE_In
   out.solve_s = seconds_since(t1);
 }
 
+// The Galerkin coarse correction on the bodies: Z's columns are the indicator vectors of the aggregates (a
+// sphere's cells), A_c = Z^T A Z their network (the links and the faces between bodies), and the correction
+// Z A_c^-1 Z^T r is added to the multigrid cycle (an additive two-level preconditioner, symmetric and positive).
+// One multigrid cycle on the stencil alone leaves the spheres' network, which only the links join in vacuum,
+// to CG: 927-1543 iterations a level on the shipped bed in vacuum.
+class BodyCorrection {
+ public:
+  // Built from the system's arrays before hypre's copy frees them; empty when there are no aggregates.
+  BodyCorrection(const StructGridSystem& s, bool wanted) {
+    if (!wanted || s.aggregate.empty()) return;
+    const std::size_t n = s.diagonal.size();
+    if (s.aggregate.size() != n) return;
+    std::int32_t m = 0;
+    for (const std::int32_t a : s.aggregate) m = std::max(m, a + 1);
+    if (m == 0) return;
+    // Compact the aggregates that hold a cell.
+    std::vector<std::int32_t> index(static_cast<std::size_t>(m), -1);
+    for (const std::int32_t a : s.aggregate)
+      if (a >= 0 && index[static_cast<std::size_t>(a)] < 0) index[static_cast<std::size_t>(a)] = count_++;
+    of_cell_.assign(n, -1);
+    for (std::size_t c = 0; c < n; ++c)
+      if (s.aggregate[c] >= 0) of_cell_[c] = index[static_cast<std::size_t>(s.aggregate[c])];
+    std::vector<Eigen::Triplet<double>> entries;
+    for (std::size_t c = 0; c < n; ++c)
+      if (of_cell_[c] >= 0) entries.emplace_back(of_cell_[c], of_cell_[c], s.diagonal[c]);
+    auto couple = [&](std::size_t c, std::size_t d, double G) {  // the symmetric pair -G at (c, d) and (d, c)
+      const std::int32_t p = of_cell_[c], q = of_cell_[d];
+      if (p < 0 || q < 0 || !(G != 0.0)) return;
+      entries.emplace_back(p, q, -G);
+      entries.emplace_back(q, p, -G);
+    };
+    const int nx = s.cells[0], ny = s.cells[1], nz = s.cells[2];
+    const std::size_t plane = static_cast<std::size_t>(nx) * ny;
+    for (std::size_t c = 0; c < n; ++c) {
+      const int i = static_cast<int>(c % nx), j = static_cast<int>((c / nx) % ny), k = static_cast<int>(c / plane);
+      if (i > 0 || s.periodic[0]) couple(c, i > 0 ? c - 1 : c + static_cast<std::size_t>(nx - 1), s.west[c]);
+      if (j > 0 || s.periodic[1]) couple(c, j > 0 ? c - nx : c + (ny - 1) * static_cast<std::size_t>(nx), s.south[c]);
+      if (k > 0 || s.periodic[2]) couple(c, k > 0 ? c - plane : c + (nz - 1) * plane, s.down[c]);
+    }
+    for (const GridLink& l : s.links) couple(l.a, l.b, l.conductance_W_per_K);
+    Eigen::SparseMatrix<double> coarse(count_, count_);
+    coarse.setFromTriplets(entries.begin(), entries.end());
+    solver_.compute(coarse);
+    if (solver_.info() != Eigen::Success) count_ = 0;  // no correction rather than a wrong one
+  }
+  bool active() const { return count_ > 0; }
+  // z += Z A_c^-1 Z^T r.
+  void add_to(const std::vector<double>& r, std::vector<double>& z) const {
+    Eigen::VectorXd rc = Eigen::VectorXd::Zero(count_);
+    for (std::size_t c = 0; c < r.size(); ++c)
+      if (of_cell_[c] >= 0) rc[of_cell_[c]] += r[c];
+    const Eigen::VectorXd zc = solver_.solve(rc);
+    for (std::size_t c = 0; c < z.size(); ++c)
+      if (of_cell_[c] >= 0) z[c] += zc[of_cell_[c]];
+  }
+
+ private:
+  std::int32_t count_ = 0;
+  std::vector<std::int32_t> of_cell_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+};
+
 // The system with links (off-stencil couplings, which hypre's Struct matrix cannot hold): CG of our own on
 // the stencil's matrix (which carries the links' conductances on its diagonal) minus the links' couplings,
 // preconditioned by one PFMG (or SMG) cycle on the stencil's matrix alone. The links are few (a contact's
@@ -146,8 +209,9 @@ void run_cg(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, HYPRE_In
 // `accept` wants more; converged only when the recomputed true residual agrees.
 class LinkedOperator {
  public:
-  LinkedOperator(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, HYPRE_Int* lo, HYPRE_Int* hi, bool smg)
-      : h_(h), links_(s.links), lo_(lo), hi_(hi), smg_(smg) {
+  LinkedOperator(StructObjects& h, const StructGridSystem& s, const BodyCorrection& bodies, MPI_Comm comm,
+                 HYPRE_Int* lo, HYPRE_Int* hi, bool smg)
+      : h_(h), links_(s.links), bodies_(bodies), lo_(lo), hi_(hi), smg_(smg) {
     HYPRE_StructVectorCreate(comm, h.grid, &in_);
     HYPRE_StructVectorCreate(comm, h.grid, &out_);
     HYPRE_StructVectorInitialize(in_);
@@ -205,6 +269,7 @@ class LinkedOperator {
       HYPRE_StructPFMGSolve(precond_, h_.A, in_, out_);
     HYPRE_ClearAllErrors();
     HYPRE_StructVectorGetBoxValues(out_, lo_, hi_, z.data());
+    if (bodies_.active()) bodies_.add_to(r, z);
   }
 
  private:
@@ -214,6 +279,7 @@ class LinkedOperator {
   }
   StructObjects& h_;
   const std::vector<GridLink>& links_;
+  const BodyCorrection& bodies_;
   HYPRE_Int* lo_;
   HYPRE_Int* hi_;
   bool smg_;
@@ -227,11 +293,12 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
   return s;
 }
 
-void run_linked_cg(StructObjects& h, const StructGridSystem& s, const std::vector<double>& rhs, MPI_Comm comm,
-                   HYPRE_Int* lo, HYPRE_Int* hi, bool smg, StructGridSolution& out) {
+void run_linked_cg(StructObjects& h, const StructGridSystem& s, const BodyCorrection& bodies,
+                   const std::vector<double>& rhs, MPI_Comm comm, HYPRE_Int* lo, HYPRE_Int* hi, bool smg,
+                   StructGridSolution& out) {
   const auto t1 = Clock::now();
   const std::size_t n = out.x.size();
-  LinkedOperator op(h, s, comm, lo, hi, smg);
+  LinkedOperator op(h, s, bodies, comm, lo, hi, smg);
   std::vector<double>& x = out.x;
   std::vector<double> r(n), z(n), p(n), q(n);
   const double b_norm = std::sqrt(dot(rhs, rhs));
@@ -299,8 +366,8 @@ void run_linked_cg(StructObjects& h, const StructGridSystem& s, const std::vecto
 }
 
 // solve_struct_grid's path for a system with links: our CG with PFMG, and SMG where PFMG's breaks down.
-StructGridSolution solve_linked(StructObjects& h, StructGridSystem& s, MPI_Comm comm, HYPRE_Int* lo, HYPRE_Int* hi,
-                                Clock::time_point t0) {
+StructGridSolution solve_linked(StructObjects& h, StructGridSystem& s, const BodyCorrection& bodies, MPI_Comm comm,
+                                HYPRE_Int* lo, HYPRE_Int* hi, Clock::time_point t0) {
   StructGridSolution out;
   const std::vector<double> rhs = std::move(s.rhs);
   s.rhs = {};
@@ -316,14 +383,14 @@ StructGridSolution solve_linked(StructObjects& h, StructGridSystem& s, MPI_Comm 
   out.x = std::move(s.guess);
   s.guess = {};
   const std::vector<double> start = out.x;
-  run_linked_cg(h, s, rhs, comm, lo, hi, s.smg, out);
+  run_linked_cg(h, s, bodies, rhs, comm, lo, hi, s.smg, out);
   std::string pfmg_stop;
   if (!out.converged && !s.smg) {
     pfmg_stop = "PFMG-CG stopped at a relative residual of " + detail::format_number(out.relative_residual, "%.3g") +
                 " after " + std::to_string(out.iterations) + " iterations";
     out.iterations = 0;
     out.x = start;
-    run_linked_cg(h, s, rhs, comm, lo, hi, true, out);
+    run_linked_cg(h, s, bodies, rhs, comm, lo, hi, true, out);
     out.note = pfmg_stop + "; solved again with SMG-CG (" + std::to_string(out.iterations) + " iterations)";
   }
   if (!out.converged)
@@ -394,6 +461,7 @@ StructGridSolution solve_struct_grid(StructGridSystem& s) {
     }
   }
   HYPRE_StructMatrixAssemble(h.A);
+  const BodyCorrection bodies(s, !s.links.empty());
   // hypre holds its own copy now.
   s.west = {};
   s.south = {};
@@ -409,7 +477,7 @@ StructGridSolution solve_struct_grid(StructGridSystem& s) {
   HYPRE_StructVectorSetBoxValues(h.x, lo, hi, s.guess.data());
   HYPRE_StructVectorAssemble(h.b);
   HYPRE_StructVectorAssemble(h.x);
-  if (!s.links.empty()) return solve_linked(h, s, comm, lo, hi, t0);
+  if (!s.links.empty()) return solve_linked(h, s, bodies, comm, lo, hi, t0);
   s.rhs = {};
   s.guess = {};
 

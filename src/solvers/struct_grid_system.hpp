@@ -28,6 +28,9 @@ struct StructGridSystem {
   std::vector<double> west, south, down;              // couplings to the -x, -y, -z neighbour (>= 0)
   std::vector<double> diagonal;                       // > 0 on every row
   std::vector<GridLink> links;                        // off-stencil couplings (none: hypre's CG alone)
+  // With links: the body (sphere) of each cell, -1 for none, for the preconditioner's coarse correction on the
+  // bodies (the network the links make between them); empty: none.
+  std::vector<std::int32_t> aggregate;
   std::vector<double> rhs;
   std::vector<double> guess;          // initial iterate (empty: zero)
   double relative_tolerance = 1e-10;  // of ||b - A x||_2 / ||b||_2
