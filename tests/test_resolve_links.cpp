@@ -12,6 +12,7 @@
 #include "resolve/periodic.hpp"
 #include "tpdnet/base/error.hpp"
 #include "tpdnet/resolve/resolve.hpp"
+#include "tpdnet/scene/scene.hpp"
 
 namespace tpdnet::test {
 namespace {
@@ -95,6 +96,31 @@ TEST(NeckLinks, TouchingLatticesInVacuumMeetTheirSmallContactLimits) {
   const auto fcc = solve(touching_lattice("fcc", 2, r, k_s, a), 16.0);
   const double sum = 2.0 * std::sqrt(2.0) * (2.0 * k_s * a) / (2.0 * r);
   EXPECT_NEAR(fcc.k_eff.value / sum, 0.98, 0.01);
+}
+
+TEST(NeckLinks, ABedsHeldSetsAndItsLinksCarryTheChainsHeat) {
+  // A slab of 2 x 2 columns of six touching ss304 spheres in vacuum (a/R = 0.01 from 0.281 N), the bottom and
+  // top layers held: the four free spheres of each column lie in series between isothermal contact discs,
+  // each its sc_chain_first_order resistance 1/(2 k a) + (ln(4R/a) - 1 - L)/(2 pi k R), and the columns carry
+  // nothing across. Measured (16 cells per diameter): Q = 2.95311e-3 +- 9.2e-6 W against 2.95216e-3 (+0.03%).
+  // The contacts lie on lines of cell centres here: a single segment through a touching point made its whole
+  // face solid (0.555 W/(m K) at 7.1 cells per diameter, 3 times the contacts' heat) until such a segment was
+  // blocked in vacuum.
+  const std::string text =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [2, 2, 6]\nradius_m = 1e-3\n"
+      "contact_force_N = 0.281\n[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"slab\"\naxis = \"z\"\n"
+      "hot_K = 310\ncold_K = 300\n";
+  const auto r = resolve::resolve_scene(parse_scene(text, "chain.toml", "."), MaterialLibrary::builtin(), {});
+  const double R = 1e-3, a = r.min_neck_radius_m, k_s = r.solid_W_per_mK;
+  ASSERT_NEAR(a / R, 0.01, 1e-4);
+  EXPECT_EQ(r.linked_necks, r.necks);
+  const double one_sphere = 1.0 / (2.0 * k_s * a) / sc_chain_first_order(a / R);
+  const double theory = 4.0 * 10.0 / (4.0 * one_sphere);
+  const auto& finest = r.levels.back();
+  const double per_k = finest.heat_flow_W / finest.k_eff_W_per_mK;  // the slab's heat per unit k_eff
+  EXPECT_NEAR(r.k_eff.value * per_k / theory, 1.0, 2e-3);
+  EXPECT_LE(std::abs(r.k_eff.value * per_k - theory), r.k_eff.error_estimate * per_k);
+  for (const auto& level : r.levels) EXPECT_NEAR(level.heat_flow_W / theory, 1.0, 0.01);
 }
 
 TEST(NeckLinks, WithoutNecksTouchingSpheresInVacuumConductNothing) {

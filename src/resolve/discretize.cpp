@@ -290,6 +290,8 @@ class Locator {
     const bool along_gradient = g_.cylinder_radius_m <= 0.0 && axis == g_.axis;
     double resistance = 0.0, normal_here = 0.0, previous_k = 0.0;
     bool have_previous = false, previous_solid = false;
+    std::int32_t previous_sphere = -1;
+    const bool vacuum = g_.vacuum || !(g_.fluid_conductivity_W_per_mK > 0.0);
     for (std::size_t m = 0; m + 1 < breaks.size(); ++m) {
       normal_here = std::max(normal_here, breaks[m].normal_along_axis);  // of the breaks where this piece starts
       const double len = breaks[m + 1].t - breaks[m].t;
@@ -298,6 +300,16 @@ class Locator {
       const Phase phase = phase_at(p, spheres, necks);
       if (!(phase.k > 0.0)) return std::numeric_limits<double>::infinity();
       resistance += len / phase.k;
+      // From one sphere straight into another that it does not overlap: the segment runs through their touching
+      // point, where the gap between them has no length on it but covers all of the face beside it. A single
+      // segment there made the whole face solid (a lattice's contact on a line of cell centres: 3 times the
+      // contacts' heat on a slab of sc columns at 7 cells per diameter). In vacuum it conducts nothing (the
+      // contact is a neck or a link); in a gas it crosses the vanishing gap's two jumps.
+      if (have_previous && previous_sphere >= 0 && phase.sphere >= 0 && phase.sphere != previous_sphere &&
+          !overlapping(previous_sphere, phase.sphere)) {
+        if (vacuum) return std::numeric_limits<double>::infinity();
+        resistance += 2.0 * jump_resistance;
+      }
       if (jump_resistance > 0.0 && have_previous && phase.solid != previous_solid) {
         const double n = std::max(normal_here > 0.0 ? normal_here : 1.0, 1e-12);
         const double k_solid = phase.solid ? phase.k : previous_k;
@@ -305,6 +317,7 @@ class Locator {
       }
       have_previous = true;
       previous_solid = phase.solid;
+      previous_sphere = phase.sphere;
       previous_k = phase.k;
       normal_here = 0.0;
     }
@@ -312,6 +325,13 @@ class Locator {
   }
 
  private:
+  bool overlapping(std::int32_t s, std::int32_t t) const {
+    const auto& a = g_.spheres[static_cast<std::size_t>(s)];
+    const auto& b = g_.spheres[static_cast<std::size_t>(t)];
+    const double d2 =
+        sq(a.centre_m[0] - b.centre_m[0]) + sq(a.centre_m[1] - b.centre_m[1]) + sq(a.centre_m[2] - b.centre_m[2]);
+    return d2 < sq(a.radius_m + b.radius_m) * (1.0 - 1e-12);
+  }
   static Vec3 sub(const Vec3& c, double r) { return {c[0] - r, c[1] - r, c[2] - r}; }
   static Vec3 add(const Vec3& c, double r) { return {c[0] + r, c[1] + r, c[2] + r}; }
   std::size_t bucket(int i, int j, int k) const {

@@ -191,6 +191,10 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     flows(x, hot, cold);
     return hot == 0.0 || std::abs(hot + cold) <= options.balance_tolerance * std::abs(hot);
   };
+  if (std::all_of(sys.rhs.begin(), sys.rhs.end(), [](double b) { return b == 0.0; }) && fixed_faces.empty())
+    throw Error("resolve", "at " + detail::format_number(grid.cells[0], "%g") +
+                               " cells a side no conducting path joins the hot set to the cold one (spheres apart "
+                               "in vacuum, or necks omitted?)");
   StructGridSolution sol = solve_level_system(sys, level);
   std::vector<double>& u = sol.x;
   for (std::size_t c = 0; c < n; ++c)
@@ -302,6 +306,7 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
       double k_max = 0.0;
       for (const SolidSphere& s : given.spheres) k_max = std::max(k_max, s.conductivity_W_per_mK);
       changed.fluid_conductivity_W_per_mK = vacuum_trace_share * k_max;
+      changed.vacuum = true;
     }
   }
   ResolveOptions options = given_options;

@@ -67,6 +67,7 @@ struct Geometry {
   // Where two spheres of a neck overlap, the lens of the overlap is solid only within the neck's radius
   // (fluid beyond): the solid contact is the network's contact radius, not the wider overlap circle.
   bool cut_overlap_lenses = false;
+  bool vacuum = false;  // the fluid is a vacuum (fluid_conductivity_W_per_mK then 0, or a periodic cell's trace)
   // Points of contact or of narrow gaps (the radical point of spheres closer than 1.25 (r_i + r_j)) in or on
   // the domain: a unit cell's grid is graded about the planes through them.
   std::vector<Vec3> gap_points_m;
