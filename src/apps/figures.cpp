@@ -12,6 +12,7 @@
 
 #include "apps/validate.hpp"
 #include "base/atomic_file.hpp"
+#include "base/csv.hpp"
 #include "base/format.hpp"
 #include "output/plot.hpp"
 #include "tpdnet/base/error.hpp"
@@ -275,8 +276,9 @@ class Figures {
     write_plot(plot, o_.out_dir / "fig6_pressure_3d.png");
   }
 
-  // The seed's 3-D trend with pressure (fig. 6, 10 kg) by the two models auto chooses from, with ZBS: the
-  // transition regime has no resolved reference (the resolve's gas is the continuum), so the trend is shown.
+  // The seed's 3-D trend with pressure (fig. 6, 10 kg) by the two models auto chooses from, with ZBS, and the
+  // resolved reference stored in data/reference/resolved_pressure_3d.csv (the bed's contacts as links; its
+  // points outside the asymptotic range drawn open: their estimates are guesses).
   void fig_models_pressure_3d() {
     say("models against air pressure, 3-D bed");
     LinePlot plot = against_air_pressure(
@@ -296,6 +298,19 @@ class Figures {
       }
       plot.series.push_back(net);
       if (std::string(model) == "radical_face") plot.series.push_back(zbs_line("ZBS", sw));
+    }
+    const fs::path reference = o_.data_dir / "reference" / "resolved_pressure_3d.csv";
+    if (fs::exists(reference)) {
+      detail::CsvReader in(reference);
+      const int p = in.required_column("pressure_Pa"), k = in.required_column("k_eff_W_per_mK"),
+                a = in.required_column("asymptotic");
+      PlotSeries settled{"resolved, contacts as links", {}, "points pt 7 ps 2 lc rgb 'black'"};
+      PlotSeries guessed{"resolved, levels not asymptotic", {}, "points pt 6 ps 2 lc rgb 'black'"};
+      while (in.next())
+        (in.integer(a, "asymptotic") != 0 ? settled : guessed)
+            .points.emplace_back(in.number(p, "pressure_Pa"), in.number(k, "k_eff_W_per_mK"));
+      plot.series.push_back(settled);
+      plot.series.push_back(guessed);
     }
     write_csv(o_.out_dir / "models_pressure_3d.csv", csv.str());
     write_plot(plot, o_.out_dir / "models_pressure_3d.png");
@@ -504,9 +519,11 @@ class Figures {
        << "apart).\n\n";
     md << "## Pressure by the two default models (beyond the seed)\n\n![pressure](models_pressure_3d.png)\n\n"
        << "The fig. 6 bed (10 kg) in air from 0.1 Pa to 1 atm by vargas2002 (the seed's, auto on 2-D beds) and "
-       << "radical_face (auto on 3-D beds), with ZBS. The resolved solve has no rarefied gas, so this regime is "
-       << "judged by its trend: radical_face takes Kennard's jump by each flux tube's own gap, and its rise spans "
-       << "1 Pa to about 1 atm (ZBS's 1 Pa to a few 10 kPa); the seed's lens saturates near 1 kPa.\n\n";
+       << "radical_face (auto on 3-D beds), with ZBS, and the resolved solve of the same bed with its contacts as "
+       << "links from 100 Pa to 1 atm (data/reference/resolved_pressure_3d.csv; open circles: levels not "
+       << "asymptotic, their estimates of 9-25% guesses): radical_face lies +0.1% to +4.7% from it, the seed's lens "
+       << "+35% to -17%. radical_face takes Kennard's jump by each flux tube's own gap, and its rise spans 1 Pa to "
+       << "about 1 atm (ZBS's 1 Pa to a few 10 kPa); the seed's lens saturates near 1 kPa.\n\n";
     md << "## Predicted against measured (seed fig. 10)\n\n![fig10](validation/fig10_validation.png)\n\n"
        << validation_.rows_built << " of " << validation_.rows << " measured rows built (Yagi & Kunii 1957, "
        << "Table 3; data/validation/measurements.csv). " << validation_.stagnant_summary << " Statistics by model, "
