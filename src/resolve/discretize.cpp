@@ -20,6 +20,21 @@ constexpr std::int32_t shell_label = -3;
 
 double sq(double x) { return x * x; }
 
+// Squared distances from a point to the nearest and the farthest point of the box [lo, hi].
+struct BoxDistances2 {
+  double nearest = 0.0, farthest = 0.0;
+};
+BoxDistances2 box_distances2(const Vec3& c, const Vec3& lo, const Vec3& hi) {
+  BoxDistances2 out;
+  for (int d = 0; d < 3; ++d) {
+    const double dn = c[d] < lo[d] ? lo[d] - c[d] : c[d] > hi[d] ? c[d] - hi[d] : 0.0;
+    const double df = std::max(std::abs(c[d] - lo[d]), std::abs(c[d] - hi[d]));
+    out.nearest += dn * dn;
+    out.farthest += df * df;
+  }
+  return out;
+}
+
 // A neck as the phase function tests it.
 struct NeckShape {
   Vec3 start_m;     // sphere i's centre
@@ -360,35 +375,21 @@ class Locator {
 std::int32_t cell_label(const Geometry& g, const Vec3& lo, const Vec3& hi, const std::vector<std::int32_t>& spheres,
                         const std::vector<std::int32_t>& necks) {
   if (g.shell.radius_m > 0.0) {
-    double near2 = 0.0, far2 = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const double c = g.shell.centre_m[d];
-      const double dn = c < lo[d] ? lo[d] - c : c > hi[d] ? c - hi[d] : 0.0;
-      const double df = std::max(std::abs(c - lo[d]), std::abs(c - hi[d]));
-      near2 += dn * dn;
-      far2 += df * df;
-    }
+    const BoxDistances2 to = box_distances2(g.shell.centre_m, lo, hi);
     const double r2 = sq(g.shell.radius_m);
-    if (near2 >= r2) return shell_label;  // all of it in the shell
-    if (far2 > r2) return mixed_label;
+    if (to.nearest >= r2) return shell_label;  // all of it in the shell
+    if (to.farthest > r2) return mixed_label;
   }
   if (spheres.empty()) return fluid_label;
   int meeting = 0;
   std::int32_t holder = fluid_label;
   for (const std::int32_t s : spheres) {
     const auto& sp = g.spheres[static_cast<std::size_t>(s)];
-    double near2 = 0.0, far2 = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      const double c = sp.centre_m[d];
-      const double dn = c < lo[d] ? lo[d] - c : c > hi[d] ? c - hi[d] : 0.0;
-      const double df = std::max(std::abs(c - lo[d]), std::abs(c - hi[d]));
-      near2 += dn * dn;
-      far2 += df * df;
-    }
+    const BoxDistances2 to = box_distances2(sp.centre_m, lo, hi);
     const double r2 = sq(sp.radius_m);
-    if (near2 >= r2) continue;  // apart
+    if (to.nearest >= r2) continue;  // apart
     ++meeting;
-    if (far2 <= r2) holder = s;  // all inside
+    if (to.farthest <= r2) holder = s;  // all inside
   }
   if (meeting == 0) return necks.empty() ? fluid_label : mixed_label;
   if (meeting == 1 && holder >= 0) return holder;
@@ -520,20 +521,12 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
   // Comput. Phys. 160 (2000) 151); segments beside it that run through solid short-circuit a node in the
   // fluid at large k_s/k_f.
   // Two different spheres (not two copies of one in a periodic cell).
+  const PeriodicBox cell_box = periodic_box(g);
   auto two_bodies = [&](std::int32_t s, std::int32_t t) {
     if (s < 0 || t < 0 || s == t) return false;
-    const Vec3& a = g.spheres[static_cast<std::size_t>(s)].centre_m;
-    const Vec3& b = g.spheres[static_cast<std::size_t>(t)].centre_m;
-    double off = 0.0;
-    for (int d = 0; d < 3; ++d) {
-      double x = a[d] - b[d];
-      if (g.fixed_by == FixedBy::periodic) {
-        const double L = g.domain.hi[d] - g.domain.lo[d];
-        x -= L * std::nearbyint(x / L);
-      }
-      off = std::max(off, std::abs(x));
-    }
-    return off > 1e-9 * g.mean_diameter_m;
+    const Vec3 off = cell_box.displacement(g.spheres[static_cast<std::size_t>(s)].centre_m,
+                                           g.spheres[static_cast<std::size_t>(t)].centre_m);
+    return std::max({std::abs(off[0]), std::abs(off[1]), std::abs(off[2])}) > 1e-9 * g.mean_diameter_m;
   };
   auto sampled_k = [&](const Vec3& lo, const Vec3& hi, int axis, std::vector<std::int32_t>& spheres,
                        std::vector<std::int32_t>& necks, std::vector<Break>& breaks, int per_axis) {
@@ -548,13 +541,7 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
     for (const std::int32_t s : spheres) {
       if (per_axis == 1) break;
       const auto& sp = g.spheres[static_cast<std::size_t>(s)];
-      double near2 = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        const double c = sp.centre_m[d];
-        const double dn = c < lo[d] ? lo[d] - c : c > hi[d] ? c - hi[d] : 0.0;
-        near2 += dn * dn;
-      }
-      if (near2 >= sq(sp.radius_m)) continue;
+      if (box_distances2(sp.centre_m, lo, hi).nearest >= sq(sp.radius_m)) continue;
       if (first < 0)
         first = s;
       else if (two_bodies(first, s))

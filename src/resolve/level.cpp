@@ -21,6 +21,15 @@ LevelCells discretize_level(const Geometry& g, const Grid& grid, const ResolveOp
   return out;
 }
 
+void add_links(const LevelCells& cells, const std::vector<std::uint8_t>& unknown, StructGridSystem& system) {
+  for (const NeckLink& l : cells.links)
+    if (unknown[l.cell_i] && unknown[l.cell_j]) system.links.push_back({l.cell_i, l.cell_j, l.conductance_W_per_K});
+  if (system.links.empty()) return;
+  system.aggregate.assign(unknown.size(), -1);
+  for (std::size_t c = 0; c < unknown.size(); ++c)
+    if (unknown[c]) system.aggregate[c] = cells.disc.sphere_at[c];
+}
+
 StructGridSolution solve_level_system(StructGridSystem& system, LevelResult& level) {
   const SolverModule& module = solver_module(ModuleName::amg);
   if (!module.solve_struct_grid) throw InternalError("resolve", "the hypre module has no structured-grid solve");

@@ -64,6 +64,10 @@ class LinkEnds {
 // the grid's size and sampled faces in `level`.
 LevelCells discretize_level(const Geometry& g, const Grid& grid, const ResolveOptions& options, LevelResult& level);
 
+// The level's links between two unknowns into `system`, and with them the spheres as the coarse correction's
+// bodies (StructGridSystem::aggregate); a link to a fixed or pinned cell is the caller's (right-hand side).
+void add_links(const LevelCells& cells, const std::vector<std::uint8_t>& unknown, StructGridSystem& system);
+
 // hypre's CG with structured multigrid on `system`; the iterations, residual, times and solver note go to
 // `level`. Throws SolverFailure when CG does not converge.
 StructGridSolution solve_level_system(StructGridSystem& system, LevelResult& level);

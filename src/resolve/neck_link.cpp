@@ -54,17 +54,10 @@ bool link_end(const Geometry& g, const Grid& grid, const SolidSphere& s, const V
               double cells_deep, LinkEnd& end) {
   const bool periodic = g.fixed_by == FixedBy::periodic;
   // The cell widths at the contact (the grid's local spacing).
-  std::array<int, 3> at{};
+  Vec3 in_cell = p;
+  periodic_box(g).wrap(in_cell);
   Vec3 widths{};
-  for (int d = 0; d < 3; ++d) {
-    double x = p[d];
-    if (periodic) {
-      const double L = g.domain.hi[d] - g.domain.lo[d];
-      x -= L * std::floor((x - g.domain.lo[d]) / L);
-    }
-    at[d] = cell_along(grid, d, x);
-    widths[d] = grid.width(d, at[d]);
-  }
+  for (int d = 0; d < 3; ++d) widths[d] = grid.width(d, cell_along(grid, d, in_cell[d]));
   const double h = std::max({widths[0], widths[1], widths[2]});
   Vec3 q{};
   for (int d = 0; d < 3; ++d) q[d] = p[d] + cells_deep * h * into[d];
@@ -142,12 +135,9 @@ std::vector<NeckLink> neck_links(const Geometry& g, const Grid& grid) {
     double d = 0.0;
     for (int k = 0; k < 3; ++k) d += sq(b.centre_m[k] - a.centre_m[k]);
     d = std::sqrt(d);
-    Vec3 u{}, p{};
-    const double x = radical_plane_distance_m(d, a.radius_m, b.radius_m);
-    for (int k = 0; k < 3; ++k) {
-      u[k] = (b.centre_m[k] - a.centre_m[k]) / d;
-      p[k] = a.centre_m[k] + x * u[k];
-    }
+    Vec3 u{};
+    for (int k = 0; k < 3; ++k) u[k] = (b.centre_m[k] - a.centre_m[k]) / d;
+    const Vec3 p = contact_point_m(g, nk);
     bool inside = true;  // each contact once: where its point lies in the domain ([lo, hi) of a periodic cell)
     for (int k = 0; k < 3; ++k)
       inside = inside && p[k] >= g.domain.lo[k] && (periodic ? p[k] < g.domain.hi[k] : p[k] <= g.domain.hi[k]);

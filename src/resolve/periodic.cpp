@@ -199,8 +199,8 @@ LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double del
     const double jump = l.conductance_W_per_K * (l.periods_i - l.periods_j) * delta_T;
     if (unknown[l.cell_i]) sys.rhs[l.cell_i] += jump;
     if (unknown[l.cell_j]) sys.rhs[l.cell_j] -= jump;
-    if (unknown[l.cell_i] && unknown[l.cell_j]) sys.links.push_back({l.cell_i, l.cell_j, l.conductance_W_per_K});
   }
+  add_links(cells, unknown, sys);
   // The faces of the middle plane along the axis, for the balance.
   const int middle = grid.cells[axis] / 2;
   std::vector<std::size_t> middle_faces;
@@ -212,11 +212,6 @@ LevelResult solve_periodic_level(const Geometry& g, const Grid& grid, double del
     std::vector<double>& f = *faces[d];
     for (std::size_t c = 0; c < n; ++c)
       if (f[c] > 0.0 && !(unknown[c] && unknown[below(c, coords(c), d)])) f[c] = 0.0;
-  }
-  if (!sys.links.empty()) {  // the spheres as the coarse correction's bodies (see StructGridSystem::aggregate)
-    sys.aggregate.assign(n, -1);
-    for (std::size_t c = 0; c < n; ++c)
-      if (unknown[c]) sys.aggregate[c] = disc.sphere_at[c];
   }
   sys.west = std::move(disc.west);
   sys.south = std::move(disc.south);

@@ -151,8 +151,7 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     for (std::size_t c = 0; c < n; ++c)
       if (f[c] > 0.0 && !(unknown[c] && unknown[c - stride[d]])) f[c] = 0.0;
   }
-  for (const NeckLink& l : cells.links)
-    if (unknown[l.cell_i] && unknown[l.cell_j]) sys.links.push_back({l.cell_i, l.cell_j, l.conductance_W_per_K});
+  add_links(cells, unknown, sys);
   // The plane conductances of the unknowns, for the heat flows.
   std::vector<std::pair<std::size_t, double>> low_faces, high_faces;
   if (planes)
@@ -166,11 +165,6 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     }
   disc.low_plane = {};
   disc.high_plane = {};
-  if (!sys.links.empty()) {  // the spheres as the coarse correction's bodies (see StructGridSystem::aggregate)
-    sys.aggregate.assign(n, -1);
-    for (std::size_t c = 0; c < n; ++c)
-      if (unknown[c]) sys.aggregate[c] = disc.sphere_at[c];
-  }
   sys.west = std::move(disc.west);
   sys.south = std::move(disc.south);
   sys.down = std::move(disc.down);
@@ -387,23 +381,12 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
   std::vector<char> linked(g.necks.size(), 0);
   const Grid& fine = grids.back();
   double worst = std::numeric_limits<double>::infinity(), worst_h = 0.0, worst_a = 0.0, worst_fine_h = 0.0;
+  const PeriodicBox cell_box = periodic_box(g);
   for (std::size_t n = 0; n < g.necks.size(); ++n) {
     const SolidNeck& nk = g.necks[n];
     if (nk.radius_m <= 0.0) continue;  // a lens cut only
-    const SolidSphere& a = g.spheres[static_cast<std::size_t>(nk.sphere_i)];
-    const SolidSphere& b = g.spheres[static_cast<std::size_t>(nk.sphere_j)];
-    double d = 0.0;
-    for (int k = 0; k < 3; ++k) d += (b.centre_m[k] - a.centre_m[k]) * (b.centre_m[k] - a.centre_m[k]);
-    d = std::sqrt(d);
-    const double t = radical_plane_distance_m(d, a.radius_m, b.radius_m) / d;
-    Vec3 p{};
-    for (int k = 0; k < 3; ++k) {
-      p[k] = a.centre_m[k] + t * (b.centre_m[k] - a.centre_m[k]);
-      if (g.fixed_by == FixedBy::periodic) {  // the contact's place in the cell
-        const double L = g.domain.hi[k] - g.domain.lo[k];
-        p[k] -= L * std::floor((p[k] - g.domain.lo[k]) / L);
-      }
-    }
+    Vec3 p = contact_point_m(g, nk);
+    cell_box.wrap(p);  // a periodic cell's contact, in the cell
     const double h = local_width(coarse, p), h_fine = local_width(fine, p);
     if (h <= 0.0) continue;  // outside the domain
     if (may_link && nk.radius_m < options.link_below_cells * h_fine) {

@@ -65,6 +65,31 @@ double relative_true_residual(const StructObjects& h, MPI_Comm comm, HYPRE_Int* 
   return std::sqrt(r_norm / b_norm);
 }
 
+// One cycle of SMG or PFMG from a zero guess, as CG's preconditioner (not yet set up).
+HYPRE_StructSolver make_cycle(MPI_Comm comm, bool smg) {
+  HYPRE_StructSolver cycle = nullptr;
+  if (smg) {
+    HYPRE_StructSMGCreate(comm, &cycle);
+    HYPRE_StructSMGSetMemoryUse(cycle, 0);
+    HYPRE_StructSMGSetMaxIter(cycle, 1);
+    HYPRE_StructSMGSetTol(cycle, 0.0);
+    HYPRE_StructSMGSetZeroGuess(cycle);
+    HYPRE_StructSMGSetNumPreRelax(cycle, 1);
+    HYPRE_StructSMGSetNumPostRelax(cycle, 1);
+  } else {
+    HYPRE_StructPFMGCreate(comm, &cycle);
+    HYPRE_StructPFMGSetMaxIter(cycle, 1);
+    HYPRE_StructPFMGSetTol(cycle, 0.0);
+    HYPRE_StructPFMGSetZeroGuess(cycle);
+    HYPRE_StructPFMGSetRAPType(cycle, 0);    // Galerkin coarse operators: robust to the jumps
+    HYPRE_StructPFMGSetRelaxType(cycle, 2);  // symmetric red-black Gauss-Seidel: keeps CG's operator SPD
+    HYPRE_StructPFMGSetNumPreRelax(cycle, 1);
+    HYPRE_StructPFMGSetNumPostRelax(cycle, 1);
+    HYPRE_StructPFMGSetSkipRelax(cycle, 0);
+  }
+  return cycle;
+}
+
 // (Re)creates CG with the PFMG or SMG preconditioner on the assembled system.
 void set_up_cg(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, bool smg) {
   if (h.precond) h.smg ? HYPRE_StructSMGDestroy(h.precond) : HYPRE_StructPFMGDestroy(h.precond);
@@ -77,27 +102,11 @@ void set_up_cg(StructObjects& h, const StructGridSystem& s, MPI_Comm comm, bool 
   HYPRE_StructPCGSetRelChange(h.pcg, 0);
   HYPRE_StructPCGSetMaxIter(h.pcg, s.max_iterations);
   HYPRE_StructPCGSetPrintLevel(h.pcg, 0);
-  if (smg) {
-    HYPRE_StructSMGCreate(comm, &h.precond);
-    HYPRE_StructSMGSetMemoryUse(h.precond, 0);
-    HYPRE_StructSMGSetMaxIter(h.precond, 1);
-    HYPRE_StructSMGSetTol(h.precond, 0.0);
-    HYPRE_StructSMGSetZeroGuess(h.precond);
-    HYPRE_StructSMGSetNumPreRelax(h.precond, 1);
-    HYPRE_StructSMGSetNumPostRelax(h.precond, 1);
+  h.precond = make_cycle(comm, smg);
+  if (smg)
     HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructSMGSolve, HYPRE_StructSMGSetup, h.precond);
-  } else {
-    HYPRE_StructPFMGCreate(comm, &h.precond);
-    HYPRE_StructPFMGSetMaxIter(h.precond, 1);
-    HYPRE_StructPFMGSetTol(h.precond, 0.0);
-    HYPRE_StructPFMGSetZeroGuess(h.precond);
-    HYPRE_StructPFMGSetRAPType(h.precond, 0);    // Galerkin coarse operators: robust to the jumps
-    HYPRE_StructPFMGSetRelaxType(h.precond, 2);  // symmetric red-black Gauss-Seidel: keeps CG's operator SPD
-    HYPRE_StructPFMGSetNumPreRelax(h.precond, 1);
-    HYPRE_StructPFMGSetNumPostRelax(h.precond, 1);
-    HYPRE_StructPFMGSetSkipRelax(h.precond, 0);
+  else
     HYPRE_StructPCGSetPrecond(h.pcg, HYPRE_StructPFMGSolve, HYPRE_StructPFMGSetup, h.precond);
-  }
   HYPRE_StructPCGSetup(h.pcg, h.A, h.b, h.x);
 }
 
@@ -150,7 +159,6 @@ class BodyCorrection {
   BodyCorrection(const StructGridSystem& s, bool wanted) {
     if (!wanted || s.aggregate.empty()) return;
     const std::size_t n = s.diagonal.size();
-    if (s.aggregate.size() != n) return;
     std::int32_t m = 0;
     for (const std::int32_t a : s.aggregate) m = std::max(m, a + 1);
     if (m == 0) return;
@@ -218,27 +226,11 @@ class LinkedOperator {
     HYPRE_StructVectorInitialize(out_);
     HYPRE_StructVectorAssemble(in_);
     HYPRE_StructVectorAssemble(out_);
-    if (smg) {
-      HYPRE_StructSMGCreate(comm, &precond_);
-      HYPRE_StructSMGSetMemoryUse(precond_, 0);
-      HYPRE_StructSMGSetMaxIter(precond_, 1);
-      HYPRE_StructSMGSetTol(precond_, 0.0);
-      HYPRE_StructSMGSetZeroGuess(precond_);
-      HYPRE_StructSMGSetNumPreRelax(precond_, 1);
-      HYPRE_StructSMGSetNumPostRelax(precond_, 1);
+    precond_ = make_cycle(comm, smg);
+    if (smg)
       HYPRE_StructSMGSetup(precond_, h.A, h.b, h.x);
-    } else {
-      HYPRE_StructPFMGCreate(comm, &precond_);
-      HYPRE_StructPFMGSetMaxIter(precond_, 1);
-      HYPRE_StructPFMGSetTol(precond_, 0.0);
-      HYPRE_StructPFMGSetZeroGuess(precond_);
-      HYPRE_StructPFMGSetRAPType(precond_, 0);
-      HYPRE_StructPFMGSetRelaxType(precond_, 2);
-      HYPRE_StructPFMGSetNumPreRelax(precond_, 1);
-      HYPRE_StructPFMGSetNumPostRelax(precond_, 1);
-      HYPRE_StructPFMGSetSkipRelax(precond_, 0);
+    else
       HYPRE_StructPFMGSetup(precond_, h.A, h.b, h.x);
-    }
     HYPRE_ClearAllErrors();
   }
   ~LinkedOperator() {
@@ -313,16 +305,14 @@ void run_linked_cg(StructObjects& h, const StructGridSystem& s, const BodyCorrec
     out.solve_s = seconds_since(t1);
     return;
   }
-  auto true_residual = [&]() {
+  // into = b - A x, and its norm over ||b||.
+  auto residual_of_x = [&](std::vector<double>& into) {
     op.apply(x, q);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < n; ++i) sum += (rhs[i] - q[i]) * (rhs[i] - q[i]);
-    return std::sqrt(sum) / b_norm;
+    for (std::size_t i = 0; i < n; ++i) into[i] = rhs[i] - q[i];
+    return std::sqrt(dot(into, into)) / b_norm;
   };
   for (;;) {
-    op.apply(x, q);
-    for (std::size_t i = 0; i < n; ++i) r[i] = rhs[i] - q[i];
-    double residual = std::sqrt(dot(r, r)) / b_norm;
+    double residual = residual_of_x(r);
     bool broke_down = false;
     if (residual > tolerance) {
       op.precondition(r, z);
@@ -354,7 +344,7 @@ void run_linked_cg(StructObjects& h, const StructGridSystem& s, const BodyCorrec
         for (std::size_t i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
       }
     }
-    const double truth = true_residual();
+    const double truth = residual_of_x(q);
     out.relative_residual = std::max(residual, truth);
     out.converged =
         !broke_down && std::isfinite(residual) && residual <= tolerance && truth <= std::max(100.0 * tolerance, 1e-12);
@@ -371,14 +361,6 @@ StructGridSolution solve_linked(StructObjects& h, StructGridSystem& s, const Bod
   StructGridSolution out;
   const std::vector<double> rhs = std::move(s.rhs);
   s.rhs = {};
-  for (const GridLink& l : s.links)
-    if (l.a >= rhs.size() || l.b >= rhs.size() || !std::isfinite(l.conductance_W_per_K) ||
-        !(l.conductance_W_per_K > 0.0)) {
-      out.message =
-          "struct grid system: a link joins cells outside the grid or has a conductance that is not "
-          "positive and finite (please report this)";
-      return out;
-    }
   out.setup_s = seconds_since(t0);
   out.x = std::move(s.guess);
   s.guess = {};
@@ -415,6 +397,14 @@ StructGridSolution solve_struct_grid(StructGridSystem& s) {
     out.message = "struct grid system: array sizes do not match the grid";
     return out;
   }
+  for (const GridLink& l : s.links)
+    if (l.a >= n || l.b >= n || !std::isfinite(l.conductance_W_per_K) || !(l.conductance_W_per_K > 0.0) ||
+        (!s.aggregate.empty() && s.aggregate.size() != n)) {
+      out.message =
+          "struct grid system: a link joins cells outside the grid, has a conductance that is not positive and "
+          "finite, or the bodies do not match the grid (please report this)";
+      return out;
+    }
   // A NaN or Inf in the system makes hypre's CG stop at once with a residual of 0 (hypre 2.26 pcg.c):
   // caught here, before it can pass for a converged solve.
   for (const auto* array : {&s.diagonal, &s.west, &s.south, &s.down, &s.rhs})

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -72,5 +73,28 @@ struct Geometry {
   // the domain: a unit cell's grid is graded about the planes through them.
   std::vector<Vec3> gap_points_m;
 };
+
+// The box of a periodic cell (FixedBy::periodic: every axis periodic over the domain), for the minimum image
+// and the wrap into the cell; no periodic axis otherwise.
+inline PeriodicBox periodic_box(const Geometry& g) {
+  PeriodicBox box;
+  if (g.fixed_by != FixedBy::periodic) return box;
+  box.periodic = {true, true, true};
+  box.lo_m = g.domain.lo;
+  for (int k = 0; k < 3; ++k) box.length_m[k] = g.domain.hi[k] - g.domain.lo[k];
+  return box;
+}
+
+// A neck's contact point: where the two spheres' radical plane meets their centre line.
+inline Vec3 contact_point_m(const Geometry& g, const SolidNeck& nk) {
+  const SolidSphere& a = g.spheres[static_cast<std::size_t>(nk.sphere_i)];
+  const SolidSphere& b = g.spheres[static_cast<std::size_t>(nk.sphere_j)];
+  double d2 = 0.0;
+  for (int k = 0; k < 3; ++k) d2 += (b.centre_m[k] - a.centre_m[k]) * (b.centre_m[k] - a.centre_m[k]);
+  const double d = std::sqrt(d2), t = radical_plane_distance_m(d, a.radius_m, b.radius_m) / d;
+  Vec3 p{};
+  for (int k = 0; k < 3; ++k) p[k] = a.centre_m[k] + t * (b.centre_m[k] - a.centre_m[k]);
+  return p;
+}
 
 }  // namespace tpdnet::resolve
