@@ -78,7 +78,7 @@ bool link_end(const Geometry& g, const Grid& grid, const SolidSphere& s, const V
     centre[d] = grid.mid(d, ijk[d]) + m * (g.domain.hi[d] - g.domain.lo[d]);
     if (d == g.axis) periods = m;
   }
-  // Inside the sphere, and at least a cell deep under the contact plane.
+  // Inside the sphere, and at least half a cell deep under the contact plane.
   double r2 = 0.0, depth = 0.0;
   for (int d = 0; d < 3; ++d) {
     r2 += sq(centre[d] - s.centre_m[d]);
