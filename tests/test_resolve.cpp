@@ -254,6 +254,41 @@ TEST(Resolve, VacuumNeckMatchesTheSpotWithTheSpheresInSeries) {
   EXPECT_NEAR(r.k_eff.value / spot / first_order, 1.0, 0.015) << "spot " << spot;
 }
 
+TEST(Resolve, AnEighthCellsResolvedNecksCarryTheirCheckAgainstTheLinksInTheEstimate) {
+  // The lattice above in air at 1 atm (k_s / k_f 573): its necks stay resolved in the graded eighth cell (links
+  // carry no film). Two gradings of the same cell (neck_min_cells 1 and 8) gave 0.8035 +- 0.013 and 0.8355 +-
+  // 0.010 W/(m K): estimates that did not cover each other. In vacuum the eighth cell's necks give 0.657 W/(m K)
+  // against the linked block's 0.7153, and that difference is now in each estimate: each run's k_eff +- its
+  // estimate must cover the other grading's k_eff (an independent discretization of the same cell).
+  const std::string scene =
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 35.1\n"
+      "[solid]\nmaterial = \"ss304\"\n[fluid]\ngas = \"air\"\npressure_Pa = 101325\ntemperature_K = 300\n"
+      "[boundary]\nkind = \"periodic\"\n";
+  resolve::ResolveOptions coarse_necks, fine_necks;
+  fine_necks.neck_min_cells = 8.0;
+  const auto a = resolve_text(scene, coarse_necks), b = resolve_text(scene, fine_necks);
+  for (const auto* r : {&a, &b}) {
+    EXPECT_EQ(r->linked_necks, 0u);
+    ASSERT_TRUE(r->neck_check.has_value());
+    const auto& c = *r->neck_check;
+    // The block's links meet the first-order form (the test above); the eighth cell's necks lie under them.
+    EXPECT_LT(c.eighth_vacuum_W_per_mK, c.block_vacuum_W_per_mK);
+    EXPECT_DOUBLE_EQ(c.added_W_per_mK,
+                     std::abs(c.eighth_vacuum_W_per_mK - c.block_vacuum_W_per_mK) + c.block_error_estimate_W_per_mK);
+    EXPECT_GE(r->k_eff.error_estimate, c.added_W_per_mK);
+  }
+  EXPECT_EQ(a.neck_check->block_vacuum_W_per_mK, b.neck_check->block_vacuum_W_per_mK);  // one block for both
+  EXPECT_GT(std::abs(a.k_eff.value - b.k_eff.value), 0.02);  // the gradings differ by more than their levels show
+  EXPECT_LE(std::abs(a.k_eff.value - b.k_eff.value), a.k_eff.error_estimate);
+  EXPECT_LE(std::abs(a.k_eff.value - b.k_eff.value), b.k_eff.error_estimate);
+  // A cell apart has no necks and no check.
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = 24.0;
+  EXPECT_FALSE(
+      resolve_text(std::string(scene).replace(scene.find("contact_force_N = 35.1"), 22, "spacing_m = 2.1e-3"), o)
+          .neck_check.has_value());
+}
+
 // A slab bed of 2 x 2 x 4 spheres apart (no contacts) in air: the network's hot and cold layers are held
 // at their temperatures, the heat balances, the free particles lie between, and the result has the
 // network's k_eff beside.

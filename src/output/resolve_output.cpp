@@ -42,6 +42,13 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
   j["linked_necks"] = r.linked_necks;
   j["min_neck_radius_m"] = r.min_neck_radius_m;
   j["grading"] = r.grading;
+  if (r.neck_check) {
+    const auto& c = *r.neck_check;
+    j["neck_check"] = {{"eighth_cell_vacuum_W_per_mK", c.eighth_vacuum_W_per_mK},
+                       {"linked_block_vacuum_W_per_mK", c.block_vacuum_W_per_mK},
+                       {"linked_block_error_estimate_W_per_mK", c.block_error_estimate_W_per_mK},
+                       {"added_to_estimate_W_per_mK", c.added_W_per_mK}};
+  }
   if (r.network_k_eff_W_per_mK) {
     j["network"] = {{"model", r.network_model},
                     {"k_eff_W_per_mK", *r.network_k_eff_W_per_mK},
@@ -175,6 +182,14 @@ std::string resolve_summary_text(const Scene& scene, const resolve::ResolveResul
                   "contacts: %zu of %zu necks, narrower than link_below_cells of the finest cells, are links between "
                   "their spheres' cells (the constriction the grid does not carry)\n",
                   r.linked_necks, r.necks);
+    os << buf;
+  }
+  if (r.neck_check) {
+    std::snprintf(buf, sizeof buf,
+                  "necks: in vacuum the eighth cell's resolved necks give %.6g W/(m K), the periodic block's links "
+                  "%.6g +- %.2g; the estimate includes +- %.2g for them\n",
+                  r.neck_check->eighth_vacuum_W_per_mK, r.neck_check->block_vacuum_W_per_mK,
+                  r.neck_check->block_error_estimate_W_per_mK, r.neck_check->added_W_per_mK);
     os << buf;
   }
   if (r.network_k_eff_W_per_mK) {

@@ -711,6 +711,53 @@ Geometry lattice_block_geometry(const Scene& scene, const Geometry& eighth) {
   return periodize(cell, {L, L, L});
 }
 
+// A lattice's periodic block is solved at this many cells per diameter unless told otherwise.
+constexpr double block_cells_per_diameter = 16.0;
+
+// The eighth cell's resolved necks against the periodic block's links, in vacuum (where the necks carry all the
+// heat): the two differ by more than either's levels show (measured on touching ss304 sc cells: the eighth cell
+// 2% under the block at a/R = 0.01 and 8% under at 0.05, where the block meets the first-order theory within
+// 0.14% and 0.7%; tests/test_resolve_links.cpp). A neck's conductance error moves k_eff in a gas by at most
+// what it moves it in vacuum (the gas conducts beside the neck), so the difference and the block's own
+// estimate are added to the run's estimate.
+void check_necks_against_links(const Scene& scene, const Geometry& eighth, double dT, double k_per_heat_flow,
+                               const ResolveOptions& options, ResolveResult& out) {
+  ResolveResult::NeckCheck check;
+  Geometry vacuum = eighth;
+  vacuum.fluid_conductivity_W_per_mK = 0.0;
+  vacuum.wall_jump_m = 0.0;
+  check.eighth_vacuum_W_per_mK =
+      eighth.fluid_conductivity_W_per_mK > 0.0
+          ? resolve_geometry(vacuum, dT, scene.boundary.cold_K, k_per_heat_flow, options).k_eff.value
+          : out.k_eff.value;
+  const Geometry block = lattice_block_geometry(scene, vacuum);
+  // The block as its links were checked (tests/test_resolve_links.cpp): the default levels, samples and
+  // preconditioner at 16 cells per diameter, whatever the run's own (measured: SMG alone fails on it, NaN).
+  ResolveOptions block_options;
+  block_options.cells_per_diameter = block_cells_per_diameter;
+  block_options.tolerance = options.tolerance;
+  block_options.balance_tolerance = options.balance_tolerance;
+  block_options.max_iterations = options.max_iterations;
+  block_options.max_memory_GB = options.max_memory_GB;
+  const double edge = block.domain.hi[0] - block.domain.lo[0];
+  const ResolveResult linked = resolve_geometry(block, dT, scene.boundary.cold_K, 1.0 / (edge * dT), block_options);
+  check.block_vacuum_W_per_mK = linked.k_eff.value;
+  check.block_error_estimate_W_per_mK = linked.k_eff.error_estimate;
+  check.added_W_per_mK =
+      std::abs(check.eighth_vacuum_W_per_mK - check.block_vacuum_W_per_mK) + check.block_error_estimate_W_per_mK;
+  out.k_eff.error_estimate += check.added_W_per_mK;
+  out.k_eff.note += ", plus the necks' check against links";
+  const double share = check.added_W_per_mK / out.k_eff.value;
+  if (share > 0.01)
+    out.warnings.push_back(
+        "the resolved necks are uncertain by " + detail::format_number(100.0 * share, "%.2g") +
+        "% of k_eff (in vacuum the eighth cell's necks give " +
+        detail::format_number(check.eighth_vacuum_W_per_mK, "%.5g") + " W/(m K), the periodic block's links " +
+        detail::format_number(check.block_vacuum_W_per_mK, "%.5g") +
+        " W/(m K)): the estimate includes it (measured: it did not shrink at up to 16 cells across a neck)");
+  out.neck_check = check;
+}
+
 // What both lattice resolves report beside k_eff: the Hashin-Shtrikman bounds at the lattice's porosity, the
 // network of the same periodic lattice (none when no chain of contacts crosses the cell), the scene's name.
 void finish_lattice_result(const Scene& scene, const MaterialLibrary& materials, ResolveResult& out) {
@@ -779,11 +826,12 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     // carry, so there the necks stay resolved.
     const bool link = !g.necks.empty() && options.link_below_cells > 0.0 && !(g.fluid_conductivity_W_per_mK > 0.0) &&
                       g.min_neck_radius_m < options.link_below_cells * g.mean_diameter_m /
-                                                (options.cells_per_diameter > 0.0 ? options.cells_per_diameter : 16.0);
+                                                (options.cells_per_diameter > 0.0 ? options.cells_per_diameter
+                                                                                  : block_cells_per_diameter);
     if (link) {
       g = lattice_block_geometry(scene, g);
       ResolveOptions block = options;
-      if (block.cells_per_diameter <= 0.0) block.cells_per_diameter = 16.0;
+      if (block.cells_per_diameter <= 0.0) block.cells_per_diameter = block_cells_per_diameter;
       const double edge = g.domain.hi[0] - g.domain.lo[0];
       ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, 1.0 / (edge * dT), block, progress);
       finish_lattice_result(scene, materials, out);
@@ -797,7 +845,11 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     double A = 1.0;
     for (int d = 0; d < 3; ++d)
       if (d != g.axis) A *= g.domain.hi[d] - g.domain.lo[d];
-    ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, L / (A * dT), options, progress);
+    const double k_per_heat_flow = L / (A * dT);
+    ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, k_per_heat_flow, options, progress);
+    if (!g.necks.empty() && options.link_below_cells > 0.0 &&
+        g.min_neck_radius_m < options.link_below_cells * g.mean_diameter_m / block_cells_per_diameter)
+      check_necks_against_links(scene, g, dT, k_per_heat_flow, options, out);
     finish_lattice_result(scene, materials, out);
     out.domain = "the eighth of the " + to_string(scene.packing.lattice) +
                  " lattice's cubic cell between mirror planes (equivalent to the periodic cell under a mean "

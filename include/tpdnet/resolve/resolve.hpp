@@ -72,7 +72,17 @@ struct ResolveResult {
   std::size_t spheres = 0, necks = 0;
   std::size_t linked_necks = 0;  // of `necks`, those narrower than the cells, carried as links
   double grading = 1.0;          // coarse over fine spacing (1: uniform)
-  double porosity = 0.0;         // of the domain (a bed's: the region the network's porosity uses)
+  // A lattice's eighth cell with resolved necks that a periodic block could carry as links: the necks checked
+  // in vacuum, where they carry all the heat, against the block whose links meet the first-order theory (see
+  // resolve_scene). The estimate of k_eff includes `added_W_per_mK`.
+  struct NeckCheck {
+    double eighth_vacuum_W_per_mK = 0.0;  // the eighth cell on this run's grids, in vacuum
+    double block_vacuum_W_per_mK = 0.0;   // the periodic block with links, in vacuum
+    double block_error_estimate_W_per_mK = 0.0;
+    double added_W_per_mK = 0.0;  // |eighth - block| + the block's estimate, added to k_eff's estimate
+  };
+  std::optional<NeckCheck> neck_check;
+  double porosity = 0.0;  // of the domain (a bed's: the region the network's porosity uses)
   double hashin_shtrikman_lower_W_per_mK = 0.0, hashin_shtrikman_upper_W_per_mK = 0.0;  // at that porosity
   double min_neck_radius_m = 0.0;
   std::optional<double> network_k_eff_W_per_mK;  // `tpdnet run` on the same scene (beds only)
