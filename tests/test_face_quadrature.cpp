@@ -101,9 +101,9 @@ TEST(FaceQuadrature, ColumnsAreReusedForTheSameSolidsAndRemadeForOthers) {
     return conduction::face_tubes_W_per_K(face, 1.0, 1.0, 1.999, spot_m, ki, ki, 1.0, M, spreading, spot_m, &nodes, c);
   };
   tubes(100.0, 1e-3, 0.03, &columns);
-  ASSERT_EQ(columns.resistance_m2K_per_W.size(), nodes.rho_m.size());
+  ASSERT_EQ(columns.points.size(), nodes.rho_m.size());
   ASSERT_EQ(columns.spot_share.size(), nodes.rho_m.size());
-  for (double& r : columns.resistance_m2K_per_W) r *= 2.0;
+  for (auto& point : columns.points) point.resistance_m2K_per_W *= 2.0;
   for (double& f : columns.spot_share) f = 0.0;
   const auto reused = tubes(100.0, 0.3, 0.03, &columns), fresh = tubes(100.0, 0.3, 0.03, nullptr);
   EXPECT_NE(reused.excess_W_per_K, fresh.excess_W_per_K);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -213,12 +214,43 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
                              FaceTubeColumns* columns) {
   FaceTubes out;
   const double g_inf = kf / (d + M);
-  out.uniform_W_per_K = g_inf * std::max(0.0, face.area_m2 - area_within_m2(face, r_lo));
   const double top = std::min(std::max(Ri, Rj), face.far_m);
   // With a contact spot the shadow of its field reaches the face's edge (the excess itself ends at top).
   const double end = spot_m > 0.0 ? face.far_m : top;
-  const double ki_share = kf + face.solid_share_i * (ki - kf), kj_share = kf + face.solid_share_j * (kj - kf);
   const double lo = tube_lower_end_m(Ri, Rj, d, r_lo, top);
+  const bool own_nodes = nodes && !nodes->empty() && nodes->radius_i_m == Ri && nodes->radius_j_m == Rj &&
+                         nodes->distance_m == d && nodes->spreading == spreading;
+  // The ends' pieces and areas: kept from the last query with these ends (columns with the pair's own points),
+  // else made now (and kept).
+  FaceTubeColumns::Ends made;
+  FaceTubeColumns::Ends* ends = &made;
+  if (columns && own_nodes) {
+    ends = &columns->ends[spot_m > 0.0 ? 1 : 0];
+    if (ends->lower_m != lo || ends->end_m != end || ends->r_lo_m != r_lo) ends->lower_m = -1.0;
+  }
+  if (ends->lower_m < 0.0) {
+    ends->area_within_r_lo_m2 = area_within_m2(face, r_lo);
+    ends->pieces_m.clear();
+    ends->kept = false;
+    if (end > lo) {
+      ends->area_within_lower_m2 = top < face.far_m ? area_within_m2(face, lo) : 0.0;
+      ends->pieces_m =
+          pieces_of_sorted(lo, end, own_nodes ? nodes->kinks_m : tube_kinks(face, Ri, Rj, d, top, spreading));
+      if (own_nodes)
+        if (const std::optional<KeptRun> run = kept_pieces(*nodes, ends->pieces_m)) {
+          ends->kept = true;
+          ends->from = run->from;
+          ends->node_piece = run->node_piece;
+          ends->point_from = nodes->first_point[run->node_piece];
+          ends->point_to = nodes->first_point[run->node_piece + (ends->pieces_m.size() - 1 - run->from)];
+        }
+    }
+    ends->lower_m = lo;
+    ends->end_m = end;
+    ends->r_lo_m = r_lo;
+  }
+  out.uniform_W_per_K = g_inf * std::max(0.0, face.area_m2 - ends->area_within_r_lo_m2);
+  const double ki_share = kf + face.solid_share_i * (ki - kf), kj_share = kf + face.solid_share_j * (kj - kf);
   if (!(end > lo)) {
     out.outside_shadows_m2 = std::max(0.0, face.area_m2 - area_within_m2(face, std::max(Ri, Rj)));
     return out;
@@ -243,8 +275,10 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
   double sum = 0.0, near = 0.0, within = 0.0;  // the excess, its spreading part; the area between lo and top
   double shadow_uniform = 0.0, shadow_excess = 0.0;
   // One tube inside the shadows: its conductance with the jump less the uniform fluid's; f is the spot's share.
-  auto add_tube = [&](double weight, double resistance, bool spreads, double f) {
-    const double g = 1.0 / (resistance + M * per_kf) - g_inf;
+  const double jump = M * per_kf;
+  // One tube given its conductance per unit area g_tube = 1 / (resistance + jump).
+  auto add_tube_of = [&](double weight, double g_tube, bool spreads, double f) {
+    const double g = g_tube - g_inf;
     sum += weight * g;
     if (spreads) near += weight * g;
     within += weight;
@@ -252,6 +286,9 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
       shadow_uniform += weight * g_inf * f;
       shadow_excess += weight * g * f;
     }
+  };
+  auto add_tube = [&](double weight, double resistance, bool spreads, double f) {
+    add_tube_of(weight, 1.0 / (resistance + jump), spreads, f);
   };
   auto visit = [&](double rho, double weight) {
     if (rho > top) {  // beyond the shadows: uniform fluid, only the spot's field to count
@@ -261,33 +298,34 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
     const auto [resistance, spreads] = column(rho);
     add_tube(weight, resistance, spreads, spot_m > 0.0 ? spot_field(rho) : 0.0);
   };
-  const bool own_nodes = nodes && !nodes->empty() && nodes->radius_i_m == Ri && nodes->radius_j_m == Rj &&
-                         nodes->distance_m == d && nodes->spreading == spreading;
-  const std::vector<double> b =
-      pieces_of_sorted(lo, end, own_nodes ? nodes->kinks_m : tube_kinks(face, Ri, Rj, d, top, spreading));
-  const std::optional<KeptRun> cached = own_nodes ? kept_pieces(*nodes, b) : std::nullopt;
+  const std::vector<double>& b = ends->pieces_m;
+  const std::optional<KeptRun> cached =
+      ends->kept ? std::optional<KeptRun>(KeptRun{ends->from, ends->node_piece}) : std::nullopt;
   // The kept points' columns for these solids and this spot, made now unless the last query's were for them;
   // and, when the query's first piece is its own (from a spot or a bridge's cap), that piece's points with
   // their columns, made now unless the last query's piece had the same ends.
   FaceTubeColumns* const kept = cached ? columns : nullptr;
   const bool own_first = cached && cached->from == 1;
-  auto fill_columns = [&](const std::vector<double>& rho, std::vector<double>& resistance,
-                          std::vector<unsigned char>& kind) {
-    resistance.assign(rho.size(), 0.0);
-    kind.assign(rho.size(), FaceTubeColumns::beyond_shadows);
-    for (std::size_t k = 0; k < rho.size(); ++k)
-      if (!(rho[k] > top)) {
+  // A kept point's column: its weight and resistance (negative where the solid spreads, infinite beyond the
+  // shadows' rim, where the fluid is uniform).
+  auto fill_columns = [&](const std::vector<double>& rho, const double* weight,
+                          std::vector<FaceTubeColumns::KeptPoint>& points) {
+    points.resize(rho.size());
+    for (std::size_t k = 0; k < rho.size(); ++k) {
+      if (rho[k] > top) {
+        points[k] = {weight[k], std::numeric_limits<double>::infinity()};
+      } else {
         const auto [r, spreads] = column(rho[k]);
-        resistance[k] = r;
-        kind[k] = spreads ? FaceTubeColumns::spreading : FaceTubeColumns::column;
+        points[k] = {weight[k], spreads ? -r : r};
       }
+    }
   };
   if (kept) {
     const std::size_t n = nodes->rho_m.size();
     const bool new_solids = kept->solid_i_W_per_mK != ki_share || kept->solid_j_W_per_mK != kj_share ||
-                            kept->fluid_W_per_mK != kf || kept->resistance_m2K_per_W.size() != n;
+                            kept->fluid_W_per_mK != kf || kept->points.size() != n;
     if (new_solids) {
-      fill_columns(nodes->rho_m, kept->resistance_m2K_per_W, kept->kind);
+      fill_columns(nodes->rho_m, nodes->weight_m2.data(), kept->points);
       kept->solid_i_W_per_mK = ki_share;
       kept->solid_j_W_per_mK = kj_share;
       kept->fluid_W_per_mK = kf;
@@ -300,17 +338,19 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
     }
     if (own_first && (kept->first_from_m != b[0] || kept->first_to_m != b[1])) {
       kept->first_rho_m.clear();
-      kept->first_weight_m2.clear();
+      std::vector<double> weights;
       piece_points(face, b[0], b[1], [&](double rho, double weight) {
         kept->first_rho_m.push_back(rho);
-        kept->first_weight_m2.push_back(weight);
+        weights.push_back(weight);
       });
-      fill_columns(kept->first_rho_m, kept->first_resistance_m2K_per_W, kept->first_kind);
+      fill_columns(kept->first_rho_m, weights.data(), kept->first_points);
       kept->first_from_m = b[0];
       kept->first_to_m = b[1];
       kept->first_spot_m = -1.0;
     } else if (own_first && new_solids) {  // the same points, the new solids' columns
-      fill_columns(kept->first_rho_m, kept->first_resistance_m2K_per_W, kept->first_kind);
+      std::vector<double> weights(kept->first_points.size());
+      for (std::size_t k = 0; k < weights.size(); ++k) weights[k] = kept->first_points[k].weight_m2;
+      fill_columns(kept->first_rho_m, weights.data(), kept->first_points);
     }
     if (own_first && spot_m > 0.0 && kept->first_spot_m != spot_m) {
       kept->first_spot_share.resize(kept->first_rho_m.size());
@@ -319,29 +359,43 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
       kept->first_spot_m = spot_m;
     }
   }
-  // A kept point: its weight, kind, resistance and spot share (rho itself read only beyond the shadows
-  // without a spot).
-  auto add_kept = [&](double weight, unsigned char kind, double resistance, double f, double rho) {
-    if (kind == FaceTubeColumns::beyond_shadows)
-      shadow_uniform += weight * g_inf * (spot_m > 0.0 ? f : spot_field(rho));
-    else
-      add_tube(weight, resistance, kind == FaceTubeColumns::spreading, f);
+  // Kept points, a block at a time: the divisions apart from the sums, so that they vectorize (the same
+  // quotients, so the same sums, as one at a time). Beyond the shadows without a spot the spot's field is 0:
+  // nothing to add.
+  constexpr std::size_t block = 64;
+  double g_block[block];
+  auto add_kept_range = [&](const FaceTubeColumns::KeptPoint* points, const double* share, std::size_t n) {
+    for (std::size_t start = 0; start < n; start += block) {
+      const std::size_t count = std::min(block, n - start);
+      const FaceTubeColumns::KeptPoint* q = points + start;
+      for (std::size_t k = 0; k < count; ++k) g_block[k] = 1.0 / (std::abs(q[k].resistance_m2K_per_W) + jump);
+      const double* f = share ? share + start : nullptr;
+      for (std::size_t k = 0; k < count; ++k) {
+        const double w = q[k].weight_m2;
+        if (q[k].resistance_m2K_per_W == std::numeric_limits<double>::infinity()) {
+          if (f) shadow_uniform += w * g_inf * f[k];
+        } else {
+          add_tube_of(w, g_block[k], q[k].resistance_m2K_per_W < 0.0, f ? f[k] : 0.0);
+        }
+      }
+    }
   };
   for (std::size_t p = 0; p + 1 < b.size(); ++p) {
     if (kept && own_first && p == 0) {
-      for (std::size_t k = 0; k < kept->first_rho_m.size(); ++k)
-        add_kept(kept->first_weight_m2[k], kept->first_kind[k], kept->first_resistance_m2K_per_W[k],
-                 spot_m > 0.0 ? kept->first_spot_share[k] : 0.0, kept->first_rho_m[k]);
+      add_kept_range(kept->first_points.data(), spot_m > 0.0 ? kept->first_spot_share.data() : nullptr,
+                     kept->first_points.size());
     } else if (cached && p >= cached->from) {
-      const std::size_t piece = cached->node_piece + p - cached->from;
-      const std::uint32_t first = nodes->first_point[piece], last = nodes->first_point[piece + 1];
       if (!kept) {
-        for (std::uint32_t k = first; k < last; ++k) visit(nodes->rho_m[k], nodes->weight_m2[k]);
+        const std::size_t piece = cached->node_piece + p - cached->from;
+        for (std::uint32_t k = nodes->first_point[piece]; k < nodes->first_point[piece + 1]; ++k)
+          visit(nodes->rho_m[k], nodes->weight_m2[k]);
         continue;
       }
-      for (std::uint32_t k = first; k < last; ++k)
-        add_kept(nodes->weight_m2[k], kept->kind[k], kept->resistance_m2K_per_W[k],
-                 spot_m > 0.0 ? kept->spot_share[k] : 0.0, nodes->rho_m[k]);
+      // The kept pieces from here on are consecutive: their points are one range.
+      add_kept_range(kept->points.data() + ends->point_from,
+                     spot_m > 0.0 ? kept->spot_share.data() + ends->point_from : nullptr,
+                     ends->point_to - ends->point_from);
+      break;
     } else {
       piece_points(face, b[p], b[p + 1], visit);
     }
@@ -351,7 +405,7 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
   out.spot_shadow_uniform_W_per_K = shadow_uniform;
   out.spot_shadow_excess_W_per_K = shadow_excess;
   // top is the shadows' rim unless the face ends inside it (then nothing lies outside).
-  if (top < face.far_m) out.outside_shadows_m2 = std::max(0.0, face.area_m2 - area_within_m2(face, lo) - within);
+  if (top < face.far_m) out.outside_shadows_m2 = std::max(0.0, face.area_m2 - ends->area_within_lower_m2 - within);
   return out;
 }
 
