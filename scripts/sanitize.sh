@@ -13,5 +13,8 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # DemSettle.TargetPorosityIsReachedInTheCore (several 3-D settles: 21 s in Release, 102 s here, half of this
 # stage's wall time) runs in README's suite only. The coaxial settle it repeats is checked here by
 # DemSettle.ThreeDimensionalBedIsPlausible (a coaxial3d bed of 1200); the friction bisection around it
-# (scene_bed's target_porosity search) then goes without the sanitizers.
-ctest --test-dir build-asan --output-on-failure -j2 --timeout 600 -E '^DemSettle\.TargetPorosityIsReachedInTheCore$'
+# (scene_bed's target_porosity search) then goes without the sanitizers. So does FigureSet.AllFigures (the
+# shipped figures regenerated: 29 s in Release, 114 s here, the largest share left): its runs are the run,
+# sweep and explicit paths the other tests take here on smaller beds, and the .ci/run total stood at 15 min.
+ctest --test-dir build-asan --output-on-failure -j2 --timeout 600 \
+  -E '^(DemSettle\.TargetPorosityIsReachedInTheCore|FigureSet\.AllFigures)$'
