@@ -4,6 +4,7 @@
 // the error; Maxwell's dilute limit; Richardson extrapolation on exact power laws; and the refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -281,6 +282,18 @@ TEST(Resolve, AnEighthCellsResolvedNecksCarryTheirCheckAgainstTheLinksInTheEstim
   EXPECT_GT(std::abs(a.k_eff.value - b.k_eff.value), 0.02);  // the gradings differ by more than their levels show
   EXPECT_LE(std::abs(a.k_eff.value - b.k_eff.value), a.k_eff.error_estimate);
   EXPECT_LE(std::abs(a.k_eff.value - b.k_eff.value), b.k_eff.error_estimate);
+  auto warns_resolved = [](const resolve::ResolveResult& r) {
+    return std::any_of(r.warnings.begin(), r.warnings.end(),
+                       [](const std::string& w) { return w.find("resolved as solid") != std::string::npos; });
+  };
+  EXPECT_FALSE(warns_resolved(a));  // the check stands in for the warning
+  // Necks too wide for any link (a/R = 0.2 at 2246 N): no check, and the warning that the levels do not cover
+  // them (measured: levels 2.217, 2.282, 2.325 W/(m K) rising, a resolved periodic block 1.756 to 2.182).
+  std::string wide = scene;
+  wide.replace(wide.find("35.1"), 4, "2246");
+  const auto w = resolve_text(wide);
+  EXPECT_FALSE(w.neck_check.has_value());
+  EXPECT_TRUE(warns_resolved(w));
   // A cell apart has no necks and no check.
   resolve::ResolveOptions o;
   o.cells_per_diameter = 24.0;

@@ -273,6 +273,12 @@ Grading grading_for(const Geometry& g, const ResolveOptions& o, double finest_cp
   return out;
 }
 
+// Resolved necks converge slowly and from below (docs/resolve.md, the necks' check): an estimate from the levels
+// does not cover their error. Said in a warning wherever no check against links replaces it.
+constexpr const char* resolved_necks_warning =
+    "resolved necks converge slowly and from below, at a/R = 0.05 8% under their links at 16 cells across: the "
+    "estimate from the levels does not cover that";
+
 // What a periodic cell's vacuum conducts, as a share of its best solid's k (see resolve_geometry).
 constexpr double vacuum_trace_share = 1e-16;
 
@@ -381,6 +387,7 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
   std::vector<char> linked(g.necks.size(), 0);
   const Grid& fine = grids.back();
   double worst = std::numeric_limits<double>::infinity(), worst_h = 0.0, worst_a = 0.0, worst_fine_h = 0.0;
+  std::size_t resolved_necks = 0;
   const PeriodicBox cell_box = periodic_box(g);
   for (std::size_t n = 0; n < g.necks.size(); ++n) {
     const SolidNeck& nk = g.necks[n];
@@ -393,6 +400,7 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
       linked[n] = 1;
       continue;
     }
+    ++resolved_necks;
     if (nk.radius_m / h < worst) worst = nk.radius_m / h, worst_h = h, worst_a = nk.radius_m, worst_fine_h = h_fine;
   }
   if (worst < options.neck_min_cells) {
@@ -412,6 +420,10 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
                     detail::format_number(std::ceil(needed), "%.0f") + " at the finest level (or a finer grading)" +
                     link + ", or --omit-necks to solve without the contacts");
   }
+  if (resolved_necks > 0)
+    out.warnings.push_back(std::to_string(resolved_necks) + " neck(s) are resolved as solid (" + resolved_necks_warning +
+                           (may_link ? "); link_below_cells up to 1 carries those under a cell as links"
+                                     : "); the eighth cell's mirror planes take no links"));
   const bool any_linked = std::find(linked.begin(), linked.end(), 1) != linked.end();
   if (any_linked) {
     with_links = g;
@@ -746,6 +758,9 @@ void check_necks_against_links(const Scene& scene, const Geometry& eighth, doubl
   check.added_W_per_mK =
       std::abs(check.eighth_vacuum_W_per_mK - check.block_vacuum_W_per_mK) + check.block_error_estimate_W_per_mK;
   out.k_eff.error_estimate += check.added_W_per_mK;
+  // The check replaces the warning that the levels do not cover the resolved necks.
+  std::erase_if(out.warnings,
+                [](const std::string& w) { return w.find(resolved_necks_warning) != std::string::npos; });
   out.k_eff.note += ", plus the necks' check against links";
   const double share = check.added_W_per_mK / out.k_eff.value;
   if (share > 0.01)
