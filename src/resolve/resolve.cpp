@@ -421,7 +421,8 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
                     link + ", or --omit-necks to solve without the contacts");
   }
   if (resolved_necks > 0)
-    out.warnings.push_back(std::to_string(resolved_necks) + " neck(s) are resolved as solid (" + resolved_necks_warning +
+    out.warnings.push_back(std::to_string(resolved_necks) + " neck(s) are resolved as solid (" +
+                           resolved_necks_warning +
                            (may_link ? "); link_below_cells up to 1 carries those under a cell as links"
                                      : "); the eighth cell's mirror planes take no links"));
   const bool any_linked = std::find(linked.begin(), linked.end(), 1) != linked.end();
@@ -759,8 +760,7 @@ void check_necks_against_links(const Scene& scene, const Geometry& eighth, doubl
       std::abs(check.eighth_vacuum_W_per_mK - check.block_vacuum_W_per_mK) + check.block_error_estimate_W_per_mK;
   out.k_eff.error_estimate += check.added_W_per_mK;
   // The check replaces the warning that the levels do not cover the resolved necks.
-  std::erase_if(out.warnings,
-                [](const std::string& w) { return w.find(resolved_necks_warning) != std::string::npos; });
+  std::erase_if(out.warnings, [](const std::string& w) { return w.find(resolved_necks_warning) != std::string::npos; });
   out.k_eff.note += ", plus the necks' check against links";
   const double share = check.added_W_per_mK / out.k_eff.value;
   if (share > 0.01)
