@@ -1,6 +1,9 @@
 // What both level solves share (see level.hpp).
 #include "resolve/level.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include "solvers/solver_module.hpp"
 #include "tpdnet/base/error.hpp"
 
@@ -28,6 +31,20 @@ void add_links(const LevelCells& cells, const std::vector<std::uint8_t>& unknown
   system.aggregate.assign(unknown.size(), -1);
   for (std::size_t c = 0; c < unknown.size(); ++c)
     if (unknown[c]) system.aggregate[c] = cells.disc.sphere_at[c];
+}
+
+std::vector<double> sphere_mean_rise_K(const LevelField& field, std::size_t spheres) {
+  std::vector<double> sum(spheres, 0.0);
+  std::vector<std::size_t> count(spheres, 0);
+  for (std::size_t c = 0; c < field.rise_K.size(); ++c) {
+    const std::int32_t s = field.sphere_at[c];
+    if (s < 0 || static_cast<std::size_t>(s) >= spheres || !std::isfinite(field.rise_K[c])) continue;
+    sum[static_cast<std::size_t>(s)] += field.rise_K[c];
+    ++count[static_cast<std::size_t>(s)];
+  }
+  for (std::size_t s = 0; s < spheres; ++s)
+    sum[s] = count[s] > 0 ? sum[s] / static_cast<double>(count[s]) : std::numeric_limits<double>::quiet_NaN();
+  return sum;
 }
 
 StructGridSolution solve_level_system(StructGridSystem& system, LevelResult& level) {

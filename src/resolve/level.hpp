@@ -21,6 +21,12 @@ struct LevelField {
   std::vector<std::int32_t> sphere_at;
 };
 
+// Each sphere's mean rise on the coarser level, as the next level's first guess in its cells (nested
+// iteration: CG's tolerance stays relative to the right-hand side, so a close guess only saves iterations;
+// the coarser cells' own values, injected, made the residual rough and cost more iterations than they saved).
+// NaN for a sphere without a solved cell.
+std::vector<double> sphere_mean_rise_K(const LevelField& field, std::size_t spheres);
+
 // A level's face conductances and its cells' numbering (x fastest).
 struct LevelCells {
   Discretization disc;

@@ -42,7 +42,7 @@ struct FixedFace {
 };
 
 LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, double k_per_heat_flow,
-                        const ResolveOptions& options, LevelField* field) {
+                        const ResolveOptions& options, LevelField* field, const std::vector<double>* sphere_guess_K) {
   LevelResult level;
   const auto t0 = Clock::now();
   LevelCells cells = discretize_level(g, grid, options, level);
@@ -144,6 +144,10 @@ LevelResult solve_level(const Geometry& g, const Grid& grid, double delta_T, dou
     sys.rhs[c] = rhs;
     const double s = (grid.mid(axis, ijk[axis]) - g.domain.lo[axis]) / extent;
     sys.guess[c] = delta_T * (1.0 - s);
+    if (sphere_guess_K && disc.sphere_at[c] >= 0) {
+      const double from_coarser = (*sphere_guess_K)[static_cast<std::size_t>(disc.sphere_at[c])];
+      if (std::isfinite(from_coarser)) sys.guess[c] = from_coarser;
+    }
   }
   // Couplings between two unknowns only (the rest moved to the right-hand side above).
   for (int d = 0; d < 3; ++d) {
@@ -446,6 +450,10 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
   double work_total = 0.0, work_done = 0.0;
   for (const Grid& gr : grids) work_total += static_cast<double>(gr.size());
   std::vector<double> k_levels, spacings;  // spacings: N^(-1/3) of each level's N cells (Roache's h)
+  // Each sphere's first guess (held sets, planes): the geometry's own on the coarsest level, then its mean
+  // rise on the level before.
+  std::vector<double> sphere_guess_K =
+      g.first_guess_rise_K.size() == g.spheres.size() ? g.first_guess_rise_K : std::vector<double>{};
   for (std::size_t l = 0; l < grids.size(); ++l) {
     if (progress)
       progress("level " + std::to_string(l + 1) + " of " + std::to_string(grids.size()) + ": " +
@@ -453,10 +461,13 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
                work_done / work_total);
     const bool last = l + 1 == grids.size();
     LevelField field;
+    // Held sets and planes start each finer level's spheres at their temperatures on the coarser one.
+    const bool nested = g.fixed_by != FixedBy::periodic;
     LevelResult level =
         g.fixed_by == FixedBy::periodic
             ? solve_periodic_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr)
-            : solve_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr);
+            : solve_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, (last || nested) ? &field : nullptr,
+                          sphere_guess_K.empty() ? nullptr : &sphere_guess_K);
     level.cells_per_diameter = cpd[l];
     level.estimated_memory_GB = static_cast<double>(grids[l].size()) * bytes_per_cell / 1e9;
     if (vacuum_trace && !(level.k_eff_W_per_mK > 1e6 * g.fluid_conductivity_W_per_mK))
@@ -497,6 +508,8 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
         out.field_T_K = std::move(field.rise_K);
         for (double& t : out.field_T_K) t += cold_K;
       }
+    } else if (nested) {
+      sphere_guess_K = sphere_mean_rise_K(field, g.spheres.size());
     }
   }
   if (progress) progress("done", 1.0);
@@ -881,8 +894,17 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   std::vector<std::string> warnings;
   // The network's hot and cold sets, once: for the geometry's fixed spheres and for the rows' roles.
   const BoundaryAssignment boundary = assign_boundary(*net.packing, scene.boundary);
-  const Geometry g = bed_geometry(scene, materials, net, boundary, options, warnings);
+  Geometry g = bed_geometry(scene, materials, net, boundary, options, warnings);
   check_slip_regime(g, scene, options);
+  // The network's temperatures as the coarsest level's first guess.
+  const std::vector<double>& network_rise = net.final_rise_K();
+  std::vector<double> rise_of_particle(net.packing->size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t v = 0; v < net.network.node_count() && v < network_rise.size(); ++v)
+    rise_of_particle[static_cast<std::size_t>(net.network.particle[v])] = network_rise[v];
+  g.first_guess_rise_K.assign(g.spheres.size(), std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t s = 0; s < g.spheres.size(); ++s)
+    if (g.spheres[s].particle >= 0 && static_cast<std::size_t>(g.spheres[s].particle) < rise_of_particle.size())
+      g.first_guess_rise_K[s] = rise_of_particle[static_cast<std::size_t>(g.spheres[s].particle)];
   const KeffResult& k = net.keff;
   const double k_per_heat_flow =
       scene.boundary.kind == BoundaryKind::slab

@@ -72,6 +72,9 @@ struct Geometry {
   // Points of contact or of narrow gaps (the radical point of spheres closer than 1.25 (r_i + r_j)) in or on
   // the domain: a unit cell's grid is graded about the planes through them.
   std::vector<Vec3> gap_points_m;
+  // Per sphere, the coarsest level's first guess of T - T_cold in its cells (a bed's: the network's
+  // temperatures); empty: a linear profile along the axis. Finer levels start from the level before.
+  std::vector<double> first_guess_rise_K;
 };
 
 // The box of a periodic cell (FixedBy::periodic: every axis periodic over the domain), for the minimum image
