@@ -741,10 +741,10 @@ Geometry lattice_block_geometry(const Scene& scene, const Geometry& eighth) {
 constexpr double block_cells_per_diameter = 16.0;
 
 // The eighth cell's resolved necks against the periodic block's links, in vacuum (where the necks carry all the
-// heat): the two differ by more than either's levels show (measured on touching ss304 sc cells: the eighth cell
-// 2% under the block at a/R = 0.01 and 8% under at 0.05, where the block meets the first-order theory within
-// 0.14% and 0.7%; tests/test_resolve_links.cpp). A neck's conductance error moves k_eff in a gas by at most
-// what it moves it in vacuum (the gas conducts beside the neck), so the difference and the block's own
+// heat): the two differ by more than either's levels show (measured on touching ss304 sc cells at their
+// defaults: the eighth cell 7% under the block at a/R = 0.01 and 8% under at 0.05, where the block meets the
+// first-order theory within 0.14% and 0.7%; tests/test_resolve_links.cpp). A neck's conductance error moves k_eff in a
+// gas by at most what it moves it in vacuum (the gas conducts beside the neck), so the difference and the block's own
 // estimate are added to the run's estimate.
 void check_necks_against_links(const Scene& scene, const Geometry& eighth, double dT, double k_per_heat_flow,
                                const ResolveOptions& options, ResolveResult& out) {
