@@ -896,7 +896,8 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   const BoundaryAssignment boundary = assign_boundary(*net.packing, scene.boundary);
   Geometry g = bed_geometry(scene, materials, net, boundary, options, warnings);
   check_slip_regime(g, scene, options);
-  // The network's temperatures as the coarsest level's first guess.
+  // The network's temperatures per particle (NaN for one it pruned): the coarsest level's first guess, and the
+  // rows' network temperatures below.
   const std::vector<double>& network_rise = net.final_rise_K();
   std::vector<double> rise_of_particle(net.packing->size(), std::numeric_limits<double>::quiet_NaN());
   for (std::size_t v = 0; v < net.network.node_count() && v < network_rise.size(); ++v)
@@ -920,10 +921,6 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
   out.warnings.insert(out.warnings.begin(), warnings.begin(), warnings.end());
   // The rows of `tpdnet run --temperatures`, with the network's temperature beside the resolved one.
   const Packing& packing = *net.packing;
-  std::vector<double> network_K(packing.size(), std::numeric_limits<double>::quiet_NaN());
-  const std::vector<double>& rise = net.final_rise_K();
-  for (std::size_t v = 0; v < net.network.node_count() && v < rise.size(); ++v)
-    network_K[static_cast<std::size_t>(net.network.particle[v])] = scene.boundary.cold_K + rise[v];
   out.particles.resize(packing.size());
   for (std::size_t p = 0; p < packing.size(); ++p) {
     const int row = net.input_row(static_cast<int>(p));
@@ -933,7 +930,7 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     r.radius_m = packing.particles[p].radius_m;
     r.role = boundary.role[p] == NodeRole::hot ? "hot" : boundary.role[p] == NodeRole::cold ? "cold" : "free";
     r.resolved_K = p < out.particle_T_K.size() ? out.particle_T_K[p] : std::numeric_limits<double>::quiet_NaN();
-    r.network_K = network_K[p];
+    r.network_K = scene.boundary.cold_K + rise_of_particle[p];
   }
   return out;
 }
