@@ -2,8 +2,8 @@
 # Every conduction model against the resolved solve on the shipped 3-D DEM bed (10 000 spheres, 10 kg)
 # as glass in air at 1 atm and at 10 MPa: data/figures/compare/{glass_air_1atm,glass_air_10MPa}/ with
 # compare.csv, compare.png and report.md (tpdnet compare). The bed's contact necks (Hertz radii of a few
-# micrometres) are far below any affordable grid, so the resolved solve omits them (--omit-necks) and
-# says so; the network rows keep theirs, and the report gives their share of the heat.
+# micrometres, far below the cells) are links in the resolved solve, so both solve the same bed with its
+# contacts (until issue 37's links they were omitted, --omit-necks); the report gives their share of the heat.
 #   bash scripts/compare-models.sh [build/tpdnet] [cells per diameter, default 10]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,6 +34,6 @@ axis = "z"
 R1_m = 0.012
 R2_m = 0.054
 TOML
-  "$exe" compare "$work/glass_air_$1.toml" -o "data/figures/compare/glass_air_$1" --omit-necks \
+  "$exe" compare "$work/glass_air_$1.toml" -o "data/figures/compare/glass_air_$1" \
     --cells-per-diameter "$cpd" --repeats 3
 done

@@ -69,6 +69,25 @@ TEST(Compare, AModelWithoutAPathIsARowAndTheRestMatchTheirOwnRuns) {
   EXPECT_NE(slurp(out / "report.md").find("radical_face"), std::string::npos);
 }
 
+TEST(Compare, TheReportSaysWhenTheContactsAreLinks) {
+  // A touching sc lattice in vacuum (a/R = 0.05): the resolve is the periodic block with its contacts as links
+  // (81 in the block, 192 with the images across its faces), and the report says so beside the resolved value;
+  // in vacuum it gives no contrast k_s/k_f.
+  TempDir dir;
+  const auto scene = dir.write(
+      "touching.toml",
+      "[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 35.1\n"
+      "[solid]\nmaterial = \"ss304\"\n[boundary]\nkind = \"periodic\"\naxis = \"z\"\n");
+  const auto out = dir.path() / "cmp";
+  const Outcome o = run_cli("compare " + scene.string() + " -o " + out.string() + " --repeats 1 --models radical_face",
+                            dir.path() / "err");
+  ASSERT_EQ(o.exit_code, 0) << slurp(dir.path() / "err");
+  const std::string report = slurp(out / "report.md");
+  EXPECT_NE(report.find("Contacts: 192 of 192 necks, narrower than the cells, are links"), std::string::npos) << report;
+  EXPECT_EQ(report.find("k_s/k_f"), std::string::npos) << report;
+  EXPECT_NE(report.find("in vacuum"), std::string::npos) << report;
+}
+
 TEST(Compare, ARefusedCompareLeavesNoFolder) {
   // A gas past the slip regime at the particles' scale: the resolve refuses, and neither the output folder
   // nor the missing folder above it is left behind. (Touching spheres whose necks the grid cannot resolve

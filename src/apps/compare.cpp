@@ -72,9 +72,13 @@ std::string report_text(const Scene& scene, const CompareResult& c) {
   os << "# Conduction models against the resolved solve: " << scene.name << "\n\n";
   os << "Resolved over " << r.domain << ": k_eff = " << fmt(r.k_eff.value) << " W/(m K) +- "
      << fmt(r.k_eff.error_estimate, "%.2g") << " (" << r.k_eff.note << "), " << r.levels.size() << " levels up to "
-     << (r.levels.empty() ? 0 : r.levels.back().cell_count) << " cells, " << fmt(r.total_s, "%.1f")
-     << " s. k_s/k_f = " << fmt(r.solid_W_per_mK / std::max(r.fluid_W_per_mK, 1e-300), "%.4g") << ", porosity "
-     << fmt(r.porosity, "%.4f") << ".\n\n";
+     << (r.levels.empty() ? 0 : r.levels.back().cell_count) << " cells, " << fmt(r.total_s, "%.1f") << " s. "
+     << (r.fluid_W_per_mK > 0.0 ? "k_s/k_f = " + fmt(r.solid_W_per_mK / r.fluid_W_per_mK, "%.4g") : "in vacuum")
+     << ", porosity " << fmt(r.porosity, "%.4f") << ".";
+  if (r.linked_necks > 0)
+    os << " Contacts: " << r.linked_necks << " of " << r.necks
+       << " necks, narrower than the cells, are links between their spheres' cells.";
+  os << "\n\n";
   for (const auto& w : r.warnings) os << "- warning: " << w << "\n";
   if (!r.warnings.empty()) os << "\n";
   os << "| model | k_eff (W/(m K)) | error vs resolved | run time (ms) | contact share of Q | note |\n";
