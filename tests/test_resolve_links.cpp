@@ -130,5 +130,27 @@ TEST(NeckLinks, WithoutNecksTouchingSpheresInVacuumConductNothing) {
   EXPECT_THROW(solve(g, 11.3), Error);
 }
 
+TEST(NeckLinks, SmgAskedForFallsBackToPfmgWhereItBreaksDown) {
+  // SMG-CG on a touching fcc block in vacuum with its links stopped at once (0 iterations, relative residual
+  // 0.0975; `tpdnet resolve --smg` exited 1); PFMG-CG converges: asked for SMG, the level is solved again with
+  // PFMG and says so, to the same k_eff as PFMG alone.
+  const Scene scene = parse_scene(
+      "[packing]\nsource = \"lattice\"\nlattice = \"fcc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\ncontact_force_N = 1.0\n"
+      "[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = 2.62\n[boundary]\nkind = \"periodic\"\n",
+      "fcc.toml", ".");
+  resolve::ResolveOptions pfmg, smg;
+  smg.smg = true;
+  const auto a = resolve::resolve_scene(scene, MaterialLibrary::builtin(), pfmg);
+  const auto b = resolve::resolve_scene(scene, MaterialLibrary::builtin(), smg);
+  ASSERT_EQ(a.levels.size(), b.levels.size());
+  ASSERT_GT(b.linked_necks, 0u);
+  bool fell_back = false;
+  for (std::size_t l = 0; l < a.levels.size(); ++l) {
+    EXPECT_NEAR(b.levels[l].k_eff_W_per_mK / a.levels[l].k_eff_W_per_mK, 1.0, 1e-8) << l;
+    fell_back |= b.levels[l].solver_note.find("solved again with PFMG-CG") != std::string::npos;
+  }
+  EXPECT_TRUE(fell_back);
+}
+
 }  // namespace
 }  // namespace tpdnet::test

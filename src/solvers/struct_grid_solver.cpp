@@ -355,7 +355,9 @@ void run_linked_cg(StructObjects& h, const StructGridSystem& s, const BodyCorrec
   out.solve_s += seconds_since(t1);
 }
 
-// solve_struct_grid's path for a system with links: our CG with PFMG, and SMG where PFMG's breaks down.
+// solve_struct_grid's path for a system with links: our CG with PFMG, and SMG where PFMG's breaks down; asked
+// for SMG, PFMG where SMG's breaks down (measured: SMG-CG on a touching fcc block in vacuum with its links stopped
+// at 0 iterations, a relative residual of 0.0975, where PFMG-CG converges).
 StructGridSolution solve_linked(StructObjects& h, StructGridSystem& s, const BodyCorrection& bodies, MPI_Comm comm,
                                 HYPRE_Int* lo, HYPRE_Int* hi, Clock::time_point t0) {
   StructGridSolution out;
@@ -366,21 +368,24 @@ StructGridSolution solve_linked(StructObjects& h, StructGridSystem& s, const Bod
   s.guess = {};
   const std::vector<double> start = out.x;
   run_linked_cg(h, s, bodies, rhs, comm, lo, hi, s.smg, out);
-  std::string pfmg_stop;
-  if (!out.converged && !s.smg) {
-    pfmg_stop = "PFMG-CG stopped at a relative residual of " + detail::format_number(out.relative_residual, "%.3g") +
-                " after " + std::to_string(out.iterations) + " iterations";
+  const char* first = s.smg ? "SMG" : "PFMG";
+  const char* other = s.smg ? "PFMG" : "SMG";
+  std::string first_stop;
+  if (!out.converged) {
+    first_stop = std::string(first) + "-CG stopped at a relative residual of " +
+                 detail::format_number(out.relative_residual, "%.3g") + " after " + std::to_string(out.iterations) +
+                 " iterations";
     out.iterations = 0;
     out.x = start;
-    run_linked_cg(h, s, bodies, rhs, comm, lo, hi, true, out);
-    out.note = pfmg_stop + "; solved again with SMG-CG (" + std::to_string(out.iterations) + " iterations)";
+    run_linked_cg(h, s, bodies, rhs, comm, lo, hi, !s.smg, out);
+    out.note = first_stop + "; solved again with " + other + "-CG (" + std::to_string(out.iterations) + " iterations)";
   }
   if (!out.converged)
-    out.message = std::string(s.smg || !pfmg_stop.empty() ? "SMG" : "PFMG") + "-CG (with " +
-                  std::to_string(s.links.size()) + " neck links) did not reach the relative residual " +
+    out.message = std::string(other) + "-CG (with " + std::to_string(s.links.size()) +
+                  " neck links) did not reach the relative residual " +
                   detail::format_number(out.final_tolerance, "%.3g") + " in " + std::to_string(out.iterations) +
-                  " iterations (reached " + detail::format_number(out.relative_residual, "%.3g") + ")" +
-                  (pfmg_stop.empty() ? "" : " after " + pfmg_stop);
+                  " iterations (reached " + detail::format_number(out.relative_residual, "%.3g") + ") after " +
+                  first_stop;
   return out;
 }
 
