@@ -454,6 +454,7 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
   // rise on the level before.
   std::vector<double> sphere_guess_K =
       g.first_guess_rise_K.size() == g.spheres.size() ? g.first_guess_rise_K : std::vector<double>{};
+  const bool periodic = g.fixed_by == FixedBy::periodic;
   for (std::size_t l = 0; l < grids.size(); ++l) {
     if (progress)
       progress("level " + std::to_string(l + 1) + " of " + std::to_string(grids.size()) + ": " +
@@ -461,13 +462,11 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
                work_done / work_total);
     const bool last = l + 1 == grids.size();
     LevelField field;
-    // Held sets and planes start each finer level's spheres at their temperatures on the coarser one.
-    const bool nested = g.fixed_by != FixedBy::periodic;
+    // Held sets and planes keep every level's field: its spheres' temperatures start the next level's.
     LevelResult level =
-        g.fixed_by == FixedBy::periodic
-            ? solve_periodic_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr)
-            : solve_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, (last || nested) ? &field : nullptr,
-                          sphere_guess_K.empty() ? nullptr : &sphere_guess_K);
+        periodic ? solve_periodic_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, last ? &field : nullptr)
+                 : solve_level(solved, grids[l], delta_T_K, k_per_heat_flow, options, &field,
+                               sphere_guess_K.empty() ? nullptr : &sphere_guess_K);
     level.cells_per_diameter = cpd[l];
     level.estimated_memory_GB = static_cast<double>(grids[l].size()) * bytes_per_cell / 1e9;
     if (vacuum_trace && !(level.k_eff_W_per_mK > 1e6 * g.fluid_conductivity_W_per_mK))
@@ -508,7 +507,7 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
         out.field_T_K = std::move(field.rise_K);
         for (double& t : out.field_T_K) t += cold_K;
       }
-    } else if (nested) {
+    } else if (!periodic) {
       sphere_guess_K = sphere_mean_rise_K(field, g.spheres.size());
     }
   }
@@ -740,6 +739,21 @@ Geometry lattice_block_geometry(const Scene& scene, const Geometry& eighth) {
 // A lattice's periodic block is solved at this many cells per diameter unless told otherwise.
 constexpr double block_cells_per_diameter = 16.0;
 
+// Whether a lattice's necks are narrower than link_below_cells of a periodic block's cells at
+// `cells_per_diameter`: links there.
+bool necks_link_in_block(const Geometry& eighth, const ResolveOptions& options, double cells_per_diameter) {
+  return !eighth.necks.empty() && options.link_below_cells > 0.0 &&
+         eighth.min_neck_radius_m < options.link_below_cells * eighth.mean_diameter_m / cells_per_diameter;
+}
+
+// The lattice of `eighth` (its materials, gas and necks) solved as its periodic block.
+ResolveResult resolve_lattice_block(const Scene& scene, const Geometry& eighth, double dT,
+                                    const ResolveOptions& options, const ResolveProgressFn& progress = {}) {
+  const Geometry block = lattice_block_geometry(scene, eighth);
+  const double edge = block.domain.hi[0] - block.domain.lo[0];
+  return resolve_geometry(block, dT, scene.boundary.cold_K, 1.0 / (edge * dT), options, progress);
+}
+
 // The eighth cell's resolved necks against the periodic block's links, in vacuum (where the necks carry all the
 // heat): the two differ by more than either's levels show (measured on touching ss304 sc cells at their
 // defaults: the eighth cell 7% under the block at a/R = 0.01 and 8% under at 0.05, where the block meets the
@@ -756,7 +770,6 @@ void check_necks_against_links(const Scene& scene, const Geometry& eighth, doubl
       eighth.fluid_conductivity_W_per_mK > 0.0
           ? resolve_geometry(vacuum, dT, scene.boundary.cold_K, k_per_heat_flow, options).k_eff.value
           : out.k_eff.value;
-  const Geometry block = lattice_block_geometry(scene, vacuum);
   // The block as its links were checked (tests/test_resolve_links.cpp): the default levels, samples and
   // preconditioner at 16 cells per diameter, whatever the run's own (measured: SMG alone fails on it, NaN).
   ResolveOptions block_options;
@@ -765,8 +778,7 @@ void check_necks_against_links(const Scene& scene, const Geometry& eighth, doubl
   block_options.balance_tolerance = options.balance_tolerance;
   block_options.max_iterations = options.max_iterations;
   block_options.max_memory_GB = options.max_memory_GB;
-  const double edge = block.domain.hi[0] - block.domain.lo[0];
-  const ResolveResult linked = resolve_geometry(block, dT, scene.boundary.cold_K, 1.0 / (edge * dT), block_options);
+  const ResolveResult linked = resolve_lattice_block(scene, vacuum, dT, block_options);
   check.block_vacuum_W_per_mK = linked.k_eff.value;
   check.block_error_estimate_W_per_mK = linked.k_eff.error_estimate;
   check.added_W_per_mK =
@@ -852,16 +864,10 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     // cells per diameter: the block with its contacts as links (the eighth cell's mirror planes would cut the
     // links). In a gas the eighth cell's grading resolves the films about the contacts, which links do not
     // carry, so there the necks stay resolved.
-    const bool link = !g.necks.empty() && options.link_below_cells > 0.0 && !(g.fluid_conductivity_W_per_mK > 0.0) &&
-                      g.min_neck_radius_m < options.link_below_cells * g.mean_diameter_m /
-                                                (options.cells_per_diameter > 0.0 ? options.cells_per_diameter
-                                                                                  : block_cells_per_diameter);
-    if (link) {
-      g = lattice_block_geometry(scene, g);
-      ResolveOptions block = options;
-      if (block.cells_per_diameter <= 0.0) block.cells_per_diameter = block_cells_per_diameter;
-      const double edge = g.domain.hi[0] - g.domain.lo[0];
-      ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, 1.0 / (edge * dT), block, progress);
+    ResolveOptions block = options;
+    if (block.cells_per_diameter <= 0.0) block.cells_per_diameter = block_cells_per_diameter;
+    if (!(g.fluid_conductivity_W_per_mK > 0.0) && necks_link_in_block(g, options, block.cells_per_diameter)) {
+      ResolveResult out = resolve_lattice_block(scene, g, dT, block, progress);
       finish_lattice_result(scene, materials, out);
       const std::string side = scene.packing.lattice == LatticeKind::sc ? "3" : "2";
       out.domain = "a periodic block of " + side + " x " + side + " x " + side + " cubic cells of the " +
@@ -875,8 +881,7 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
       if (d != g.axis) A *= g.domain.hi[d] - g.domain.lo[d];
     const double k_per_heat_flow = L / (A * dT);
     ResolveResult out = resolve_geometry(g, dT, scene.boundary.cold_K, k_per_heat_flow, options, progress);
-    if (!g.necks.empty() && options.link_below_cells > 0.0 &&
-        g.min_neck_radius_m < options.link_below_cells * g.mean_diameter_m / block_cells_per_diameter)
+    if (necks_link_in_block(g, options, block_cells_per_diameter))
       check_necks_against_links(scene, g, dT, k_per_heat_flow, options, out);
     finish_lattice_result(scene, materials, out);
     out.domain = "the eighth of the " + to_string(scene.packing.lattice) +

@@ -306,17 +306,15 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
   // their columns, made now unless the last query's piece had the same ends.
   FaceTubeColumns* const kept = cached ? columns : nullptr;
   const bool own_first = cached && cached->from == 1;
-  // A kept point's column: its weight and resistance (negative where the solid spreads, infinite beyond the
-  // shadows' rim, where the fluid is uniform).
-  auto fill_columns = [&](const std::vector<double>& rho, const double* weight,
-                          std::vector<FaceTubeColumns::KeptPoint>& points) {
-    points.resize(rho.size());
+  // The kept points' resistances for these solids (negative where the solid spreads, infinite beyond the
+  // shadows' rim, where the fluid is uniform); their weights are set when the points are.
+  auto set_resistances = [&](const std::vector<double>& rho, std::vector<FaceTubeColumns::KeptPoint>& points) {
     for (std::size_t k = 0; k < rho.size(); ++k) {
       if (rho[k] > top) {
-        points[k] = {weight[k], std::numeric_limits<double>::infinity()};
+        points[k].resistance_m2K_per_W = std::numeric_limits<double>::infinity();
       } else {
         const auto [r, spreads] = column(rho[k]);
-        points[k] = {weight[k], spreads ? -r : r};
+        points[k].resistance_m2K_per_W = spreads ? -r : r;
       }
     }
   };
@@ -325,7 +323,11 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
     const bool new_solids = kept->solid_i_W_per_mK != ki_share || kept->solid_j_W_per_mK != kj_share ||
                             kept->fluid_W_per_mK != kf || kept->points.size() != n;
     if (new_solids) {
-      fill_columns(nodes->rho_m, nodes->weight_m2.data(), kept->points);
+      if (kept->points.size() != n) {
+        kept->points.resize(n);
+        for (std::size_t k = 0; k < n; ++k) kept->points[k].weight_m2 = nodes->weight_m2[k];
+      }
+      set_resistances(nodes->rho_m, kept->points);
       kept->solid_i_W_per_mK = ki_share;
       kept->solid_j_W_per_mK = kj_share;
       kept->fluid_W_per_mK = kf;
@@ -338,19 +340,17 @@ FaceTubes face_tubes_W_per_K(const FaceShape& face, double Ri, double Rj, double
     }
     if (own_first && (kept->first_from_m != b[0] || kept->first_to_m != b[1])) {
       kept->first_rho_m.clear();
-      std::vector<double> weights;
+      kept->first_points.clear();
       piece_points(face, b[0], b[1], [&](double rho, double weight) {
         kept->first_rho_m.push_back(rho);
-        weights.push_back(weight);
+        kept->first_points.push_back({weight, 0.0});
       });
-      fill_columns(kept->first_rho_m, weights.data(), kept->first_points);
+      set_resistances(kept->first_rho_m, kept->first_points);
       kept->first_from_m = b[0];
       kept->first_to_m = b[1];
       kept->first_spot_m = -1.0;
     } else if (own_first && new_solids) {  // the same points, the new solids' columns
-      std::vector<double> weights(kept->first_points.size());
-      for (std::size_t k = 0; k < weights.size(); ++k) weights[k] = kept->first_points[k].weight_m2;
-      fill_columns(kept->first_rho_m, weights.data(), kept->first_points);
+      set_resistances(kept->first_rho_m, kept->first_points);
     }
     if (own_first && spot_m > 0.0 && kept->first_spot_m != spot_m) {
       kept->first_spot_share.resize(kept->first_rho_m.size());
