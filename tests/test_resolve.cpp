@@ -136,17 +136,21 @@ TEST(ResolveGrid, EachSpheresMeanRiseIsTheNextLevelsGuess) {
   // Nested iteration: a finer level's cells start at their sphere's mean rise on the coarser one (cells of the
   // fluid and cells not solved left out; a sphere without a solved cell gets none). Measured on the shipped bed
   // in vacuum (10 cells per diameter): CG 89, 68, 73 iterations a level against 119, 83, 86 from the linear
-  // profile, 70 s against 82 s, every level's k_eff the same to 1e-10.
+  // profile, 70 s against 82 s, every level's k_eff the same to 1e-10. The same means by particle (two spheres
+  // of one particle, an image without one) are the particles' resolved temperatures.
   resolve::LevelField field;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   field.rise_K = {1.0, 3.0, 7.0, nan, 5.0, 2.0};
   field.sphere_at = {0, 0, -1, 1, 2, 2};
-  const std::vector<double> mean = resolve::sphere_mean_rise_K(field, 4);
+  const std::vector<double> mean = resolve::mean_rise_K(field, {0, 1, 2, 3}, 4);
   ASSERT_EQ(mean.size(), 4u);
   EXPECT_DOUBLE_EQ(mean[0], 2.0);
   EXPECT_TRUE(std::isnan(mean[1]));
   EXPECT_DOUBLE_EQ(mean[2], 3.5);
   EXPECT_TRUE(std::isnan(mean[3]));
+  const std::vector<double> by_particle = resolve::mean_rise_K(field, {0, -1, 0}, 1);
+  ASSERT_EQ(by_particle.size(), 1u);
+  EXPECT_DOUBLE_EQ(by_particle[0], (1.0 + 3.0 + 5.0 + 2.0) / 4.0);
 }
 
 TEST(ResolveGrid, GradedNodesSpanTheDomainAndRefineAtTheFoci) {

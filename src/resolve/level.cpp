@@ -33,17 +33,19 @@ void add_links(const LevelCells& cells, const std::vector<std::uint8_t>& unknown
     if (unknown[c]) system.aggregate[c] = cells.disc.sphere_at[c];
 }
 
-std::vector<double> sphere_mean_rise_K(const LevelField& field, std::size_t spheres) {
-  std::vector<double> sum(spheres, 0.0);
-  std::vector<std::size_t> count(spheres, 0);
+std::vector<double> mean_rise_K(const LevelField& field, const std::vector<int>& group_of_sphere, std::size_t groups) {
+  std::vector<double> sum(groups, 0.0);
+  std::vector<std::size_t> count(groups, 0);
   for (std::size_t c = 0; c < field.rise_K.size(); ++c) {
     const std::int32_t s = field.sphere_at[c];
-    if (s < 0 || static_cast<std::size_t>(s) >= spheres || !std::isfinite(field.rise_K[c])) continue;
-    sum[static_cast<std::size_t>(s)] += field.rise_K[c];
-    ++count[static_cast<std::size_t>(s)];
+    if (s < 0 || static_cast<std::size_t>(s) >= group_of_sphere.size() || !std::isfinite(field.rise_K[c])) continue;
+    const int group = group_of_sphere[static_cast<std::size_t>(s)];
+    if (group < 0 || static_cast<std::size_t>(group) >= groups) continue;
+    sum[static_cast<std::size_t>(group)] += field.rise_K[c];
+    ++count[static_cast<std::size_t>(group)];
   }
-  for (std::size_t s = 0; s < spheres; ++s)
-    sum[s] = count[s] > 0 ? sum[s] / static_cast<double>(count[s]) : std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t g = 0; g < groups; ++g)
+    sum[g] = count[g] > 0 ? sum[g] / static_cast<double>(count[g]) : std::numeric_limits<double>::quiet_NaN();
   return sum;
 }
 

@@ -21,11 +21,12 @@ struct LevelField {
   std::vector<std::int32_t> sphere_at;
 };
 
-// Each sphere's mean rise on the coarser level, as the next level's first guess in its cells (nested
-// iteration: CG's tolerance stays relative to the right-hand side, so a close guess only saves iterations;
-// the coarser cells' own values, injected, made the residual rough and cost more iterations than they saved).
-// NaN for a sphere without a solved cell.
-std::vector<double> sphere_mean_rise_K(const LevelField& field, std::size_t spheres);
+// The mean rise over the solved cells of each group of spheres, group_of_sphere[s] in [0, groups) or -1 for
+// none; NaN for a group without a solved cell. Each sphere its own group: its mean on the coarser level, the next
+// level's first guess in its cells (nested iteration: CG's tolerance stays relative to the right-hand side, so a
+// close guess only saves iterations; the coarser cells' own values, injected, made the residual rough and cost
+// more iterations than they saved). Grouped by particle: the particles' resolved temperatures.
+std::vector<double> mean_rise_K(const LevelField& field, const std::vector<int>& group_of_sphere, std::size_t groups);
 
 // A level's face conductances and its cells' numbering (x fastest).
 struct LevelCells {

@@ -11,6 +11,7 @@
 #include <deque>
 #include <limits>
 #include <numbers>
+#include <numeric>
 
 #include "base/format.hpp"
 #include "resolve/discretize.hpp"
@@ -455,6 +456,8 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
   std::vector<double> sphere_guess_K =
       g.first_guess_rise_K.size() == g.spheres.size() ? g.first_guess_rise_K : std::vector<double>{};
   const bool periodic = g.fixed_by == FixedBy::periodic;
+  std::vector<int> each_sphere(g.spheres.size());  // each sphere its own group (mean_rise_K)
+  std::iota(each_sphere.begin(), each_sphere.end(), 0);
   for (std::size_t l = 0; l < grids.size(); ++l) {
     if (progress)
       progress("level " + std::to_string(l + 1) + " of " + std::to_string(grids.size()) + ": " +
@@ -482,23 +485,15 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
     work_done += static_cast<double>(grids[l].size());
     if (last) {
       // Per-particle means and, on request, the field.
+      std::vector<int> particle_of_sphere(g.spheres.size());
       int particles = 0;
-      for (const auto& s : g.spheres) particles = std::max(particles, s.particle + 1);
+      for (std::size_t s = 0; s < g.spheres.size(); ++s) {
+        particle_of_sphere[s] = g.spheres[s].particle;
+        particles = std::max(particles, g.spheres[s].particle + 1);
+      }
       if (particles > 0) {
-        std::vector<double> sum(static_cast<std::size_t>(particles), 0.0);
-        std::vector<long long> count(static_cast<std::size_t>(particles), 0);
-        for (std::size_t c = 0; c < field.rise_K.size(); ++c) {
-          const std::int32_t s = field.sphere_at[c];
-          if (s < 0 || !std::isfinite(field.rise_K[c])) continue;
-          const int p = g.spheres[static_cast<std::size_t>(s)].particle;
-          if (p < 0) continue;
-          sum[static_cast<std::size_t>(p)] += field.rise_K[c];
-          ++count[static_cast<std::size_t>(p)];
-        }
-        out.particle_T_K.resize(sum.size());
-        for (std::size_t p = 0; p < sum.size(); ++p)
-          out.particle_T_K[p] =
-              count[p] > 0 ? cold_K + sum[p] / static_cast<double>(count[p]) : std::numeric_limits<double>::quiet_NaN();
+        out.particle_T_K = mean_rise_K(field, particle_of_sphere, static_cast<std::size_t>(particles));
+        for (double& t : out.particle_T_K) t += cold_K;
       }
       if (options.keep_field) {
         out.field_cells = grids[l].cells;
@@ -508,7 +503,7 @@ ResolveResult resolve_geometry(const Geometry& given, double delta_T_K, double c
         for (double& t : out.field_T_K) t += cold_K;
       }
     } else if (!periodic) {
-      sphere_guess_K = sphere_mean_rise_K(field, g.spheres.size());
+      sphere_guess_K = mean_rise_K(field, each_sphere, g.spheres.size());
     }
   }
   if (progress) progress("done", 1.0);
