@@ -119,33 +119,26 @@ TEST(DemPeriodic, TargetPorosityIsReachedByTheFriction) {
   EXPECT_GE(bed.summary.target_settles, 2);  // friction 1 is looser than that
 }
 
-TEST(DemPeriodic, TheNetworkOnTheCellGivesTheFluidAtKsEqualKfButForTheContactSpots) {
-  // k_s = k_f, air at 10 MPa: the network on the DEM cell should give k_f less the temperature jump's share.
-  // Spheres of 0.1 m make the jump 1e-8 of their size. Known miss, for radical_face's recalibration (issue 36):
-  // its contact spot's shadow on the gas, the isothermal disc's field (2/pi) asin(a/rho), is cut off at the face's
-  // edge; the small faces of a random packing cut off more of it than an sc cell's square (where the floor
-  // "never below the pair without its spot" makes it exact), so each spot adds to k_f. Measured: +0.107% with the
-  // DEM's forces (a/r about 0.01), +9.8e-6 with them times 1e-6 (the spots gone: the rest of the network).
-  const std::string text =
-      "[packing]\nsource = \"dem\"\ngenerator = \"periodic3d\"\nparticles = 200\nradius_m = 0.05\n"
-      "radius_spread = 0.2\nseed = 4\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = 0.0262\n"
-      "[fluid]\ngas = \"air\"\npressure_Pa = 1e7\ntemperature_K = 300\n[boundary]\nkind = \"periodic\"\naxis = \"y\"\n";
-  const Scene scene = parse_scene(text, "p.toml", ".");
-  const RunResult r = run_scene(scene, MaterialLibrary::builtin());
-  ASSERT_TRUE(r.ok()) << r.failure();
-  EXPECT_EQ(r.conduction_model, "radical_face");
-  EXPECT_GT(r.contacts->size(), 200u);
-  const double with_spots = r.keff.k_eff_W_per_mK / 0.0262 - 1.0;
-  EXPECT_GT(with_spots, 2e-4) << "the spots' excess is gone: make this test the exact check";
-  EXPECT_LT(with_spots, 5e-3);
-  // The same cell with its contacts' forces times 1e-6: a/r about 1e-4.
-  const GeneratedBed bed = settle_scene_bed(scene, MaterialLibrary::builtin());
-  std::vector<ContactForce> faint = bed.contacts;
-  for (ContactForce& c : faint) c.force_N *= 1e-6;
-  SceneRunner runner(scene, MaterialLibrary::builtin(), bed.packing, faint);
-  const RunResult spotless = runner.run(scene);
-  ASSERT_TRUE(spotless.ok());
-  EXPECT_NEAR(spotless.keff.k_eff_W_per_mK / 0.0262, 1.0, 3e-5);
+TEST(DemPeriodic, TheNetworkOnTheCellGivesTheFluidAtKsEqualKfWithItsContactSpots) {
+  // k_s = k_f, air at 10 MPa: the network on the DEM cell gives k_f less the temperature jump's share (M/d about
+  // 1e-8 on spheres of 0.1 m: -2.4e-8 apart). radical_face weights a contact's excess over its bare pair by
+  // (k_s - k_f)/k_s; before (issue 36) the spots' shadows, cut off at the small faces' edges, made it +0.107%.
+  auto scene_text = [](const std::string& radius_m) {
+    return "[packing]\nsource = \"dem\"\ngenerator = \"periodic3d\"\nparticles = 200\nradius_m = " + radius_m +
+           "\nradius_spread = 0.2\nseed = 4\n[solid]\nmaterial = \"glass\"\nconductivity_W_per_mK = 0.0262\n"
+           "[fluid]\ngas = \"air\"\npressure_Pa = 1e7\ntemperature_K = 300\n[boundary]\nkind = \"periodic\"\n"
+           "axis = \"y\"\n";
+  };
+  for (const std::string radius_m : {"0.05", "0.5"}) {
+    const Scene scene = parse_scene(scene_text(radius_m), "p.toml", ".");
+    const RunResult r = run_scene(scene, MaterialLibrary::builtin());
+    ASSERT_TRUE(r.ok()) << r.failure();
+    EXPECT_EQ(r.conduction_model, "radical_face");
+    EXPECT_GT(r.contacts->size(), 200u);
+    // The jump's share falls with the size; at 0.5 m it is under the done-when's 1e-8.
+    const double tolerance = radius_m == "0.05" ? 5e-8 : 1e-8;
+    EXPECT_NEAR(r.keff.k_eff_W_per_mK / 0.0262, 1.0, tolerance) << "radius " << radius_m << " m";
+  }
 }
 
 TEST(DemPeriodic, TheSceneRefusesWhatACellCannotHave) {

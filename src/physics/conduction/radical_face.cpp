@@ -14,12 +14,21 @@ namespace tpdnet {
 
 namespace {
 
+// The share of a dry contact's excess over the bare pair that radical_face keeps: (k_s - k_g) / k_s, with k_g
+// the gas's conductivity across the pair's distance d, k_f / (1 + M/d) (a rarefied gas carries little beside a
+// spot); none where the solid conducts no better than that.
+double contact_excess_weight(double k_solid_W_per_mK, double k_gas_W_per_mK, double jump_m, double distance_m) {
+  const double k_across = k_gas_W_per_mK / (1.0 + jump_m / distance_m);
+  return k_solid_W_per_mK > k_across ? 1.0 - k_across / k_solid_W_per_mK : 0.0;
+}
+
 // Solid: the contact spot 2 k_s a in series with the spheres' own resistance (contact_with_spheres_W_per_K).
 // Gas: the flux tubes of conduction::face_tubes_W_per_K over the face outside the spot (or the bridge's
 // cap), their excess over the uniform medium times the spreading factor (radical_face_spreading_factor);
 // the tubes where the solid spreads (spreading length pi/2 rho) and the spot together cross the spheres'
 // resistance, and the gas's conductance is what those tubes add to the spot's, less the heat the spot's
-// constriction field takes from the gas around it (never below the pair without its spot). The gap's Kennard jump by
+// constriction field takes from the gas around it (never below the pair without its spot, and the excess over that
+// weighted by (k_s - k_g)/k_s, so that k_s = k_f gives k_f with contacts too). The gap's Kennard jump by
 // each tube's own gap, so vacuum, the transition regime and the continuum follow from the local gap.
 // Liquid: the seed's pendular bridge (eqs. 14-18). Unequal solids: each tube sees each sphere's own k.
 ConductionModelInfo face_model_info(const char* name, const char* summary, const char* source, const char* validity) {
@@ -44,7 +53,9 @@ class RadicalFace final : public ConductionModel {
     static const ConductionModelInfo calibrated = face_model_info(
         "radical_face",
         "H = 1/(1/(H_spot + C S) + R_spheres) + k_f A/(d+M) + C (E - S) - (the spot's shadow on the gas, "
-        "at most what the spot adds); H_spot = 2 k_s a, R_spheres = "
+        "at most what the spot adds; the contact's excess over the bare pair times (k_s - k_g)/k_s, k_g = k_f/(1 + "
+        "M/d)); "
+        "H_spot = 2 k_s a, R_spheres = "
         "1/(2 k_i R_i) + 1/(2 k_j R_j), E = integral over the face of (g(rho) - k_f/(d+M)) dA with g = 1/(r_i + "
         "(L_f + M)/k_f + r_j) per flux tube along the centre line (solid length min(L, pi rho/2) where the solid "
         "spreads), S its spreading part, C = C0 + C1 s + C2 s^2 (functions of k_s/k_f; s the face's share outside the "
@@ -124,7 +135,14 @@ class RadicalFace final : public ConductionModel {
         const conduction::FaceTubes bare = conduction::face_tubes_W_per_K(
             *p.face, p.radius_i_m, p.radius_j_m, p.distance_m, 0.0, ki, kj, gas->conductivity_W_per_mK,
             gas->jump_distance_m, spreading, 0.0, p.face_nodes, p.face_columns);
-        gas_W_per_K = std::max(gas_W_per_K, gas_of(bare, 0.0, 0.0) - H_c);
+        const double bare_W_per_K = gas_of(bare, 0.0, 0.0);
+        gas_W_per_K = std::max(gas_W_per_K, bare_W_per_K - H_c);
+        // A neck of the gas's own conductivity changes nothing, and at a low contrast a neck's excess over
+        // the bare pair is first order in k_s - k_f; the spot's, whose shadow the face's edge cuts off, is
+        // not (+0.1% of k_f at k_s = k_f on a random bed): the excess is weighted (contact_excess_weight).
+        const double weight = contact_excess_weight(s.pair_conductivity_W_per_mK(), gas->conductivity_W_per_mK,
+                                                    gas->jump_distance_m, p.distance_m);
+        gas_W_per_K = bare_W_per_K - H_c + weight * (gas_W_per_K + H_c - bare_W_per_K);
       }
       out.gas_W_per_K = std::max(0.0, gas_W_per_K);
     }
