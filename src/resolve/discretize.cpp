@@ -91,7 +91,7 @@ class Locator {
     for (std::size_t s = 0; s < g.spheres.size(); ++s) {
       const auto& sp = g.spheres[s];
       std::array<int, 3> a{}, b{};
-      if (!bucket_range(sub(sp.centre_m, sp.radius_m), add(sp.centre_m, sp.radius_m), a, b)) continue;
+      bucket_range(sub(sp.centre_m, sp.radius_m), add(sp.centre_m, sp.radius_m), a, b);
       for (int k = a[2]; k <= b[2]; ++k)
         for (int j = a[1]; j <= b[1]; ++j)
           for (int i = a[0]; i <= b[0]; ++i) lists[bucket(i, j, k)].push_back(static_cast<std::int32_t>(s));
@@ -145,7 +145,7 @@ class Locator {
     spheres.clear();
     necks.clear();
     std::array<int, 3> a{}, b{};
-    if (!bucket_range(lo, hi, a, b)) return;
+    bucket_range(lo, hi, a, b);
     for (int k = a[2]; k <= b[2]; ++k)
       for (int j = a[1]; j <= b[1]; ++j)
         for (int i = a[0]; i <= b[0]; ++i) {
@@ -352,13 +352,17 @@ class Locator {
   std::size_t bucket(int i, int j, int k) const {
     return static_cast<std::size_t>(i) + static_cast<std::size_t>(n_[0]) * (j + static_cast<std::size_t>(n_[1]) * k);
   }
-  bool bucket_range(const Vec3& lo, const Vec3& hi, std::array<int, 3>& a, std::array<int, 3>& b) const {
+  // The buckets a box meets, clamped to the buckets' grid: what lies beyond the domain goes to its edge buckets
+  // (a periodic cell's faces at lo reach half a cell below it, into images that end there; those images were in
+  // no bucket, and the faces saw fluid where their caps are).
+  void bucket_range(const Vec3& lo, const Vec3& hi, std::array<int, 3>& a, std::array<int, 3>& b) const {
     for (int d = 0; d < 3; ++d) {
-      a[d] = std::max(0, static_cast<int>(std::floor((lo[d] - lo_[d]) / edge_)));
-      b[d] = std::min(n_[d] - 1, static_cast<int>(std::floor((hi[d] - lo_[d]) / edge_)));
-      if (a[d] > b[d]) return false;
+      auto index = [&](double x) {
+        return static_cast<int>(std::clamp(std::floor((x - lo_[d]) / edge_), 0.0, static_cast<double>(n_[d] - 1)));
+      };
+      a[d] = index(lo[d]);
+      b[d] = index(hi[d]);
     }
-    return true;
   }
   const Geometry& g_;
   double edge_ = 0.0;
