@@ -149,6 +149,7 @@ add_library(tpdnet_lib SHARED
   src/tessellation/laguerre.cpp
   src/tessellation/face_pairs.cpp
   src/resolve/discretize.cpp
+  src/resolve/film_face.cpp
   src/resolve/level.cpp
   src/resolve/neck_link.cpp
   src/resolve/periodic.cpp

@@ -84,5 +84,48 @@ TEST(ResolvePeriodic, AShiftedScLatticeAsAFileBedMatchesKushch) {
   }
 }
 
+TEST(ResolvePeriodic, ANearlyTouchingLatticeInAGasFindsItsFilmsAtAnyShift) {
+  // Steel spheres 1e-4 R apart in air at 1 atm (k_s/k_f 573): most of the heat crosses where the gap is thinner
+  // than a cell. The sc lattice as a periodic file bed, one level of 16 cells per diameter, with its contacts on
+  // the cell's faces (centres at 0.5 of a lattice cell) and off them (0.3, 0.6, 0.45), against the graded
+  // unit cell (0.29862 +- 0.001 W/(m K)). Measured: 0.29290 and 0.29069 (-1.9%, -2.7%; 0.8% apart). The faces'
+  // centre lines alone (--centre-line-films) gave 0.2518 and 0.2913 (15% apart); before, the wrap faces missed
+  // the images that end just below the cell's low faces (0.2061 on the faces).
+  TempDir dir;
+  const double r = 1e-3, spacing = 2.0 * r * (1.0 + 1e-4);
+  auto resolved = [&](const std::string& packing, const resolve::ResolveOptions& o) {
+    const std::string text = packing +
+                             "[solid]\nmaterial = \"ss304\"\n[fluid]\ngas = \"air\"\npressure_Pa = 101325\n"
+                             "temperature_K = 300\n[boundary]\nkind = \"periodic\"\n";
+    const Scene scene = parse_scene(text, (dir.path() / "s.toml").string(), dir.path());
+    return resolve::resolve_scene(scene, MaterialLibrary::builtin(), o);
+  };
+  const auto cell =
+      resolved("[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = " + num(r) +
+                   "\nspacing_m = " + num(spacing) + "\n",
+               resolve::ResolveOptions{});
+  EXPECT_LT(cell.k_eff.error_estimate, 0.005 * cell.k_eff.value);
+  std::vector<double> bed_values;
+  for (const Vec3 shift : {Vec3{0.5, 0.5, 0.5}, Vec3{0.3, 0.6, 0.45}}) {
+    std::ofstream csv(dir.path() / "sc.csv");
+    csv << "x_m,y_m,z_m,radius_m\n";
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k)
+          csv << num((i + shift[0]) * spacing) << "," << num((j + shift[1]) * spacing) << ","
+              << num((k + shift[2]) * spacing) << "," << num(r) << "\n";
+    csv.close();
+    resolve::ResolveOptions o;
+    o.cells_per_diameter = 16.0;
+    o.levels = 1;
+    const std::string L = num(3.0 * spacing);
+    const auto bed = resolved(
+        "[packing]\nsource = \"file\"\npath = \"sc.csv\"\nperiodic_box_m = [" + L + ", " + L + ", " + L + "]\n", o);
+    bed_values.push_back(bed.k_eff.value);
+    EXPECT_NEAR(bed.k_eff.value / cell.k_eff.value, 1.0, 0.03) << shift[0];
+  }
+  EXPECT_NEAR(bed_values[0] / bed_values[1], 1.0, 0.015);
+}
+
 }  // namespace
 }  // namespace tpdnet::test

@@ -84,6 +84,10 @@ void add_resolve_options(CLI::App* app, tpdnet::resolve::ResolveOptions& o) {
       "--no-temperature-jump", [&o] { o.temperature_jump = false; },
       "Solve the gas as the continuum's, without its temperature jump at the solid surfaces (the network keeps "
       "its Kennard term)");
+  app->add_flag_callback(
+      "--centre-line-films", [&o] { o.face_films = false; },
+      "Take a gas gap between two spheres' cells on each face's centre line alone (before issue 37, for "
+      "comparison; default: integrated over the face)");
   app->add_flag("--overlap-contacts", o.overlap_contacts,
                 "Overlapping spheres of a bed meet over their whole overlap circle (default: over the network's Hertz "
                 "contact radius, the rest of the lens fluid)");

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
+#include "resolve/film_face.hpp"
 #include "tpdnet/base/error.hpp"
 
 namespace tpdnet::resolve {
@@ -470,7 +472,7 @@ Grid make_grid(const Geometry& g, double cells_per_diameter, const Grading& grad
   return grid;
 }
 
-Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
+Discretization discretize(const Geometry& g, const Grid& grid, int samples, bool face_films) {
   if (samples < 1) throw Error("resolve", "samples must be at least 1");
   const Locator locator(g);
   const std::size_t n = grid.size();
@@ -532,6 +534,42 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
                                            g.spheres[static_cast<std::size_t>(t)].centre_m);
     return std::max({std::abs(off[0]), std::abs(off[1]), std::abs(off[2])}) > 1e-9 * g.mean_diameter_m;
   };
+  // The two spheres a face's centre line p joins across a gas gap, if the face's box meets no other body and
+  // no resolved neck (a linked neck of the two excludes its radius from the film: the link carries it).
+  const bool film = face_films && !g.vacuum && g.fluid_conductivity_W_per_mK > 0.0;
+  auto film_pair_of = [&](Vec3 p, const Vec3& lo, const Vec3& hi, int axis, const std::vector<std::int32_t>& spheres,
+                          const std::vector<std::int32_t>& necks) -> std::optional<FilmPair> {
+    auto holding = [&](const Vec3& x) {
+      std::int32_t found = -1;
+      for (const std::int32_t s : spheres) {
+        const auto& sp = g.spheres[static_cast<std::size_t>(s)];
+        if (sq(x[0] - sp.centre_m[0]) + sq(x[1] - sp.centre_m[1]) + sq(x[2] - sp.centre_m[2]) < sq(sp.radius_m)) {
+          if (found >= 0) return std::int32_t{-2};  // in a lens
+          found = s;
+        }
+      }
+      return found;
+    };
+    p[axis] = lo[axis];
+    const std::int32_t lower = holding(p);
+    p[axis] = hi[axis];
+    const std::int32_t upper = holding(p);
+    if (lower < 0 || upper < 0 || !two_bodies(lower, upper)) return std::nullopt;
+    for (const std::int32_t s : spheres) {
+      if (s == lower || s == upper) continue;
+      const auto& sp = g.spheres[static_cast<std::size_t>(s)];
+      if (box_distances2(sp.centre_m, lo, hi).nearest < sq(sp.radius_m)) return std::nullopt;
+    }
+    FilmPair pair{g.spheres[static_cast<std::size_t>(lower)], g.spheres[static_cast<std::size_t>(upper)], 0.0};
+    for (const std::int32_t m : necks) {
+      const SolidNeck& nk = g.necks[static_cast<std::size_t>(m)];
+      const bool theirs =
+          (nk.sphere_i == lower && nk.sphere_j == upper) || (nk.sphere_i == upper && nk.sphere_j == lower);
+      if (!nk.linked && nk.radius_m > 0.0) return std::nullopt;
+      if (theirs) pair.excluded_radius_m = nk.radius_m;
+    }
+    return pair;
+  };
   auto sampled_k = [&](const Vec3& lo, const Vec3& hi, int axis, std::vector<std::int32_t>& spheres,
                        std::vector<std::int32_t>& necks, std::vector<Break>& breaks, int per_axis) {
     locator.near(lo, hi, spheres, necks);
@@ -561,6 +599,15 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples) {
         p[a2] = lo[a2] + (v + 0.5) / per_axis * (hi[a2] - lo[a2]);
         const double resistance = locator.line_resistance(p, axis, lo[axis], hi[axis], spheres, necks, breaks);
         if (std::isfinite(resistance)) sum += length / resistance;
+        // A centre line from one sphere across a gas gap into another: the film integrated over the face.
+        if (per_axis == 1 && film && std::isfinite(resistance)) {
+          const std::optional<FilmPair> pair = film_pair_of(p, lo, hi, axis, spheres, necks);
+          if (!pair) continue;
+          const FilmFace face{lo, hi, axis};
+          const CentreLine centre = split_centre_line(face, *pair, resistance, g.fluid_conductivity_W_per_mK);
+          if (centre.solid_length_m > 0.0)
+            return film_face_conductivity_W_per_mK(face, *pair, centre, g.fluid_conductivity_W_per_mK);
+        }
       }
     return sum / (per_axis * per_axis);
   };

@@ -57,8 +57,10 @@ struct Discretization {
   long long sampled_faces = 0;          // faces whose box held more than one phase
 };
 
-// `samples` points per axis and face box (>= 1).
-Discretization discretize(const Geometry& geometry, const Grid& grid, int samples);
+// `samples` points per axis and face box (>= 1). face_films: a face whose centre line runs from one sphere
+// across a gas gap into another takes the film integrated over the face (resolve/film_face), not the centre
+// line's alone.
+Discretization discretize(const Geometry& geometry, const Grid& grid, int samples, bool face_films = true);
 
 // Cells a face's layer holds: the layer of cells normal to `axis` (its two other axes in order).
 inline std::size_t layer_size(const Grid& grid, int axis) {

@@ -14,7 +14,7 @@ LevelCells discretize_level(const Geometry& g, const Grid& grid, const ResolveOp
   level.cell_count = static_cast<long long>(grid.size());
   const int samples = options.samples > 0 ? options.samples : g.fluid_conductivity_W_per_mK > 0.0 ? 1 : 4;
   LevelCells out;
-  out.disc = discretize(g, grid, samples);
+  out.disc = discretize(g, grid, samples, options.face_films);
   out.links = neck_links(g, grid);
   level.linked_necks = static_cast<long long>(out.links.size());
   level.sampled_faces = out.disc.sampled_faces;

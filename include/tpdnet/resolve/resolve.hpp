@@ -40,6 +40,7 @@ struct ResolveOptions {
   double max_memory_GB = 16.0;   // refuse a level whose estimated memory exceeds this
   bool keep_field = false;       // keep the finest level's temperatures (for VTK)
   bool temperature_jump = true;  // the gas's temperature jump at every solid surface (off: the continuum gas)
+  bool face_films = true;        // a gas gap between two spheres' nodes integrated over the face (off: its centre line)
 };
 
 struct LevelResult {
