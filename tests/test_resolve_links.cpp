@@ -6,10 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "resolve/neck_link.hpp"
 #include "resolve/periodic.hpp"
+#include "test_support.hpp"
 #include "tpdnet/base/error.hpp"
 #include "tpdnet/resolve/resolve.hpp"
 #include "tpdnet/scene/scene.hpp"
@@ -150,6 +152,58 @@ TEST(NeckLinks, SmgAskedForFallsBackToPfmgWhereItBreaksDown) {
     fell_back |= b.levels[l].solver_note.find("solved again with PFMG-CG") != std::string::npos;
   }
   EXPECT_TRUE(fell_back);
+}
+
+TEST(NeckLinks, ATouchingLatticeInAGasIsItsLinkedBlockWithItsFilms) {
+  // Touching ss304 sc spheres (a/R = 0.01 from 0.2808 N) in air at 1 atm: the lattice is solved as its periodic
+  // block with its contacts as links and the films between the spheres over the faces (before, its eighth cell
+  // with the necks resolved gave 0.3968 +- 0.13 W/(m K), not asymptotic, the necks' check included). Against the
+  // same lattice as a periodic CSV bed at another shift of the grid (0.3, 0.6, 0.45 of a lattice cell; an
+  // independent discretization of the same spheres), each estimate covers the other's value. Measured at 32 cells
+  // per diameter: the block 0.4242 +- 0.017 W/(m K), the CSV bed 0.4259 +- 0.011; at 48 (the block's default in a
+  // gas) the CSV bed's levels 0.4296, 0.4259, 0.4236 give 0.4203 +- 0.0042.
+  TempDir dir;
+  const std::string solid_and_gas =
+      "[solid]\nmaterial = \"ss304\"\n[fluid]\ngas = \"air\"\npressure_Pa = 101325\ntemperature_K = 300\n"
+      "[boundary]\nkind = \"periodic\"\n";
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = 32.0;
+  const auto block = resolve::resolve_scene(
+      parse_scene("[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\n"
+                  "contact_force_N = 0.2808\n" +
+                      solid_and_gas,
+                  "sc.toml", "."),
+      MaterialLibrary::builtin(), o);
+  EXPECT_NE(block.domain.find("periodic block"), std::string::npos) << block.domain;
+  EXPECT_GT(block.linked_necks, 0u);
+  EXPECT_NEAR(block.min_neck_radius_m / 1e-3, 0.01, 2e-4);
+  const double spacing = 2e-3;
+  std::ofstream csv(dir.path() / "sc.csv"), contacts(dir.path() / "sc.contacts.csv");
+  csv << "x_m,y_m,z_m,radius_m\n";
+  contacts << "i,j,force_N\n";
+  auto index = [](int i, int j, int k) { return (i % 3) + 3 * ((j % 3) + 3 * (k % 3)); };
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        csv << num((i + 0.3) * spacing) << "," << num((j + 0.6) * spacing) << "," << num((k + 0.45) * spacing)
+            << ",1e-3\n";
+        for (const int other : {index(i + 1, j, k), index(i, j + 1, k), index(i, j, k + 1)})
+          contacts << index(i, j, k) << "," << other << ",0.2808\n";
+      }
+  csv.close();
+  contacts.close();
+  const std::string L = num(3.0 * spacing);
+  const auto bed = resolve::resolve_scene(
+      parse_scene(
+          "[packing]\nsource = \"file\"\npath = \"sc.csv\"\ncontacts = \"sc.contacts.csv\"\nperiodic_box_m = [" + L +
+              ", " + L + ", " + L + "]\n" + solid_and_gas,
+          (dir.path() / "sc.toml").string(), dir.path()),
+      MaterialLibrary::builtin(), o);
+  EXPECT_GT(bed.linked_necks, 0u);
+  const double apart = std::abs(block.k_eff.value - bed.k_eff.value);
+  EXPECT_LE(apart, block.k_eff.error_estimate);
+  EXPECT_LE(apart, bed.k_eff.error_estimate);
+  EXPECT_LT(block.k_eff.error_estimate, 0.05 * block.k_eff.value);
 }
 
 }  // namespace

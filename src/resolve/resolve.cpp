@@ -731,8 +731,12 @@ Geometry lattice_block_geometry(const Scene& scene, const Geometry& eighth) {
   return periodize(cell, {L, L, L});
 }
 
-// A lattice's periodic block is solved at this many cells per diameter unless told otherwise.
+// A lattice's periodic block is solved at this many cells per diameter unless told otherwise: in vacuum, and in
+// a gas, whose films the faces integrate (resolve/film_face) but whose cores lie inside the cells at 16
+// (measured, touching ss304 sc in air at a/R = 0.01: levels 0.4149, 0.4214, 0.4308 W/(m K) at 7-16 cells per
+// diameter, not asymptotic; 0.4296, 0.4259, 0.4236 at 21-48, 0.4203 +- 0.0042).
 constexpr double block_cells_per_diameter = 16.0;
+constexpr double gas_block_cells_per_diameter = 48.0;
 
 // Whether a lattice's necks are narrower than link_below_cells of a periodic block's cells at
 // `cells_per_diameter`: links there.
@@ -855,13 +859,15 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     Geometry g = unit_cell_geometry(scene, materials);
     check_slip_regime(g, scene, options);
     if (options.omit_necks) g.necks.clear();
-    // In vacuum, necks narrower than link_below_cells of the cells a periodic block gets at its default 16
-    // cells per diameter: the block with its contacts as links (the eighth cell's mirror planes would cut the
-    // links). In a gas the eighth cell's grading resolves the films about the contacts, which links do not
-    // carry, so there the necks stay resolved.
+    // Necks narrower than link_below_cells of the cells a periodic block gets (at its default 16 cells per
+    // diameter in vacuum, 48 in a gas): the block with its contacts as links (the eighth cell's mirror planes
+    // would cut the links) and, in a gas, the films between its spheres over the faces. Wider necks stay
+    // resolved in the eighth cell, checked against the links below.
+    const bool gas = g.fluid_conductivity_W_per_mK > 0.0 && options.face_films;
     ResolveOptions block = options;
-    if (block.cells_per_diameter <= 0.0) block.cells_per_diameter = block_cells_per_diameter;
-    if (!(g.fluid_conductivity_W_per_mK > 0.0) && necks_link_in_block(g, options, block.cells_per_diameter)) {
+    if (block.cells_per_diameter <= 0.0)
+      block.cells_per_diameter = gas ? gas_block_cells_per_diameter : block_cells_per_diameter;
+    if ((gas || !(g.fluid_conductivity_W_per_mK > 0.0)) && necks_link_in_block(g, options, block.cells_per_diameter)) {
       ResolveResult out = resolve_lattice_block(scene, g, dT, block, progress);
       finish_lattice_result(scene, materials, out);
       const std::string side = scene.packing.lattice == LatticeKind::sc ? "3" : "2";
