@@ -63,6 +63,7 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
                   {"grading", r.grading},
                   {"omit_necks", o.omit_necks},
                   {"temperature_jump", o.temperature_jump},
+                  {"face_films", o.face_films},
                   {"tolerance", o.tolerance},
                   {"balance_tolerance", o.balance_tolerance},
                   {"preconditioner", o.smg ? "smg" : "pfmg"}};
