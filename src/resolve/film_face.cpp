@@ -13,6 +13,25 @@ namespace {
 
 double sq(double x) { return x * x; }
 
+// Where the face's line at lateral point (u, v) leaves the lower sphere and enters the upper one, along the
+// face's axis (inside the box or not); `hit` false where it misses either.
+struct LineEnds {
+  double exit_lower_m = 0.0, entry_upper_m = 0.0;
+  bool hit = false;
+};
+LineEnds line_ends(const FilmFace& face, const FilmPair& pair, double u_m, double v_m) {
+  const int a = face.axis, a1 = (a + 1) % 3, a2 = (a + 2) % 3;
+  const SolidSphere& lo = pair.lower;
+  const SolidSphere& hi = pair.upper;
+  const double rho_lo2 = sq(u_m - lo.centre_m[a1]) + sq(v_m - lo.centre_m[a2]);
+  const double rho_hi2 = sq(u_m - hi.centre_m[a1]) + sq(v_m - hi.centre_m[a2]);
+  LineEnds out;
+  out.hit = rho_lo2 < sq(lo.radius_m) && rho_hi2 < sq(hi.radius_m);
+  out.exit_lower_m = lo.centre_m[a] + std::sqrt(std::max(0.0, sq(lo.radius_m) - rho_lo2));
+  out.entry_upper_m = hi.centre_m[a] - std::sqrt(std::max(0.0, sq(hi.radius_m) - rho_hi2));
+  return out;
+}
+
 // 6-point Gauss-Legendre on [0, 1].
 constexpr std::array<double, 6> gl_x{0.033765242898423975, 0.16939530676686776, 0.38069040695840156,
                                      0.61930959304159844,  0.83060469323313224, 0.96623475710157603};
@@ -106,15 +125,12 @@ double film_gas_length_m(const FilmFace& face, const FilmPair& pair, double u_m,
   const double length = face.hi_m[a] - face.lo_m[a];
   const SolidSphere& lo = pair.lower;
   const SolidSphere& hi = pair.upper;
-  const double rho_lo2 = sq(u_m - lo.centre_m[a1]) + sq(v_m - lo.centre_m[a2]);
-  const double rho_hi2 = sq(u_m - hi.centre_m[a1]) + sq(v_m - hi.centre_m[a2]);
-  if (rho_lo2 >= sq(lo.radius_m) || rho_hi2 >= sq(hi.radius_m)) return length;
-  // Where the line leaves the lower sphere and enters the upper one, inside the box or not: the face is its
-  // column's one crossing from the lower sphere's cells to the upper one's, so it carries the film of its whole
-  // cross-section wherever along the axis the gap lies (the solids beside it are nearly isothermal where a
-  // film matters).
-  const double exit_lo = lo.centre_m[a] + std::sqrt(sq(lo.radius_m) - rho_lo2);
-  const double entry_hi = hi.centre_m[a] - std::sqrt(sq(hi.radius_m) - rho_hi2);
+  // Inside the box or not: the face is its column's one crossing from the lower sphere's cells to the upper
+  // one's, so it carries the film of its whole cross-section wherever along the axis the gap lies (the solids
+  // beside it are nearly isothermal where a film matters).
+  const LineEnds ends = line_ends(face, pair, u_m, v_m);
+  if (!ends.hit) return length;
+  const double exit_lo = ends.exit_lower_m, entry_hi = ends.entry_upper_m;
   if (pair.excluded_radius_m > 0.0) {
     // Where the line crosses the gap (or the lens), its distance from the line of centres.
     Vec3 x{};
@@ -138,17 +154,14 @@ double film_gas_length_m(const FilmFace& face, const FilmPair& pair, double u_m,
 CentreLine split_centre_line(const FilmFace& face, const FilmPair& pair, double resistance_m2K_per_W,
                              double k_gas_W_per_mK) {
   const int a = face.axis, a1 = (a + 1) % 3, a2 = (a + 2) % 3;
-  const double u = 0.5 * (face.lo_m[a1] + face.hi_m[a1]), v = 0.5 * (face.lo_m[a2] + face.hi_m[a2]);
   const double t0 = face.lo_m[a], t1 = face.hi_m[a];
   const SolidSphere& lo = pair.lower;
   const SolidSphere& hi = pair.upper;
-  const double exit_lo =
-      lo.centre_m[a] + std::sqrt(std::max(0.0, sq(lo.radius_m) - sq(u - lo.centre_m[a1]) - sq(v - lo.centre_m[a2])));
-  const double entry_hi =
-      hi.centre_m[a] - std::sqrt(std::max(0.0, sq(hi.radius_m) - sq(u - hi.centre_m[a1]) - sq(v - hi.centre_m[a2])));
+  const LineEnds ends =
+      line_ends(face, pair, 0.5 * (face.lo_m[a1] + face.hi_m[a1]), 0.5 * (face.lo_m[a2] + face.hi_m[a2]));
   // The lower solid up to the gap (or the lens), the upper one beyond it.
-  const double solid_lo = std::clamp(std::min(exit_lo, entry_hi), t0, t1) - t0;
-  const double solid_hi = t1 - std::clamp(std::max(exit_lo, entry_hi), t0, t1);
+  const double solid_lo = std::clamp(std::min(ends.exit_lower_m, ends.entry_upper_m), t0, t1) - t0;
+  const double solid_hi = t1 - std::clamp(std::max(ends.exit_lower_m, ends.entry_upper_m), t0, t1);
   CentreLine out;
   out.solid_m2K_per_W = solid_lo / lo.conductivity_W_per_mK + solid_hi / hi.conductivity_W_per_mK;
   out.solid_length_m = solid_lo + solid_hi;
@@ -187,7 +200,7 @@ double film_face_conductivity_W_per_mK(const FilmFace& face, const FilmPair& pai
     d2 += sq(dir[k]);
   }
   const double d = std::sqrt(d2);
-  const double x = (d2 + sq(lo.radius_m) - sq(hi.radius_m)) / (2.0 * d);
+  const double x = radical_plane_distance_m(d, lo.radius_m, hi.radius_m);
   const double pu = lo.centre_m[a1] + dir[a1] * x / d, pv = lo.centre_m[a2] + dir[a2] * x / d;
   const double ou = std::clamp(pu, u0, u1), ov = std::clamp(pv, v0, v1);
   const double offset = std::hypot(pu - ou, pv - ov);

@@ -863,11 +863,11 @@ ResolveResult resolve_scene(const Scene& scene, const MaterialLibrary& materials
     // diameter in vacuum, 48 in a gas): the block with its contacts as links (the eighth cell's mirror planes
     // would cut the links) and, in a gas, the films between its spheres over the faces. Wider necks stay
     // resolved in the eighth cell, checked against the links below.
-    const bool gas = g.fluid_conductivity_W_per_mK > 0.0 && options.face_films;
+    const bool vacuum = !(g.fluid_conductivity_W_per_mK > 0.0), films = !vacuum && options.face_films;
     ResolveOptions block = options;
     if (block.cells_per_diameter <= 0.0)
-      block.cells_per_diameter = gas ? gas_block_cells_per_diameter : block_cells_per_diameter;
-    if ((gas || !(g.fluid_conductivity_W_per_mK > 0.0)) && necks_link_in_block(g, options, block.cells_per_diameter)) {
+      block.cells_per_diameter = films ? gas_block_cells_per_diameter : block_cells_per_diameter;
+    if ((vacuum || films) && necks_link_in_block(g, options, block.cells_per_diameter)) {
       ResolveResult out = resolve_lattice_block(scene, g, dT, block, progress);
       finish_lattice_result(scene, materials, out);
       const std::string side = scene.packing.lattice == LatticeKind::sc ? "3" : "2";
