@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "resolve/discretize.hpp"
 #include "resolve/film_face.hpp"
 
 namespace tpdnet::test {
@@ -108,6 +109,31 @@ TEST(FilmFace, AUniformMediumIsExactOnEveryLine) {
   const resolve::CentreLine centre = resolve::split_centre_line(face, pair, h / k, k);
   EXPECT_NEAR(centre.jumps_m2K_per_W * k / h, 0.0, 1e-12) << gas_c;
   EXPECT_NEAR(resolve::film_face_conductivity_W_per_mK(face, pair, centre, k) / k, 1.0, 1e-12);
+}
+
+TEST(FilmFace, ASolidLensIsNoFilm) {
+  // Two overlapping spheres in a gas: with their lens cut to fluid (a bed's default) the faces across it take the
+  // integrated film; with the lens solid (--overlap-contacts) no film runs through it, so every face keeps its
+  // centre line. (Before, the films read the solid lens as gas: a steel DEM cell in air with --overlap-contacts
+  // gave 0.345 W/(m K) at 16 cells per diameter against 0.451 with the centre lines.)
+  resolve::Geometry g;
+  g.spheres = {sphere(1e-3, 1e-3, 1e-3, 1e-3, 16.0), sphere(1e-3, 1e-3, 2.99e-3, 1e-3, 16.0)};
+  g.fluid_conductivity_W_per_mK = 0.026;
+  g.domain.lo = {-0.5e-3, -0.5e-3, -0.5e-3};
+  g.domain.hi = {2.5e-3, 2.5e-3, 4.5e-3};
+  g.axis = 2;
+  g.mean_diameter_m = 2e-3;
+  const resolve::Grid grid = resolve::make_grid(g, 12.0);
+  auto faces_differ = [&](bool cut_lenses) {
+    g.cut_overlap_lenses = cut_lenses;
+    const resolve::Discretization films = resolve::discretize(g, grid, 1, true);
+    const resolve::Discretization centre_lines = resolve::discretize(g, grid, 1, false);
+    int differing = 0;
+    for (std::size_t c = 0; c < grid.size(); ++c) differing += films.down[c] != centre_lines.down[c];
+    return differing;
+  };
+  EXPECT_EQ(faces_differ(false), 0);
+  EXPECT_GT(faces_differ(true), 0);
 }
 
 }  // namespace

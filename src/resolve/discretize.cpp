@@ -341,7 +341,7 @@ class Locator {
     return resistance;
   }
 
- private:
+  // Whether spheres s and t overlap (closer than touching, beyond round-off).
   bool overlapping(std::int32_t s, std::int32_t t) const {
     const auto& a = g_.spheres[static_cast<std::size_t>(s)];
     const auto& b = g_.spheres[static_cast<std::size_t>(t)];
@@ -349,6 +349,8 @@ class Locator {
         sq(a.centre_m[0] - b.centre_m[0]) + sq(a.centre_m[1] - b.centre_m[1]) + sq(a.centre_m[2] - b.centre_m[2]);
     return d2 < sq(a.radius_m + b.radius_m) * (1.0 - 1e-12);
   }
+
+ private:
   static Vec3 sub(const Vec3& c, double r) { return {c[0] - r, c[1] - r, c[2] - r}; }
   static Vec3 add(const Vec3& c, double r) { return {c[0] + r, c[1] + r, c[2] + r}; }
   std::size_t bucket(int i, int j, int k) const {
@@ -535,7 +537,8 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples, bool
     return std::max({std::abs(off[0]), std::abs(off[1]), std::abs(off[2])}) > 1e-9 * g.mean_diameter_m;
   };
   // The two spheres a face's centre line p joins across a gas gap, if the face's box meets no other body and
-  // no resolved neck (a linked neck of the two excludes its radius from the film: the link carries it).
+  // no resolved neck (a linked neck of the two excludes its radius from the film: the link carries it), and
+  // their overlap, if any, is a fluid lens (cut_overlap_lenses; a solid lens is no film).
   const bool film = face_films && !g.vacuum && g.fluid_conductivity_W_per_mK > 0.0;
   auto film_pair_of = [&](Vec3 p, const Vec3& lo, const Vec3& hi, int axis, const std::vector<std::int32_t>& spheres,
                           const std::vector<std::int32_t>& necks) -> std::optional<FilmPair> {
@@ -555,12 +558,15 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples, bool
     p[axis] = hi[axis];
     const std::int32_t upper = holding(p);
     if (lower < 0 || upper < 0 || !two_bodies(lower, upper)) return std::nullopt;
+    const SolidSphere& a = g.spheres[static_cast<std::size_t>(lower)];
+    const SolidSphere& b = g.spheres[static_cast<std::size_t>(upper)];
+    if (!g.cut_overlap_lenses && locator.overlapping(lower, upper)) return std::nullopt;
     for (const std::int32_t s : spheres) {
       if (s == lower || s == upper) continue;
       const auto& sp = g.spheres[static_cast<std::size_t>(s)];
       if (box_distances2(sp.centre_m, lo, hi).nearest < sq(sp.radius_m)) return std::nullopt;
     }
-    FilmPair pair{g.spheres[static_cast<std::size_t>(lower)], g.spheres[static_cast<std::size_t>(upper)], 0.0};
+    FilmPair pair{a, b, 0.0};
     for (const std::int32_t m : necks) {
       const SolidNeck& nk = g.necks[static_cast<std::size_t>(m)];
       const bool theirs =
