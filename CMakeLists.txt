@@ -148,6 +148,7 @@ add_library(tpdnet_lib SHARED
   src/output/resolve_output.cpp
   src/tessellation/laguerre.cpp
   src/tessellation/face_pairs.cpp
+  src/resolve/contact_disc.cpp
   src/resolve/discretize.cpp
   src/resolve/film_face.cpp
   src/resolve/level.cpp

@@ -53,7 +53,8 @@ set(TPDNET_TESTS
   test_interior_keff
   test_keff_tensor
   test_face_quadrature
-  test_film_face)
+  test_film_face
+  test_contact_disc)
 foreach(t ${TPDNET_TESTS})
   add_executable(${t} ${t}.cpp)
   target_link_libraries(${t} PRIVATE tpdnet_apps GTest::gtest_main Eigen3::Eigen)  # the apps bring src/: tests see private headers

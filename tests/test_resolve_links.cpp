@@ -160,8 +160,9 @@ TEST(NeckLinks, ATouchingLatticeInAGasIsItsLinkedBlockWithItsFilms) {
   // with the necks resolved gave 0.3968 +- 0.13 W/(m K), not asymptotic, the necks' check included). Against the
   // same lattice as a periodic CSV bed at another shift of the grid (0.3, 0.6, 0.45 of a lattice cell; an
   // independent discretization of the same spheres), each estimate covers the other's value. Measured at 32 cells
-  // per diameter: the block 0.4242 +- 0.017 W/(m K), the CSV bed 0.4259 +- 0.011; at 48 (the block's default in a
-  // gas) the CSV bed's levels 0.4296, 0.4259, 0.4236 give 0.4203 +- 0.0042.
+  // per diameter, the films' cores on the contacts' links: the block 0.4136 +- 0.0077 W/(m K) (levels 0.4138,
+  // 0.4162, 0.4136), the CSV bed 0.4149 +- 0.0054 (0.4141, 0.4159, 0.4149); before the cores' links 0.4242 +-
+  // 0.017 and 0.4259 +- 0.011.
   TempDir dir;
   const std::string solid_and_gas =
       "[solid]\nmaterial = \"ss304\"\n[fluid]\ngas = \"air\"\npressure_Pa = 101325\ntemperature_K = 300\n"
@@ -204,6 +205,85 @@ TEST(NeckLinks, ATouchingLatticeInAGasIsItsLinkedBlockWithItsFilms) {
   EXPECT_LE(apart, block.k_eff.error_estimate);
   EXPECT_LE(apart, bed.k_eff.error_estimate);
   EXPECT_LT(block.k_eff.error_estimate, 0.05 * block.k_eff.value);
+}
+
+}  // namespace
+}  // namespace tpdnet::test
+
+namespace tpdnet::test {
+namespace {
+
+// A sc lattice of ss304 or glass spheres (r = 1 mm) 1e-4 r apart in air at 1 atm: as its graded eighth cell
+// (which resolves the films on its own grid, no links) and as a periodic CSV bed of 27 spheres whose gaps lie on
+// the grid's cell faces.
+struct NearlyTouching {
+  resolve::ResolveResult eighth_cell, block;
+};
+NearlyTouching nearly_touching_sc(const std::string& material, double block_cells_per_diameter, bool core_links) {
+  TempDir dir;
+  const std::string rest = "[solid]\nmaterial = \"" + material +
+                           "\"\n[fluid]\ngas = \"air\"\npressure_Pa = 101325\ntemperature_K = 300\n"
+                           "[boundary]\nkind = \"periodic\"\n";
+  const double spacing = 2.0002e-3;
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = 96.0;
+  NearlyTouching out;
+  out.eighth_cell = resolve::resolve_scene(
+      parse_scene("[packing]\nsource = \"lattice\"\nlattice = \"sc\"\ncells = [3, 3, 3]\nradius_m = 1e-3\n"
+                  "spacing_m = " +
+                      num(spacing) + "\n" + rest,
+                  "sc.toml", "."),
+      MaterialLibrary::builtin(), o);
+  std::ofstream csv(dir.path() / "sc.csv");
+  csv << "x_m,y_m,z_m,radius_m\n";
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i)
+        csv << num((i + 0.5) * spacing) << "," << num((j + 0.5) * spacing) << "," << num((k + 0.5) * spacing)
+            << ",1e-3\n";
+  csv.close();
+  const std::string L = num(3.0 * spacing);
+  o.cells_per_diameter = block_cells_per_diameter;
+  o.film_core_links = core_links;
+  out.block = resolve::resolve_scene(parse_scene("[packing]\nsource = \"file\"\npath = \"sc.csv\"\nperiodic_box_m = [" +
+                                                     L + ", " + L + ", " + L + "]\n" + rest,
+                                                 (dir.path() / "sc.toml").string(), dir.path()),
+                                     MaterialLibrary::builtin(), o);
+  return out;
+}
+
+TEST(FilmCoreLinks, ANearlyTouchingSteelLatticeInAirHasItsFilmsRightFromCoarseGrids) {
+  // k_s/k_g = 573. Each gap's film core, micrometres across, lies inside one cell; the faces' lines there each
+  // put their cells' solid in series (h/k_s), which throttles the core. As links (resolve/neck_link, on rings:
+  // resolve/contact_disc) every level lies near the eighth cell's value (measured: 0.29862 +- 0.00098 W/(m K);
+  // the block's levels at 4.7, 7.1 and 10.7 cells per diameter 0.2937, 0.3008, 0.2978, at 21.3, 32, 48 0.2981,
+  // 0.2995, 0.2988). Without the links: 0.2843 at 7.1, 0.2848 at 10.7 (-4.6%).
+  const NearlyTouching with = nearly_touching_sc("ss304", 10.67, true);
+  const double reference = with.eighth_cell.k_eff.value;
+  EXPECT_NEAR(reference, 0.2986, 0.002);
+  EXPECT_TRUE(with.eighth_cell.k_eff.asymptotic);
+  EXPECT_LT(with.eighth_cell.k_eff.error_estimate, 0.005 * reference);
+  for (const auto& level : with.block.levels) {
+    EXPECT_GT(level.film_core_links, 0);
+    EXPECT_NEAR(level.k_eff_W_per_mK / reference, 1.0, 0.02) << level.cells_per_diameter;
+  }
+  EXPECT_NEAR(with.block.levels.back().k_eff_W_per_mK / reference, 1.0, 0.006);
+  const NearlyTouching without = nearly_touching_sc("ss304", 10.67, false);
+  EXPECT_EQ(without.block.levels.back().film_core_links, 0);
+  EXPECT_LT(without.block.levels.back().k_eff_W_per_mK / reference, 0.97);  // the faces alone: the check can fail
+}
+
+TEST(FilmCoreLinks, ANearlyTouchingGlassLatticeInAirConvergesToItsEighthCell) {
+  // k_s/k_g = 40, where the solid's constriction into the core weighs more: the links converge to the eighth
+  // cell's 0.1671 +- 0.0012 W/(m K) from above (measured at 4.7, 7.1, 10.7 cells per diameter: +4.4%, +4.6%,
+  // +0.9%; at 21.3, 32, 48: -0.4%, 0.0%, -0.4%), the faces alone from below (-6.0%, -6.3% at 7.1 and 10.7, -1.0%
+  // at 48).
+  const NearlyTouching with = nearly_touching_sc("glass", 21.33, true);
+  const double reference = with.eighth_cell.k_eff.value;
+  EXPECT_NEAR(reference, 0.1671, 0.002);
+  for (const auto& level : with.block.levels)
+    EXPECT_NEAR(level.k_eff_W_per_mK / reference, 1.0, 0.02) << level.cells_per_diameter;
+  EXPECT_NEAR(with.block.levels.back().k_eff_W_per_mK / reference, 1.0, 0.008);
 }
 
 }  // namespace

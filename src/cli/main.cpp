@@ -88,6 +88,10 @@ void add_resolve_options(CLI::App* app, tpdnet::resolve::ResolveOptions& o) {
       "--centre-line-films", [&o] { o.face_films = false; },
       "Take a gas gap between two spheres' cells on each face's centre line alone (before issue 37, for "
       "comparison; default: integrated over the face)");
+  app->add_flag_callback(
+      "--no-film-core-links", [&o] { o.film_core_links = false; },
+      "Leave each film's core about a contact or narrow gap to the faces' lines (each with its cells' solid in "
+      "series) instead of a link that carries the solids' constriction into it (for comparison)");
   app->add_flag("--overlap-contacts", o.overlap_contacts,
                 "Overlapping spheres of a bed meet over their whole overlap circle (default: over the network's Hertz "
                 "contact radius, the rest of the lens fluid)");

@@ -64,6 +64,7 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
                   {"omit_necks", o.omit_necks},
                   {"temperature_jump", o.temperature_jump},
                   {"face_films", o.face_films},
+                  {"film_core_links", o.film_core_links},
                   {"tolerance", o.tolerance},
                   {"balance_tolerance", o.balance_tolerance},
                   {"preconditioner", o.smg ? "smg" : "pfmg"}};
@@ -81,6 +82,8 @@ nlohmann::json resolve_to_json(const Scene& scene, const resolve::ResolveResult&
                       {"final_tolerance", l.final_tolerance},
                       {"sampled_faces", l.sampled_faces},
                       {"unconnected_cells", l.unconnected_cells},
+                      {"linked_necks", l.linked_necks},
+                      {"film_core_links", l.film_core_links},
                       {"estimated_memory_GB", l.estimated_memory_GB},
                       {"discretize_s", l.discretize_s},
                       {"setup_s", l.setup_s},

@@ -545,6 +545,8 @@ PYBIND11_MODULE(_tpdnet, m) {
             o.overlap_contacts = value.cast<bool>();
           else if (k == "face_films")
             o.face_films = value.cast<bool>();
+          else if (k == "film_core_links")
+            o.film_core_links = value.cast<bool>();
           else if (k == "smg")
             o.smg = value.cast<bool>();
           else if (k == "tolerance")
@@ -556,7 +558,8 @@ PYBIND11_MODULE(_tpdnet, m) {
                 "resolve: " + k,
                 "unknown option (cells_per_diameter, levels, refinement, samples, neck_min_cells, link_below_cells, "
                 "grading, "
-                "omit_necks, temperature_jump, overlap_contacts, face_films, smg, tolerance, max_memory_GB)");
+                "omit_necks, temperature_jump, overlap_contacts, face_films, film_core_links, smg, tolerance, "
+                "max_memory_GB)");
         }
         resolve::ResolveResult r;
         {

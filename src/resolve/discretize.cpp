@@ -474,7 +474,14 @@ Grid make_grid(const Geometry& g, double cells_per_diameter, const Grading& grad
   return grid;
 }
 
-Discretization discretize(const Geometry& g, const Grid& grid, int samples, bool face_films) {
+double linked_disc_radius_m(const std::vector<LinkedDisc>& discs, std::int32_t a, std::int32_t b) {
+  const LinkedDisc key{std::min(a, b), std::max(a, b), 0.0};
+  const auto it = std::lower_bound(discs.begin(), discs.end(), key);
+  return it != discs.end() && it->sphere_i == key.sphere_i && it->sphere_j == key.sphere_j ? it->radius_m : 0.0;
+}
+
+Discretization discretize(const Geometry& g, const Grid& grid, int samples, bool face_films,
+                          const std::vector<LinkedDisc>& discs) {
   if (samples < 1) throw Error("resolve", "samples must be at least 1");
   const Locator locator(g);
   const std::size_t n = grid.size();
@@ -566,13 +573,13 @@ Discretization discretize(const Geometry& g, const Grid& grid, int samples, bool
       const auto& sp = g.spheres[static_cast<std::size_t>(s)];
       if (box_distances2(sp.centre_m, lo, hi).nearest < sq(sp.radius_m)) return std::nullopt;
     }
-    FilmPair pair{a, b, 0.0};
+    FilmPair pair{a, b, linked_disc_radius_m(discs, lower, upper)};
     for (const std::int32_t m : necks) {
       const SolidNeck& nk = g.necks[static_cast<std::size_t>(m)];
       const bool theirs =
           (nk.sphere_i == lower && nk.sphere_j == upper) || (nk.sphere_i == upper && nk.sphere_j == lower);
       if (!nk.linked && nk.radius_m > 0.0) return std::nullopt;
-      if (theirs) pair.excluded_radius_m = nk.radius_m;
+      if (theirs) pair.excluded_radius_m = std::max(pair.excluded_radius_m, nk.radius_m);
     }
     return pair;
   };

@@ -57,10 +57,24 @@ struct Discretization {
   long long sampled_faces = 0;          // faces whose box held more than one phase
 };
 
+// A pair whose disc about the line of centres a link carries: the faces' films exclude radius_m (sphere_i <
+// sphere_j, sorted).
+struct LinkedDisc {
+  std::int32_t sphere_i = 0, sphere_j = 0;
+  double radius_m = 0.0;
+  bool operator<(const LinkedDisc& o) const {
+    return sphere_i != o.sphere_i ? sphere_i < o.sphere_i : sphere_j < o.sphere_j;
+  }
+};
+
+// The radius of the pair's disc its link carries (0: none).
+double linked_disc_radius_m(const std::vector<LinkedDisc>& discs, std::int32_t a, std::int32_t b);
+
 // `samples` points per axis and face box (>= 1). face_films: a face whose centre line runs from one sphere
 // across a gas gap into another takes the film integrated over the face (resolve/film_face), not the centre
-// line's alone.
-Discretization discretize(const Geometry& geometry, const Grid& grid, int samples, bool face_films = true);
+// line's alone; each film leaves its pair's linked disc (`discs`, resolve/neck_link) to the link.
+Discretization discretize(const Geometry& geometry, const Grid& grid, int samples, bool face_films = true,
+                          const std::vector<LinkedDisc>& discs = {});
 
 // Cells a face's layer holds: the layer of cells normal to `axis` (its two other axes in order).
 inline std::size_t layer_size(const Grid& grid, int axis) {

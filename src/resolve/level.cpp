@@ -14,9 +14,14 @@ LevelCells discretize_level(const Geometry& g, const Grid& grid, const ResolveOp
   level.cell_count = static_cast<long long>(grid.size());
   const int samples = options.samples > 0 ? options.samples : g.fluid_conductivity_W_per_mK > 0.0 ? 1 : 4;
   LevelCells out;
-  out.disc = discretize(g, grid, samples, options.face_films);
-  out.links = neck_links(g, grid);
-  level.linked_necks = static_cast<long long>(out.links.size());
+  FilmCoreOptions cores;
+  cores.enabled =
+      options.face_films && options.film_core_links && g.fixed_by != FixedBy::planes;  // mirror planes: no links
+  ContactLinks links = contact_links(g, grid, cores);
+  out.disc = discretize(g, grid, samples, options.face_films, links.discs);
+  out.links = std::move(links.links);
+  level.linked_necks = links.neck_links;
+  level.film_core_links = links.film_core_links;
   level.sampled_faces = out.disc.sampled_faces;
   out.cells = grid.cells;
   out.stride = {1, static_cast<std::size_t>(grid.cells[0]),

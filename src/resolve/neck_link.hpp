@@ -1,5 +1,6 @@
-// Private: contact necks narrower than the grid's cells as links between the two spheres' cells (issue 37's
-// sub-grid contacts): the constriction the grid cannot resolve, less the spreading it already carries.
+// Private: contacts narrower than the grid's cells as links between the two spheres' cells (issue 37's
+// sub-grid contacts): a neck's constriction, and in a gas the film's core about a contact or a narrow gap,
+// which the grid cannot resolve, less the spreading it already carries.
 #pragma once
 
 #include <cstddef>
@@ -24,16 +25,34 @@ struct NeckLink {
   int periods_i = 0, periods_j = 0;       // periods along the axis between those centres and their cells
 };
 
-// How a neck of contact radius a becomes a link: heat Q leaves sphere i at a cell P_i a depth s_i (about two
-// cells) under the contact plane and enters sphere j at P_j. The continuum's far fields on the two sides of a
-// disc of radius a between two half-spaces differ by Q (1/k_i + 1/k_j) / (4 a) (the isothermal disc, exact
-// for any k_i, k_j); the grid's field about P_i is a point source under an insulated plane, which rises at P_i
-// by the lattice's own resistance plus its image's 1 / (8 pi k_i s_i) over its far field. So the link is
-//   1 / G = (1/k_i + 1/k_j) / (4 a) - R_i - R_j,   R = lattice_source_rise + 1 / (8 pi k s),
-// which needs a well under the cells (resolve_geometry links a neck whose radius is under
-// ResolveOptions::link_below_cells of the finest level's cells). Only the necks marked `linked` are made;
-// each contact once (a periodic cell's, where its contact point lies in the cell). Throws where an end cell
-// is not in its sphere (a neck too close to a third sphere or to the grid's edge).
-std::vector<NeckLink> neck_links(const Geometry& g, const Grid& grid);
+// Which pairs a level links in a gas besides its linked necks: a pair apart by less than film_gap_cells of the
+// cells at its gap, its film's core (the disc of radius film_core_cells cells about the thinnest gap) as a link,
+// where the solids conduct better than the gas.
+struct FilmCoreOptions {
+  bool enabled = false;  // off: necks alone (vacuum, or the faces' centre lines, face_films off)
+  double film_core_cells = 0.25;
+  double film_gap_cells = 0.125;
+  double min_solid_over_gas = 2.0;  // the pair's harmonic mean k_s over k_g, at least (else the faces carry it)
+};
+
+struct ContactLinks {
+  std::vector<NeckLink> links;
+  std::vector<LinkedDisc> discs;  // sorted: the radius a face's film leaves to the pair's link
+  long long neck_links = 0, film_core_links = 0;
+};
+
+// How a contact becomes a link: heat Q leaves sphere i at a cell P_i a depth s_i (about two cells) under the
+// contact plane and enters sphere j at P_j. The continuum's far fields on the two sides of the contact's disc
+// differ by Q R_disc: an isothermal neck of radius a between two half-spaces, R_disc = (1/k_i + 1/k_j) / (4 a)
+// (exact for any k_i, k_j); in a gas, the neck (or none, across a gap) ringed by its film out to b =
+// film_core_cells of the cells, H = k_g / (gap + 2 g) per area, solved on rings (resolve/contact_disc). The
+// grid's field about P_i is a point source under an insulated plane, which rises at P_i by the lattice's own
+// resistance plus its image's 1 / (8 pi k_i s_i) over its far field. So the link is
+//   1 / G = R_disc + curvature - R_i - R_j,   R = lattice_source_rise + 1 / (8 pi k s),
+// which needs a disc well under the cells (resolve_geometry links a neck whose radius is under
+// ResolveOptions::link_below_cells of the finest level's cells). The faces' films leave the disc to the link
+// (ContactLinks::discs). Each contact once (a periodic cell's, where its contact point lies in the cell).
+// Throws where an end cell is not in its sphere (a contact too close to a third sphere or to the grid's edge).
+ContactLinks contact_links(const Geometry& g, const Grid& grid, const FilmCoreOptions& films);
 
 }  // namespace tpdnet::resolve

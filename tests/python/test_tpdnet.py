@@ -260,10 +260,14 @@ def test_resolve_matches_the_cli_and_a_uniform_cell_gives_k_f(tmp_path):
     r = tpdnet.resolve(tpdnet.Scene(cell), cells_per_diameter=16, levels=2, temperature_jump=False)
     assert r["k_eff_W_per_mK"] == pytest.approx(0.0262, rel=1e-8)
     assert r["wall_jump_m"] == 0.0 and r["options"]["temperature_jump"] is False
-    assert r["options"]["face_films"] is True
+    assert r["options"]["face_films"] is True and r["options"]["film_core_links"] is True
     centre_lines = tpdnet.resolve(tpdnet.Scene(cell), cells_per_diameter=16, levels=2, temperature_jump=False,
                                   face_films=False)
     assert centre_lines["options"]["face_films"] is False
+    no_core_links = tpdnet.resolve(tpdnet.Scene(cell), cells_per_diameter=16, levels=2, temperature_jump=False,
+                                   film_core_links=False)
+    assert no_core_links["options"]["film_core_links"] is False
+    assert no_core_links["k_eff_W_per_mK"] == pytest.approx(0.0262, rel=1e-8)
     assert centre_lines["k_eff_W_per_mK"] == pytest.approx(0.0262, rel=1e-8)
     jump = tpdnet.resolve(tpdnet.Scene(cell), cells_per_diameter=16, levels=2)
     assert jump["wall_jump_m"] > 0.0 and jump["k_eff_W_per_mK"] < r["k_eff_W_per_mK"]

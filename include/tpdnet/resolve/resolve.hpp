@@ -41,6 +41,10 @@ struct ResolveOptions {
   bool keep_field = false;       // keep the finest level's temperatures (for VTK)
   bool temperature_jump = true;  // the gas's temperature jump at every solid surface (off: the continuum gas)
   bool face_films = true;        // a gas gap between two spheres' nodes integrated over the face (off: its centre line)
+  // With face_films, in a gas: the film's core about each contact and narrow gap (a disc of half a cell) as a
+  // link that carries the solids' constriction into it (off: the faces' lines alone, each with its cells' solid
+  // in series).
+  bool film_core_links = true;
 };
 
 struct LevelResult {
@@ -57,6 +61,7 @@ struct LevelResult {
   long long sampled_faces = 0;
   long long unconnected_cells = 0;  // cells no conducting path joins to a fixed set (left out)
   long long linked_necks = 0;       // contacts carried by links between two cells (sub-grid necks)
+  long long film_core_links = 0;    // narrow gaps whose film's core a link carries (necks' films: their link)
   double estimated_memory_GB = 0.0;
   double discretize_s = 0.0, setup_s = 0.0, solve_s = 0.0;
   std::string solver_note;  // e.g. PFMG-CG broke down and SMG-CG solved the level (empty: nothing to say)
