@@ -221,9 +221,10 @@ TEST(RadicalFace, HeldOutRandomBedAgainstItsResolve) {
   // Never fitted: a fourth periodic DEM bed (friction 0.15, radii +-30%, solid fraction 0.592) at every contrast,
   // 30 and 300 never fitted on any case. The reference is tpdnet resolve's (an independent method: the heat
   // equation on a grid, Richardson extrapolated; data/calibration/random_beds.csv with its error estimate). The
-  // network must lie within 3% of it (measured -0.13% to -2.38%, the largest at 10; the old fit on unit cells alone
-  // gave -0.33% to -4.84%) and inside the Hashin-Shtrikman bounds but for the lower one at 1.5 (measured 0.15%
-  // under it; the resolve itself, not asymptotic there, 0.015% under).
+  // network must lie within 3% of it (measured -0.23% to -2.06%, the largest at 30, against the references re-run
+  // with the films' cores as links; -0.13% to -2.38% against the earlier ones, on which the factors were fitted;
+  // the old fit on unit cells alone gave -0.33% to -4.84%) and inside the Hashin-Shtrikman bounds but for the lower
+  // one at 1.5 (measured 0.15% under it; the resolve itself 0.08% over it).
   const CsvTable table = read_csv_table(std::string(TPDNET_SOURCE_DIR) + "/data/calibration/random_beds.csv");
   int rows = 0;
   for (std::size_t row = 0; row < table.rows.size(); ++row) {
