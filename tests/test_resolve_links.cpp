@@ -288,3 +288,37 @@ TEST(FilmCoreLinks, ANearlyTouchingGlassLatticeInAirConvergesToItsEighthCell) {
 
 }  // namespace
 }  // namespace tpdnet::test
+
+namespace tpdnet::test {
+namespace {
+
+TEST(FilmCoreLinks, ADemCellsLensFilmsGiveTheSameKeffOnEveryLevel) {
+  // A 200-sphere periodic DEM cell of ss304 in air at 1 atm (k_s/k_g 573): its contacts, settled with a softened
+  // modulus, overlap beyond their Hertz radius, and the fluid lens between them thins to nothing at the overlap
+  // circle, where most of the gas's heat crosses. With each contact's link carrying its neck and the film out to a
+  // quarter cell beyond that circle (at most half a cell), the levels agree (measured at 6.3, 9.5, 14.2 cells per
+  // diameter: 0.3902, 0.3941, 0.3942 W/(m K); at 21.3 and 32, 0.3928 and 0.3937; an independent grid each), where
+  // the faces alone climb from below (0.3576, 0.3723, 0.3841, 0.3904 at 6.3-21.3: -9% at the coarsest level).
+  // This checks the grids against each other, not against an exact value; the sc lattices above check the links
+  // against the eighth cell.
+  const std::string scene =
+      "[packing]\nsource = \"dem\"\ngenerator = \"periodic3d\"\nparticles = 200\nradius_m = 1e-3\n"
+      "radius_spread = 0.2\nseed = 4\n[solid]\nmaterial = \"ss304\"\n[fluid]\ngas = \"air\"\npressure_Pa = 101325\n"
+      "temperature_K = 300\n[boundary]\nkind = \"periodic\"\naxis = \"z\"\n";
+  resolve::ResolveOptions o;
+  o.cells_per_diameter = 14.22;
+  const auto with = resolve::resolve_scene(parse_scene(scene, "cell.toml", "."), MaterialLibrary::builtin(), o);
+  ASSERT_EQ(with.levels.size(), 3u);
+  const double finest = with.levels.back().k_eff_W_per_mK;
+  EXPECT_GT(with.levels.back().linked_necks, 0);
+  for (const auto& level : with.levels)
+    EXPECT_NEAR(level.k_eff_W_per_mK / finest, 1.0, 0.015) << level.cells_per_diameter;
+  o.film_core_links = false;
+  o.levels = 1;
+  o.cells_per_diameter = with.levels.front().cells_per_diameter;
+  const auto without = resolve::resolve_scene(parse_scene(scene, "cell.toml", "."), MaterialLibrary::builtin(), o);
+  EXPECT_LT(without.levels.back().k_eff_W_per_mK / finest, 0.95);  // the faces alone: the check can fail
+}
+
+}  // namespace
+}  // namespace tpdnet::test

@@ -225,7 +225,10 @@ ContactLinks contact_links(const Geometry& g, const Grid& grid, const FilmCoreOp
   const double k_gas = g.fluid_conductivity_W_per_mK, jumps_m = 2.0 * g.wall_jump_m;
   std::vector<Candidate> candidates;
   for (const SolidNeck& nk : g.necks)
-    if (nk.linked && nk.radius_m > 0.0) candidates.push_back({nk.sphere_i, nk.sphere_j, nk.radius_m});
+    if (nk.linked && nk.radius_m > 0.0)
+      candidates.push_back({nk.sphere_i, nk.sphere_j, nk.radius_m});
+    else if (gas && !(nk.radius_m > 0.0))  // an overlap whose lens is all fluid (no neck: --omit-necks)
+      candidates.push_back({nk.sphere_i, nk.sphere_j, 0.0});
   if (gas) {
     // A pair with a neck of its own (linked or resolved) is not a gap.
     std::vector<LinkedDisc> necked;
@@ -271,8 +274,10 @@ ContactLinks contact_links(const Geometry& g, const Grid& grid, const FilmCoreOp
       const double overlap_circle_m = gap0 < 0.0 ? std::sqrt(std::max(0.0, sq(a.radius_m) - split * split)) : 0.0;
       if (film && !g.cut_overlap_lenses)  // a solid lens out to the overlap circle
         isothermal = std::max(isothermal, overlap_circle_m);
-      // The film's rim: film_core_cells of a cell beyond the neck (or the gap's axis), at most half a cell.
-      const double outer = film ? std::max(isothermal, std::min({isothermal + films.film_core_cells * h, 0.5 * h,
+      // The film's rim: film_core_cells of a cell beyond the neck, the fluid lens's rim (where the film is
+      // thinnest) or the gap's axis, at most half a cell.
+      const double thinnest = std::max(isothermal, g.cut_overlap_lenses ? overlap_circle_m : 0.0);
+      const double outer = film ? std::max(isothermal, std::min({thinnest + films.film_core_cells * h, 0.5 * h,
                                                                  0.3 * std::min(a.radius_m, b.radius_m)}))
                                 : isothermal;
       if (!(outer > 0.0)) continue;

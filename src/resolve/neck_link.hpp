@@ -26,8 +26,8 @@ struct NeckLink {
 };
 
 // Which pairs a level links in a gas besides its linked necks: a pair apart by less than film_gap_cells of the
-// cells at its gap, its film's core (the disc of radius film_core_cells cells about the thinnest gap) as a link,
-// where the solids conduct better than the gas.
+// cells at its gap and an overlap whose lens is all fluid (no neck), its film's core (the disc out to
+// film_core_cells cells beyond the thinnest gap) as a link, where the solids conduct better than the gas.
 struct FilmCoreOptions {
   bool enabled = false;  // off: necks alone (vacuum, or the faces' centre lines, face_films off)
   double film_core_cells = 0.25;
@@ -44,8 +44,9 @@ struct ContactLinks {
 // How a contact becomes a link: heat Q leaves sphere i at a cell P_i a depth s_i (about two cells) under the
 // contact plane and enters sphere j at P_j. The continuum's far fields on the two sides of the contact's disc
 // differ by Q R_disc: an isothermal neck of radius a between two half-spaces, R_disc = (1/k_i + 1/k_j) / (4 a)
-// (exact for any k_i, k_j); in a gas, the neck (or none, across a gap) ringed by its film out to b =
-// film_core_cells of the cells, H = k_g / (gap + 2 g) per area, solved on rings (resolve/contact_disc). The
+// (exact for any k_i, k_j); in a gas, the neck (or none) ringed by its film out to b = film_core_cells of the
+// cells beyond the neck or a fluid lens's rim (at most half a cell), H = k_g / (gap + 2 g) per area, solved on
+// rings (resolve/contact_disc). The
 // grid's field about P_i is a point source under an insulated plane, which rises at P_i by the lattice's own
 // resistance plus its image's 1 / (8 pi k_i s_i) over its far field. So the link is
 //   1 / G = R_disc + curvature - R_i - R_j,   R = lattice_source_rise + 1 / (8 pi k s),
