@@ -145,20 +145,22 @@ TEST_F(FigureSet, TheDefaultModelsAgainstPressureOnTheThreeDimensionalBed) {
   }
   half["zbs"] = half_rise_pressure(series(t, "model", "radical_face", "pressure_Pa", "zbs_W_per_mK"));
   // radical_face's half-rise lies nearer ZBS's (an independent correlation with the Smoluchowski jump) than
-  // the seed's lens does (measured from 0.1 Pa to 1 atm: 40, 200, 350 Pa), and the resolved reference's
-  // (about 280 Pa, docs/resolve.md) between them.
+  // the seed's lens does (measured from 0.1 Pa to 1 atm: 40, 200, 350 Pa); the resolved reference's lies near
+  // 435 Pa (docs/resolve.md).
   EXPECT_LT(std::abs(std::log(half["radical_face"] / half["zbs"])),
             std::abs(std::log(half["vargas2002"] / half["zbs"])));
-  // At 1 atm, the last point of the sweep, radical_face against the stored resolved value (its estimate 6%;
-  // measured +4.7%), and the seed's lens further off (measured -16.7%).
+  // At 1 atm, the last point of the sweep, radical_face against the stored resolved value (its estimate 2.6%, a
+  // guess: the levels are not asymptotic; measured -0.9%), and the seed's lens further off (measured -21%).
   const auto radical_face = series(t, "model", "radical_face", "pressure_Pa", "k_eff_W_per_mK");
   const auto vargas = series(t, "model", "vargas2002", "pressure_Pa", "k_eff_W_per_mK");
   const Table resolved =
       read_table(std::filesystem::path(TPDNET_SOURCE_DIR) / "data" / "reference" / "resolved_pressure_3d.csv");
-  const auto reference = series(resolved, "asymptotic", "1", "pressure_Pa", "k_eff_W_per_mK");
+  std::vector<std::pair<double, double>> reference;
+  for (std::size_t r = 0; r < resolved.rows.size(); ++r)
+    reference.emplace_back(resolved.num(r, "pressure_Pa"), resolved.num(r, "k_eff_W_per_mK"));
   ASSERT_FALSE(reference.empty());
   ASSERT_NEAR(reference.back().first, radical_face.back().first, 1e-6);
-  EXPECT_NEAR(radical_face.back().second / reference.back().second, 1.0, 0.06);
+  EXPECT_NEAR(radical_face.back().second / reference.back().second, 1.0, 0.03);
   EXPECT_GT(std::abs(vargas.back().second / reference.back().second - 1.0),
             std::abs(radical_face.back().second / reference.back().second - 1.0));
 }

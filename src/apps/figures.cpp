@@ -521,8 +521,8 @@ class Figures {
        << "The fig. 6 bed (10 kg) in air from 0.1 Pa to 1 atm by vargas2002 (the seed's, auto on 2-D beds) and "
        << "radical_face (auto on 3-D beds), with ZBS, and the resolved solve of the same bed with its contacts as "
        << "links from 100 Pa to 1 atm (data/reference/resolved_pressure_3d.csv; open circles: levels not "
-       << "asymptotic, their estimates of 9-25% guesses): radical_face lies +0.1% to +4.7% from it, the seed's lens "
-       << "+35% to -17%. radical_face takes Kennard's jump by each flux tube's own gap, and its rise spans 1 Pa to "
+       << "asymptotic, their estimates of 3-6% guesses): radical_face lies -0.9% to +3.5% from it, the seed's lens "
+       << "+34% to -21%. radical_face takes Kennard's jump by each flux tube's own gap, and its rise spans 1 Pa to "
        << "about 1 atm (ZBS's 1 Pa to a few 10 kPa); the seed's lens saturates near 1 kPa.\n\n";
     md << "## Predicted against measured (seed fig. 10)\n\n![fig10](validation/fig10_validation.png)\n\n"
        << validation_.rows_built << " of " << validation_.rows << " measured rows built (Yagi & Kunii 1957, "
