@@ -10,6 +10,7 @@
 #include "base/format.hpp"
 #include "resolve/contact_disc.hpp"
 #include "tpdnet/base/error.hpp"
+#include "tpdnet/base/spatial_index.hpp"
 
 namespace tpdnet::resolve {
 
@@ -154,46 +155,28 @@ struct Candidate {
   double neck_radius_m = 0.0;
 };
 
-// The pairs of spheres apart by less than max_gap_m (not overlapping), by a bucket grid, each once (i < j).
+// The pairs of spheres apart by less than max_gap_m (not overlapping), each once (i < j), sorted.
 std::vector<Candidate> narrow_gaps(const Geometry& g, double max_gap_m) {
   std::vector<Candidate> out;
-  const std::size_t n = g.spheres.size();
-  if (n < 2) return out;
+  if (g.spheres.size() < 2) return out;
   double r_max = 0.0;
-  Vec3 lo = g.spheres[0].centre_m, hi = lo;
+  std::vector<Point3> centres;
+  centres.reserve(g.spheres.size());
   for (const auto& s : g.spheres) {
     r_max = std::max(r_max, s.radius_m);
-    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], s.centre_m[d]), hi[d] = std::max(hi[d], s.centre_m[d]);
+    centres.push_back(s.centre_m);
   }
-  const double edge = 2.0 * r_max + max_gap_m;
-  std::array<long long, 3> cells{};
-  for (int d = 0; d < 3; ++d) cells[d] = std::max(1LL, static_cast<long long>((hi[d] - lo[d]) / edge) + 1);
-  auto cell_of = [&](const Vec3& c, int d) {
-    return std::clamp(static_cast<long long>((c[d] - lo[d]) / edge), 0LL, cells[d] - 1);
-  };
-  std::vector<std::vector<std::int32_t>> buckets(static_cast<std::size_t>(cells[0] * cells[1] * cells[2]));
-  auto bucket = [&](long long x, long long y, long long z) {
-    return static_cast<std::size_t>(x + cells[0] * (y + cells[1] * z));
-  };
-  for (std::size_t s = 0; s < n; ++s) {
-    const Vec3& c = g.spheres[s].centre_m;
-    buckets[bucket(cell_of(c, 0), cell_of(c, 1), cell_of(c, 2))].push_back(static_cast<std::int32_t>(s));
-  }
-  for (std::size_t s = 0; s < n; ++s) {
-    const SolidSphere& a = g.spheres[s];
-    const long long x = cell_of(a.centre_m, 0), y = cell_of(a.centre_m, 1), z = cell_of(a.centre_m, 2);
-    for (long long k = std::max(0LL, z - 1); k <= std::min(cells[2] - 1, z + 1); ++k)
-      for (long long j = std::max(0LL, y - 1); j <= std::min(cells[1] - 1, y + 1); ++j)
-        for (long long i = std::max(0LL, x - 1); i <= std::min(cells[0] - 1, x + 1); ++i)
-          for (const std::int32_t t : buckets[bucket(i, j, k)]) {
-            if (t <= static_cast<std::int32_t>(s)) continue;
-            const SolidSphere& b = g.spheres[static_cast<std::size_t>(t)];
-            double d2 = 0.0;
-            for (int m = 0; m < 3; ++m) d2 += sq(b.centre_m[m] - a.centre_m[m]);
-            const double gap = std::sqrt(d2) - a.radius_m - b.radius_m;
-            if (gap > 0.0 && gap < max_gap_m) out.push_back({static_cast<std::int32_t>(s), t, 0.0});
-          }
-  }
+  const CellGrid cells(centres, 2.0 * r_max + max_gap_m);  // images are spheres of their own: no periodic axes
+  cells.for_each_candidate_pair([&](int i, int j) {
+    const SolidSphere& a = g.spheres[static_cast<std::size_t>(i)];
+    const SolidSphere& b = g.spheres[static_cast<std::size_t>(j)];
+    double d2 = 0.0;
+    for (int m = 0; m < 3; ++m) d2 += sq(b.centre_m[m] - a.centre_m[m]);
+    const double gap = std::sqrt(d2) - a.radius_m - b.radius_m;
+    if (gap > 0.0 && gap < max_gap_m) out.push_back({i, j, 0.0});
+  });
+  std::sort(out.begin(), out.end(),
+            [](const Candidate& x, const Candidate& y) { return x.i != y.i ? x.i < y.i : x.j < y.j; });
   return out;
 }
 
@@ -256,12 +239,10 @@ ContactLinks contact_links(const Geometry& g, const Grid& grid, const FilmCoreOp
       double d = 0.0;
       for (int k = 0; k < 3; ++k) d += sq(b.centre_m[k] - a.centre_m[k]);
       d = std::sqrt(d);
-      Vec3 u{}, p{};
+      Vec3 u{};
+      for (int k = 0; k < 3; ++k) u[k] = (b.centre_m[k] - a.centre_m[k]) / d;
       const double split = radical_plane_distance_m(d, a.radius_m, b.radius_m);
-      for (int k = 0; k < 3; ++k) {
-        u[k] = (b.centre_m[k] - a.centre_m[k]) / d;
-        p[k] = a.centre_m[k] + split * u[k];
-      }
+      const Vec3 p = contact_point_m(g, SolidNeck{cand.i, cand.j, cand.neck_radius_m, true});
       // The disc: the neck, and in a gas its film out to film_core_cells of the cells at the contact.
       Vec3 in_cell = p;
       periodic_box(g).wrap(in_cell);
@@ -288,16 +269,15 @@ ContactLinks contact_links(const Geometry& g, const Grid& grid, const FilmCoreOp
         inside = inside && p[k] >= g.domain.lo[k] && (periodic ? p[k] < g.domain.hi[k] : p[k] <= g.domain.hi[k]);
       if (!inside) continue;
       const double kappa = 1.0 / a.conductivity_W_per_mK + 1.0 / b.conductivity_W_per_mK;
-      double disc_resistance = kappa / (4.0 * outer);
+      ContactDisc disc;  // all isothermal (a neck alone): (1/k_i + 1/k_j) / (4 a), the closed form
+      disc.isothermal_m = isothermal;
+      disc.outer_m = outer;
+      disc.k_i_W_per_mK = a.conductivity_W_per_mK;
+      disc.k_j_W_per_mK = b.conductivity_W_per_mK;
       if (made[c].film) {
-        ContactDisc disc;
-        disc.isothermal_m = isothermal;
-        disc.outer_m = outer;
         const double curvature_radius = a.radius_m * b.radius_m / (a.radius_m + b.radius_m);
         disc.core_m = std::max(isothermal, std::sqrt(2.0 * curvature_radius * (std::max(gap0, 0.0) + jumps_m)));
         disc.focus_m = overlap_circle_m;  // a cut lens thins to nothing there
-        disc.k_i_W_per_mK = a.conductivity_W_per_mK;
-        disc.k_j_W_per_mK = b.conductivity_W_per_mK;
         // The ring's film, pi times the integral over rho^2 of k_g / (gap + 2 g).
         disc.ring_conductance_W_per_K = [&](double r1, double r2) {
           const double lo2 = r1 * r1, hi2 = r2 * r2, mid = 0.5 * (lo2 + hi2), half = 0.5 * (hi2 - lo2);
@@ -308,8 +288,8 @@ ContactLinks contact_links(const Geometry& g, const Grid& grid, const FilmCoreOp
                   gl8_w[m] * k_gas / (gap_along_centres_m(a, b, d, std::sqrt(mid + sign * half * gl8_x[m])) + jumps_m);
           return std::numbers::pi * half * sum;
         };
-        disc_resistance = contact_disc_resistance_K_per_W(disc, 32);
       }
+      const double disc_resistance = contact_disc_resistance_K_per_W(disc, 32);
       const Vec3 into_i{-u[0], -u[1], -u[2]};
       LinkEnd ei, ej;
       bool found = false;
